@@ -1,0 +1,34 @@
+# hart_core: the renderer library every executable uses. hart: the headless CLI.
+add_library(hart_core STATIC
+  atomic_file.cpp
+  camera.cpp
+  cost_summary.cpp
+  device_selection.cpp
+  gpu_buffer.cpp
+  gpu_context.cpp
+  image_io.cpp
+  object_transform.cpp
+  primitive_extent.cpp
+  primitive_table.cpp
+  render_target.cpp
+  renderer.cpp
+  scene.cpp
+  scene_gpu.cpp
+  scene_json.cpp
+  timestamp_pool.cpp
+  trace_pipeline.cpp
+)
+target_include_directories(hart_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hart_core PUBLIC
+  VULKAN_HPP_NO_CONSTRUCTORS         # C++20 designated initializers for Vulkan structs
+  VULKAN_HPP_NO_STRUCT_SETTERS
+  GLM_FORCE_DEPTH_ZERO_TO_ONE
+  HART_VERSION="${PROJECT_VERSION}"
+  HART_GIT_COMMIT="${HART_GIT_COMMIT}")
+target_link_libraries(hart_core
+  PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json hart_shaders
+  PRIVATE hart_warnings PkgConfig::OIIO Threads::Threads)
+
+add_executable(hart hart_main.cpp render_command.cpp)
+target_link_libraries(hart PRIVATE hart_core CLI11::CLI11 hart_warnings)
+set_target_properties(hart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,57 @@
+#include "cost_summary.h"
+
+namespace hart {
+namespace {
+double ratio(std::uint64_t sum, std::uint64_t count) { return count ? static_cast<double>(sum) / static_cast<double>(count) : 0.0; }
+} // namespace
+
+CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs) {
+    CostSummary s;
+    std::uint64_t stepsHit = 0, stepsMiss = 0, evalsHit = 0, evalsMiss = 0, boundEvals = 0, nodes = 0;
+    for (const gpu::PixelCost& c : costs) {
+        if (c.flags & gpu::kCostHit) {
+            ++s.hitPixels;
+            stepsHit += c.steps;
+            evalsHit += c.sdfEvals;
+        } else {
+            ++s.missPixels;
+            stepsMiss += c.steps;
+            evalsMiss += c.sdfEvals;
+            if (c.flags & gpu::kCostStepLimit) ++s.stepLimitPixels;
+            if (c.flags & gpu::kCostNonFinite) ++s.nonFinitePixels;
+        }
+        boundEvals += c.boundEvals;
+        nodes += c.nodesVisited;
+    }
+    s.pixels = costs.size();
+    s.meanStepsHit = ratio(stepsHit, s.hitPixels);
+    s.meanStepsMiss = ratio(stepsMiss, s.missPixels);
+    s.stepsPerPixel = ratio(stepsHit + stepsMiss, s.pixels);
+    s.sdfEvalsPerPixel = ratio(evalsHit + evalsMiss, s.pixels);
+    s.sdfEvalsPerPixelHit = ratio(evalsHit, s.hitPixels);
+    s.sdfEvalsPerPixelMiss = ratio(evalsMiss, s.missPixels);
+    s.boundEvalsPerPixel = ratio(boundEvals, s.pixels);
+    s.nodesVisitedPerPixel = ratio(nodes, s.pixels);
+    return s;
+}
+
+nlohmann::json toJson(const CostSummary& s) {
+    return {
+        {"pixels", s.pixels},
+        {"hit_pixels", s.hitPixels},
+        {"miss_pixels", s.missPixels},
+        {"hit_ratio", s.pixels ? static_cast<double>(s.hitPixels) / static_cast<double>(s.pixels) : 0.0},
+        {"step_limit_pixels", s.stepLimitPixels},
+        {"non_finite_pixels", s.nonFinitePixels},
+        {"mean_steps_hit", s.meanStepsHit},
+        {"mean_steps_miss", s.meanStepsMiss},
+        {"steps_per_pixel", s.stepsPerPixel},
+        {"sdf_evals_per_pixel", s.sdfEvalsPerPixel},
+        {"sdf_evals_per_pixel_hit", s.sdfEvalsPerPixelHit},
+        {"sdf_evals_per_pixel_miss", s.sdfEvalsPerPixelMiss},
+        {"bound_evals_per_pixel", s.boundEvalsPerPixel},
+        {"bvh_nodes_per_pixel", s.nodesVisitedPerPixel},
+    };
+}
+
+} // namespace hart

@@ -1,0 +1,28 @@
+#include "gpu_buffer.h"
+
+#include <stdexcept>
+
+namespace hart {
+
+GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what) {
+    GpuBuffer b;
+    b.size = size;
+    try {
+        b.buffer = vk::raii::Buffer(gpu.device, vk::BufferCreateInfo{.size = size, .usage = usage});
+        const vk::MemoryRequirements req = b.buffer.getMemoryRequirements();
+        b.memory = vk::raii::DeviceMemory(gpu.device, vk::MemoryAllocateInfo{
+            .allocationSize = req.size,
+            .memoryTypeIndex = gpu.memoryType(req.memoryTypeBits,
+                                              vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent,
+                                              vk::MemoryPropertyFlagBits::eDeviceLocal)});
+    } catch (const vk::OutOfDeviceMemoryError&) {
+        throw std::runtime_error("out of device memory allocating " + std::to_string(size >> 20) + " MiB for " + what);
+    } catch (const vk::OutOfHostMemoryError&) {
+        throw std::runtime_error("out of host memory allocating " + std::to_string(size >> 20) + " MiB for " + what);
+    }
+    b.buffer.bindMemory(*b.memory, 0);
+    b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
+    return b;
+}
+
+} // namespace hart

@@ -1,0 +1,78 @@
+// The Vulkan instance, the chosen device and its queue: what every renderer needs first.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <vulkan/vulkan_raii.hpp>
+
+namespace hart {
+
+struct GpuContextOptions {
+    std::string deviceSelector; // --device NAME|INDEX; empty picks the best (device_selection.h)
+    bool validation = false;    // enable VK_LAYER_KHRONOS_validation (also on when HART_VALIDATION=1)
+};
+
+struct DeviceInfo {
+    std::string name;           // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string driver;         // driverName + driverInfo, e.g. "llvmpipe Mesa 25.0.7 (LLVM 15.0.6)"
+    std::string apiVersion;     // e.g. "1.4.305"
+    bool isLavapipe = false;
+    int mesaMajor = 0;          // 0 when not Mesa
+    float timestampPeriodNs = 0.0f;
+    std::uint32_t timestampValidBits = 0;
+    std::uint64_t maxStorageBufferRange = 0;
+    std::uint32_t maxImageDimension2D = 0;
+};
+
+// Validation messages seen so far; shared with the debug callback, which may run on any thread.
+struct ValidationLog {
+    std::atomic<std::uint32_t> count{0};
+};
+
+class GpuContext {
+public:
+    explicit GpuContext(const GpuContextOptions& options);
+
+    // Members are declared in creation order; vk::raii destroys them in reverse.
+    std::unique_ptr<ValidationLog> validationLog = std::make_unique<ValidationLog>();
+    vk::raii::Context context;
+    vk::raii::Instance instance = nullptr;
+    vk::raii::DebugUtilsMessengerEXT messenger = nullptr;
+    vk::raii::PhysicalDevice physicalDevice = nullptr;
+    std::uint32_t queueFamily = 0;
+    vk::raii::Device device = nullptr;
+    vk::raii::Queue queue = nullptr;
+    vk::raii::CommandPool commandPool = nullptr;
+    DeviceInfo info;
+
+    bool validationEnabled() const { return static_cast<bool>(*messenger); }
+    std::uint32_t validationMessages() const { return validationLog->count.load(); }
+
+    // A memory type index with all of `required` (and `preferred` when some type has it).
+    std::uint32_t memoryType(std::uint32_t typeBits, vk::MemoryPropertyFlags required,
+                             vk::MemoryPropertyFlags preferred = {}) const;
+
+    // Records with `record`, submits, and waits: for one-off uploads and readbacks.
+    template <class Record>
+    void submitAndWait(Record&& record) const;
+
+private:
+    void submitAndWaitImpl(const vk::raii::CommandBuffer& commands) const;
+    vk::raii::CommandBuffer beginOneTime() const;
+};
+
+template <class Record>
+void GpuContext::submitAndWait(Record&& record) const {
+    vk::raii::CommandBuffer commands = beginOneTime();
+    record(*commands);
+    submitAndWaitImpl(commands);
+}
+
+// A one-line warning when the device is an old lavapipe (Mesa < 25), else empty.
+std::string driverWarning(const DeviceInfo& info);
+
+} // namespace hart

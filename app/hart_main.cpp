@@ -1,0 +1,50 @@
+// hart: the headless command line. One error policy: every failure is one line on stderr,
+// "hart: ...", and a non-zero exit; nothing half-written is left behind.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <vulkan/vulkan_raii.hpp>
+
+#include "render_command.h"
+#include "scene_json.h"
+
+namespace {
+
+int fail(const char* what, int code) {
+    std::fprintf(stderr, "hart: %s\n", what);
+    return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"hart: a Vulkan sphere tracer for scenes of many signed distance fields"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string(HART_VERSION) + " (" + HART_GIT_COMMIT + ")");
+    hart::RenderCommandOptions render;
+    hart::addRenderCommand(app, render);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(e.what(), 2);
+    }
+
+    try {
+        if (app.got_subcommand("render")) return hart::runRenderCommand(render);
+    } catch (const hart::SceneError& e) {
+        return fail(e.what(), 1);
+    } catch (const vk::SystemError& e) {
+        return fail((std::string("Vulkan error: ") + e.what()).c_str(), 1);
+    } catch (const std::exception& e) {
+        return fail(e.what(), 1);
+    }
+    return fail("no command given (try --help)", 2);
+}

@@ -1,0 +1,104 @@
+#include "render_command.h"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.h"
+#include "cost_summary.h"
+#include "gpu_context.h"
+#include "image_io.h"
+#include "renderer.h"
+#include "scene_json.h"
+
+namespace hart {
+namespace {
+
+constexpr unsigned kMaxImageSide = 16384;
+
+Shading parseShading(const std::string& name) {
+    if (name == "paper") return Shading::Paper;
+    if (name == "lit") return Shading::Lit;
+    if (name == "steps") return Shading::Steps;
+    throw std::runtime_error("--shading " + name + ": expected paper, lit or steps");
+}
+
+nlohmann::json deviceJson(const DeviceInfo& info) {
+    return {{"device", info.name}, {"driver", info.driver}, {"vulkan_api", info.apiVersion}};
+}
+
+} // namespace
+
+void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
+    CLI::App* render = app.add_subcommand("render", "Render one scene from one camera to a PNG");
+    render->add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md)")->required();
+    render->add_option("--camera", o.camera, "Named camera (default: the scene's first)");
+    render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, kMaxImageSide));
+    render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, kMaxImageSide));
+    render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
+    render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)");
+    render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device");
+    render->add_option("--device", o.device, "Vulkan device: index or part of its name");
+    render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
+    render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
+}
+
+int runRenderCommand(const RenderCommandOptions& o) {
+    const Scene scene = loadScene(o.scenePath);
+    const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
+    if (!camera) {
+        std::string names;
+        for (const Camera& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
+        throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
+    }
+    const Shading shading = parseShading(o.shading);
+    const std::uint32_t width = o.width ? o.width : scene.width;
+    const std::uint32_t height = o.height ? o.height : scene.height;
+    const std::filesystem::path out = o.out.empty() ? std::filesystem::path(scene.name + "_" + camera->name + ".png") : std::filesystem::path(o.out);
+
+    GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
+    if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
+
+    Renderer renderer(gpu, scene);
+    const TraceVariant timed{.shading = shading, .recordCost = false};
+    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
+    const FrameResult frame = renderer.render(*camera, width, height, timed);
+
+    std::string statsText;
+    if (!o.stats.empty()) {
+        const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true});
+        nlohmann::json stats = toJson(summarizeCosts(counted.costs));
+        stats.update(deviceJson(gpu.info));
+        stats["scene"] = scene.name;
+        stats["camera"] = camera->name;
+        stats["width"] = width;
+        stats["height"] = height;
+        stats["shading"] = o.shading;
+        stats["objects"] = scene.objects.size();
+        stats["gpu_ms"] = frame.gpuMs;
+        stats["wall_ms"] = frame.wallMs;
+        stats["hart_version"] = HART_VERSION;
+        stats["hart_commit"] = HART_GIT_COMMIT;
+        statsText = stats.dump(2) + "\n";
+    }
+    if (gpu.validationMessages() > 0) {
+        throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above; nothing written");
+    }
+
+    writePng(out, frame.image);
+    if (!statsText.empty()) {
+        try {
+            writeFileAtomically(o.stats, statsText);
+        } catch (...) {
+            std::error_code ignored;
+            std::filesystem::remove(out, ignored); // all or nothing
+            throw;
+        }
+    }
+    return 0;
+}
+
+} // namespace hart

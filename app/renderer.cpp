@@ -1,0 +1,156 @@
+#include "renderer.h"
+
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "camera.h"
+#include "scene_gpu.h"
+
+namespace hart {
+namespace {
+
+std::string mib(std::uint64_t bytes) { return std::to_string(bytes / (1024 * 1024)) + " MiB"; }
+
+void checkStorageRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what) {
+    if (bytes > gpu.info.maxStorageBufferRange) {
+        throw std::runtime_error(what + " needs " + mib(bytes) + ", more than this device's maxStorageBufferRange of " +
+                                 mib(gpu.info.maxStorageBufferRange));
+    }
+}
+
+void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
+                  vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess, vk::PipelineStageFlags2 dstStage,
+                  vk::AccessFlags2 dstAccess) {
+    const vk::ImageMemoryBarrier2 barrier{.srcStageMask = srcStage, .srcAccessMask = srcAccess, .dstStageMask = dstStage,
+                                          .dstAccessMask = dstAccess, .oldLayout = from, .newLayout = to,
+                                          .image = image, .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}};
+    commands.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
+}
+
+} // namespace
+
+Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender)
+    : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext) {
+    const std::vector<gpu::GpuObject> packed = packObjects(scene);
+    checkStorageRange(gpu, packed.size() * sizeof(gpu::GpuObject), "the object buffer (" + std::to_string(packed.size()) + " objects)");
+    objects = createHostBufferWith<gpu::GpuObject>(gpu, packed, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
+    unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
+
+    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 4};
+    descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
+        .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2, .poolSizeCount = 1, .pPoolSizes = &poolSize});
+    const vk::DescriptorSetLayout setLayouts[] = {*layout.setLayout, *layout.setLayout};
+    vk::raii::DescriptorSets sets(gpu.device, vk::DescriptorSetAllocateInfo{
+        .descriptorPool = *descriptorPool, .descriptorSetCount = 2, .pSetLayouts = setLayouts});
+    plainSet = std::move(sets[0]);
+    costSet = std::move(sets[1]);
+    writeDescriptors(plainSet, unusedCosts);
+
+    vk::raii::CommandBuffers buffers(gpu.device, vk::CommandBufferAllocateInfo{
+        .commandPool = *gpu.commandPool, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
+    commands = std::move(buffers.front());
+    fence = vk::raii::Fence(gpu.device, vk::FenceCreateInfo{});
+}
+
+void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costBuffer) const {
+    const vk::DescriptorBufferInfo objectInfo{.buffer = *objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const vk::DescriptorBufferInfo costInfo{.buffer = *costBuffer.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const std::array writes{
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingObjects, .descriptorCount = 1,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &objectInfo},
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingPixelCosts, .descriptorCount = 1,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &costInfo},
+    };
+    gpu.device.updateDescriptorSets(writes, {});
+}
+
+void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool recordCost) {
+    const std::uint64_t pixels = std::uint64_t{width} * height;
+    if (!target || target->width != width || target->height != height) {
+        target = std::make_unique<RenderTarget>(gpu, width, height);
+        readback = createHostBuffer(gpu, pixels * 4, vk::BufferUsageFlagBits::eTransferDst, "the image readback buffer");
+        costs = GpuBuffer{};
+    }
+    if (recordCost && costs.size != pixels * sizeof(gpu::PixelCost)) {
+        checkStorageRange(gpu, pixels * sizeof(gpu::PixelCost),
+                          "the per-pixel cost buffer at " + std::to_string(width) + "x" + std::to_string(height));
+        costs = createHostBuffer(gpu, pixels * sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "the per-pixel cost buffer");
+        writeDescriptors(costSet, costs);
+    }
+}
+
+const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& variant) {
+    auto it = pipelines.find(variant);
+    if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
+    return it->second;
+}
+
+void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
+                      const gpu::FrameParams& frame) const {
+    const vk::Extent2D extent{target->width, target->height};
+    timestamps.recordStart(cmd);
+    imageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
+                 vk::PipelineStageFlagBits2::eTopOfPipe, {}, vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                 vk::AccessFlagBits2::eColorAttachmentWrite);
+    const vk::RenderingAttachmentInfo color{.imageView = *target->view, .imageLayout = vk::ImageLayout::eColorAttachmentOptimal,
+                                            .loadOp = vk::AttachmentLoadOp::eDontCare, .storeOp = vk::AttachmentStoreOp::eStore};
+    cmd.beginRendering(vk::RenderingInfo{.renderArea = {{0, 0}, extent}, .layerCount = 1, .colorAttachmentCount = 1,
+                                         .pColorAttachments = &color});
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipe);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout.pipelineLayout, 0, *set, {});
+    cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, vk::ShaderStageFlagBits::eFragment, 0, frame);
+    cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height), 0.0f, 1.0f});
+    cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
+    cmd.draw(3, 1, 0, 0);
+    cmd.endRendering();
+    timestamps.recordEnd(cmd);
+
+    imageBarrier(cmd, *target->image, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eTransferSrcOptimal,
+                 vk::PipelineStageFlagBits2::eColorAttachmentOutput, vk::AccessFlagBits2::eColorAttachmentWrite,
+                 vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead);
+    const vk::BufferImageCopy region{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                                     .imageExtent = {extent.width, extent.height, 1}};
+    cmd.copyImageToBuffer(*target->image, vk::ImageLayout::eTransferSrcOptimal, *readback.buffer, region);
+    // Make the copy and the fragment shader's cost writes visible to the host.
+    const vk::MemoryBarrier2 toHost{.srcStageMask = vk::PipelineStageFlagBits2::eCopy | vk::PipelineStageFlagBits2::eFragmentShader,
+                                    .srcAccessMask = vk::AccessFlagBits2::eTransferWrite | vk::AccessFlagBits2::eShaderStorageWrite,
+                                    .dstStageMask = vk::PipelineStageFlagBits2::eHost, .dstAccessMask = vk::AccessFlagBits2::eHostRead};
+    cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &toHost});
+}
+
+FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant) {
+    prepareSize(width, height, variant.recordCost);
+    const vk::raii::Pipeline& pipe = pipeline(variant);
+    const gpu::FrameParams frame = makeFrameParams(scene, camera, width, height);
+
+    commands.reset();
+    commands.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+    record(*commands, pipe, variant.recordCost ? costSet : plainSet, frame);
+    commands.end();
+
+    gpu.device.resetFences(*fence);
+    const auto start = std::chrono::steady_clock::now();
+    const vk::CommandBufferSubmitInfo commandInfo{.commandBuffer = *commands};
+    gpu.queue.submit2(vk::SubmitInfo2{.commandBufferInfoCount = 1, .pCommandBufferInfos = &commandInfo}, *fence);
+    if (gpu.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess) {
+        throw std::runtime_error("timed out waiting for the frame");
+    }
+    const auto end = std::chrono::steady_clock::now();
+
+    FrameResult result;
+    result.gpuMs = timestamps.elapsedMs();
+    result.wallMs = std::chrono::duration<double, std::milli>(end - start).count();
+    result.image.width = width;
+    result.image.height = height;
+    const auto pixels = readback.view<std::uint8_t>();
+    result.image.pixels.assign(pixels.begin(), pixels.end());
+    if (variant.recordCost) {
+        const auto c = costs.view<gpu::PixelCost>();
+        result.costs.assign(c.begin(), c.end());
+    }
+    return result;
+}
+
+} // namespace hart

@@ -1,0 +1,60 @@
+// The frame: upload a scene once, then trace it from any camera at any size, timing the pass
+// with timestamps and reading back the image and, in the counting variant, every pixel's cost.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "gpu_buffer.h"
+#include "gpu_context.h"
+#include "gpu_types.h"
+#include "image_io.h"
+#include "render_target.h"
+#include "scene.h"
+#include "timestamp_pool.h"
+#include "trace_pipeline.h"
+
+namespace hart {
+
+struct FrameResult {
+    Rgba8Image image;
+    std::vector<gpu::PixelCost> costs; // one per pixel, row-major, when the variant records them
+    double gpuMs = 0.0;                 // timestamps around the whole pass
+    double wallMs = 0.0;                // submit to fence, on the host
+};
+
+class Renderer {
+public:
+    // Uploads the scene's objects. Throws std::runtime_error when they exceed a device limit.
+    Renderer(const GpuContext& gpu, const Scene& scene);
+
+    FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant);
+
+private:
+    void prepareSize(std::uint32_t width, std::uint32_t height, bool recordCost);
+    const vk::raii::Pipeline& pipeline(const TraceVariant& variant);
+    void writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costs) const;
+    void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
+                const gpu::FrameParams& frame) const;
+
+    const GpuContext& gpu;
+    const Scene& scene;
+    TraceLayout layout;
+    TimestampPool timestamps;
+    GpuBuffer objects;
+    GpuBuffer unusedCosts;                 // bound where the variant writes no costs
+    vk::raii::DescriptorPool descriptorPool = nullptr;
+    vk::raii::DescriptorSet plainSet = nullptr;
+    vk::raii::DescriptorSet costSet = nullptr;
+    std::map<TraceVariant, vk::raii::Pipeline> pipelines;
+    std::unique_ptr<RenderTarget> target;
+    GpuBuffer readback;
+    GpuBuffer costs;
+    vk::raii::CommandBuffer commands = nullptr;
+    vk::raii::Fence fence = nullptr;
+};
+
+} // namespace hart

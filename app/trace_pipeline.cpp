@@ -1,0 +1,83 @@
+#include "trace_pipeline.h"
+
+#include <array>
+#include <span>
+
+#include "shaders/fullscreen_vert.spv.h"
+#include "shaders/trace_frag.spv.h"
+
+namespace hart {
+namespace {
+
+vk::raii::ShaderModule shaderModule(const GpuContext& gpu, std::span<const std::uint32_t> spirv) {
+    return vk::raii::ShaderModule(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
+}
+
+} // namespace
+
+TraceLayout::TraceLayout(const GpuContext& gpu) {
+    const std::array bindings{
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingObjects, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingPixelCosts, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
+    };
+    setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
+        .bindingCount = static_cast<std::uint32_t>(bindings.size()), .pBindings = bindings.data()});
+    const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eFragment, .offset = 0, .size = sizeof(gpu::FrameParams)};
+    const vk::DescriptorSetLayout setLayouts[] = {*setLayout};
+    pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
+        .setLayoutCount = 1, .pSetLayouts = setLayouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
+}
+
+vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
+                                       const TraceVariant& variant) {
+    const vk::raii::ShaderModule vertex = shaderModule(gpu, fullscreen_vert_spv);
+    const vk::raii::ShaderModule fragment = shaderModule(gpu, trace_frag_spv);
+
+    struct SpecData {
+        std::uint32_t shading;
+        vk::Bool32 recordCost;
+    } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE};
+    const std::array specEntries{
+        vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
+    };
+    const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
+                                          .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
+    const std::array stages{
+        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vertex, .pName = "main"},
+        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fragment, .pName = "main",
+                                          .pSpecializationInfo = &specInfo},
+    };
+
+    const vk::PipelineVertexInputStateCreateInfo vertexInput{};
+    const vk::PipelineInputAssemblyStateCreateInfo inputAssembly{.topology = vk::PrimitiveTopology::eTriangleList};
+    const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
+    const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill, .cullMode = vk::CullModeFlagBits::eNone,
+                                                          .frontFace = vk::FrontFace::eCounterClockwise, .lineWidth = 1.0f};
+    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = vk::SampleCountFlagBits::e1};
+    const vk::PipelineColorBlendAttachmentState blendAttachment{
+        .colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB |
+                          vk::ColorComponentFlagBits::eA};
+    const vk::PipelineColorBlendStateCreateInfo blend{.attachmentCount = 1, .pAttachments = &blendAttachment};
+    const std::array dynamicStates{vk::DynamicState::eViewport, vk::DynamicState::eScissor};
+    const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = static_cast<std::uint32_t>(dynamicStates.size()),
+                                                     .pDynamicStates = dynamicStates.data()};
+    const vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = 1, .pColorAttachmentFormats = &colorFormat};
+
+    return vk::raii::Pipeline(gpu.device, nullptr, vk::GraphicsPipelineCreateInfo{
+        .pNext = &rendering,
+        .stageCount = static_cast<std::uint32_t>(stages.size()),
+        .pStages = stages.data(),
+        .pVertexInputState = &vertexInput,
+        .pInputAssemblyState = &inputAssembly,
+        .pViewportState = &viewport,
+        .pRasterizationState = &raster,
+        .pMultisampleState = &multisample,
+        .pColorBlendState = &blend,
+        .pDynamicState = &dynamic,
+        .layout = *layout.pipelineLayout});
+}
+
+} // namespace hart

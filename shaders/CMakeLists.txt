@@ -1,0 +1,33 @@
+# Compiles every shader to SPIR-V at build time and wraps it as a C header (glslangValidator --vn),
+# so executables carry their shaders and nothing is looked up at run time. Each shader is rebuilt
+# when any shared include changes.
+set(HART_SHADER_INCLUDES
+  ${CMAKE_CURRENT_SOURCE_DIR}/gpu_types.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/sdf_primitives.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_distance.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/camera_ray.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/march.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
+)
+set(HART_SHADERS fullscreen.vert trace.frag)
+
+set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${generated_dir}/shaders)
+set(generated_headers)
+foreach(shader ${HART_SHADERS})
+  string(REPLACE "." "_" symbol ${shader})
+  set(out ${generated_dir}/shaders/${symbol}.spv.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND Vulkan::glslangValidator --target-env vulkan1.3 -I${CMAKE_CURRENT_SOURCE_DIR}
+            --vn ${symbol}_spv -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${shader}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${shader} ${HART_SHADER_INCLUDES}
+    COMMENT "Compiling shader ${shader}"
+    VERBATIM)
+  list(APPEND generated_headers ${out})
+endforeach()
+
+add_custom_target(hart_shader_spirv DEPENDS ${generated_headers})
+add_library(hart_shaders INTERFACE)
+add_dependencies(hart_shaders hart_shader_spirv)
+target_include_directories(hart_shaders INTERFACE ${generated_dir} ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,98 @@
+// Every struct and constant that crosses the C++/GLSL boundary, defined once.
+// C++ includes this with glm types; GLSL includes it with #extension GL_GOOGLE_include_directive.
+// SSBO structs use only vec4/uvec4/scalars: a vec3 is 12 bytes in glm but 16-aligned in std430.
+#ifndef HART_GPU_TYPES_H
+#define HART_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace hart::gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using uint = std::uint32_t;
+#define HART_CONST(type, name, value) inline constexpr type name = value
+#else
+#define HART_CONST(type, name, value) const type name = value
+#endif
+
+// Primitive type ids (GpuObject.info.x). Names, parameter lists and ranges live in app/primitive_table.cpp.
+HART_CONST(uint, kPrimSphere, 0u);
+HART_CONST(uint, kPrimBox, 1u);
+HART_CONST(uint, kPrimRoundBox, 2u);
+HART_CONST(uint, kPrimBoxFrame, 3u);
+HART_CONST(uint, kPrimTorus, 4u);
+HART_CONST(uint, kPrimLink, 5u);
+HART_CONST(uint, kPrimCapsule, 6u);
+HART_CONST(uint, kPrimCappedCylinder, 7u);
+HART_CONST(uint, kPrimCone, 8u);
+HART_CONST(uint, kPrimOctahedron, 9u);
+HART_CONST(uint, kPrimPyramid, 10u);
+HART_CONST(uint, kPrimHexPrism, 11u);
+HART_CONST(uint, kPrimMandelbulb, 12u);
+HART_CONST(uint, kPrimCount, 13u);
+
+// Shading modes (specialization constant 0 of the trace fragment shader).
+HART_CONST(uint, kShadingPaper, 0u);
+HART_CONST(uint, kShadingLit, 1u);
+HART_CONST(uint, kShadingSteps, 2u);
+
+// PixelCost.flags bits.
+HART_CONST(uint, kCostHit, 1u);
+HART_CONST(uint, kCostStepLimit, 2u);   // the march ran out of steps (counted as a miss)
+HART_CONST(uint, kCostNonFinite, 4u);   // a distance came back NaN or infinite
+
+// Descriptor bindings of the trace pipeline (set 0).
+HART_CONST(uint, kBindingObjects, 0u);
+HART_CONST(uint, kBindingPixelCosts, 1u);
+
+// One SDF instance. worldToObject maps a world point into the primitive's frame:
+// p_obj = mat3(rows) * p + translation column, with rotation and 1/scale folded in.
+struct GpuObject {
+    vec4 worldToObject0; // row 0: xyz, w = translation
+    vec4 worldToObject1; // row 1
+    vec4 worldToObject2; // row 2
+    vec4 params0;        // primitive parameters, packed per type by app/scene_gpu.cpp
+    vec4 params1;
+    vec4 color;          // rgb, w = uniform scale (object-space distance * scale = world distance)
+    uvec4 info;          // x = primitive type, yzw unused
+};
+
+// Per-frame constants, sent as push constants (<= 128 bytes, Vulkan's guaranteed minimum).
+struct FrameParams {
+    vec4 cameraOrigin;  // xyz, w = tan(fovY / 2)
+    vec4 cameraRight;   // xyz unit, w = width / height
+    vec4 cameraUp;      // xyz unit
+    vec4 cameraForward; // xyz as given by the scene: NOT normalized (the paper's camera)
+    vec4 background;    // rgb
+    vec4 march;         // x = hit epsilon, y = max distance
+    uvec4 sizes;        // x = width, y = height, z = object count, w = max steps
+};
+
+// What one pixel's march cost, written only by the cost-recording pipeline variant.
+struct PixelCost {
+    uint steps;        // march iterations
+    uint sdfEvals;     // primitive distance evaluations during the march
+    uint boundEvals;   // bounding-volume distance evaluations during the march
+    uint nodesVisited; // BVH nodes visited during the march
+    uint flags;        // kCost* bits
+    uint objectIndex;  // object hit, or 0xffffffff
+    uint reserved0;    // pads to 32 bytes
+    uint reserved1;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuObject) == 112);
+static_assert(offsetof(GpuObject, params0) == 48);
+static_assert(offsetof(GpuObject, color) == 80);
+static_assert(offsetof(GpuObject, info) == 96);
+static_assert(sizeof(FrameParams) == 112);
+static_assert(offsetof(FrameParams, march) == 80);
+static_assert(offsetof(FrameParams, sizes) == 96);
+static_assert(sizeof(PixelCost) == 32);
+static_assert(offsetof(PixelCost, flags) == 16);
+} // namespace hart::gpu
+#endif
+#undef HART_CONST
+#endif

@@ -1,0 +1,150 @@
+// Every distance function in hart, written once. Exact SDFs from Inigo Quilez's list
+// (iquilezles.org/articles/distfunctions) unless noted. The host never re-types these:
+// anything it needs from them it asks the device for.
+#ifndef HART_SDF_PRIMITIVES_GLSL
+#define HART_SDF_PRIMITIVES_GLSL
+
+float sdSphere(vec3 p, float r) { return length(p) - r; }
+
+float sdBox(vec3 p, vec3 b) {
+    vec3 q = abs(p) - b;
+    return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
+}
+
+// b: outer half extents; r: edge radius.
+float sdRoundBox(vec3 p, vec3 b, float r) {
+    vec3 q = abs(p) - b + r;
+    return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0) - r;
+}
+
+float sdBoxFrame(vec3 p, vec3 b, float e) {
+    p = abs(p) - b;
+    vec3 q = abs(p + e) - e;
+    return min(min(length(max(vec3(p.x, q.y, q.z), 0.0)) + min(max(p.x, max(q.y, q.z)), 0.0),
+                   length(max(vec3(q.x, p.y, q.z), 0.0)) + min(max(q.x, max(p.y, q.z)), 0.0)),
+               length(max(vec3(q.x, q.y, p.z), 0.0)) + min(max(q.x, max(q.y, p.z)), 0.0));
+}
+
+// t.x: major radius in the xz plane, t.y: minor radius.
+float sdTorus(vec3 p, vec2 t) {
+    vec2 q = vec2(length(p.xz) - t.x, p.y);
+    return length(q) - t.y;
+}
+
+float sdLink(vec3 p, float le, float r1, float r2) {
+    vec3 q = vec3(p.x, max(abs(p.y) - le, 0.0), p.z);
+    return length(vec2(length(q.xy) - r1, q.z)) - r2;
+}
+
+// Segment from y = 0 to y = h.
+float sdVerticalCapsule(vec3 p, float h, float r) {
+    p.y -= clamp(p.y, 0.0, h);
+    return length(p) - r;
+}
+
+float sdCappedCylinder(vec3 p, float h, float r) {
+    vec2 d = abs(vec2(length(p.xz), p.y)) - vec2(r, h);
+    return min(max(d.x, d.y), 0.0) + length(max(d, 0.0));
+}
+
+// c = (sin, cos) of the half angle at the apex (origin); base disc at y = -h.
+float sdCone(vec3 p, vec2 c, float h) {
+    vec2 q = h * vec2(c.x / c.y, -1.0);
+    vec2 w = vec2(length(p.xz), p.y);
+    vec2 a = w - q * clamp(dot(w, q) / dot(q, q), 0.0, 1.0);
+    vec2 b = w - q * vec2(clamp(w.x / q.x, 0.0, 1.0), 1.0);
+    float k = sign(q.y);
+    float d = min(dot(a, a), dot(b, b));
+    float s = max(k * (w.x * q.y - w.y * q.x), k * (w.y - q.y));
+    return sqrt(d) * sign(s);
+}
+
+// IQ's exact octahedron.
+float sdOctahedron(vec3 p, float s) {
+    p = abs(p);
+    float m = p.x + p.y + p.z - s;
+    vec3 q;
+    if (3.0 * p.x < m) q = p.xyz;
+    else if (3.0 * p.y < m) q = p.yzx;
+    else if (3.0 * p.z < m) q = p.zxy;
+    else return m * 0.57735027;
+    float k = clamp(0.5 * (q.z - q.y + s), 0.0, s);
+    return length(vec3(q.x, q.y - s + k, q.z - k));
+}
+
+// Unit square base on y = 0 centred at the origin, apex at (0, h, 0).
+float sdPyramid(vec3 p, float h) {
+    float m2 = h * h + 0.25;
+    p.xz = abs(p.xz);
+    p.xz = (p.z > p.x) ? p.zx : p.xz;
+    p.xz -= 0.5;
+    vec3 q = vec3(p.z, h * p.y - 0.5 * p.x, h * p.x + 0.5 * p.y);
+    float s = max(-q.x, 0.0);
+    float t = clamp((q.y - 0.5 * p.z) / (m2 + 0.25), 0.0, 1.0);
+    float a = m2 * (q.x + s) * (q.x + s) + q.y * q.y;
+    float b = m2 * (q.x + 0.5 * t) * (q.x + 0.5 * t) + (q.y - m2 * t) * (q.y - m2 * t);
+    float d2 = min(q.y, -q.x * m2 - q.y * 0.5) > 0.0 ? 0.0 : min(a, b);
+    return sqrt((d2 + q.z * q.z) / m2) * sign(max(q.z, -p.y));
+}
+
+// h.x: apothem in the xy plane, h.y: half depth along z. This is IQ's formula with its sign
+// intact: the paper's copy dropped the sign(p.y - h.x) factor and lost the end caps.
+float sdHexPrism(vec3 p, vec2 h) {
+    const vec3 k = vec3(-0.8660254, 0.5, 0.57735);
+    p = abs(p);
+    p.xy -= 2.0 * min(dot(k.xy, p.xy), 0.0) * k.xy;
+    vec2 d = vec2(length(p.xy - vec2(clamp(p.x, -k.z * h.x, k.z * h.x), h.x)) * sign(p.y - h.x), p.z - h.y);
+    return min(max(d.x, d.y), 0.0) + length(max(d, 0.0));
+}
+
+// Power-8 Mandelbulb, IQ's trigonometry-free form: 10 iterations, bail out at |w|^2 > 256,
+// running derivative dz = 8 |w|^7 dz + 1, distance 0.25 log(m) sqrt(m) / dz.
+float sdMandelbulb(vec3 p) {
+    vec3 w = p;
+    float m = dot(w, w);
+    float dz = 1.0;
+    for (int i = 0; i < 10; i++) {
+        float m2 = m * m;
+        float m4 = m2 * m2;
+        dz = 8.0 * sqrt(m4 * m2 * m) * dz + 1.0;
+
+        float x = w.x; float x2 = x * x; float x4 = x2 * x2;
+        float y = w.y; float y2 = y * y; float y4 = y2 * y2;
+        float z = w.z; float z2 = z * z; float z4 = z2 * z2;
+
+        float k3 = x2 + z2;
+        float k2 = inversesqrt(k3 * k3 * k3 * k3 * k3 * k3 * k3);
+        float k1 = x4 + y4 + z4 - 6.0 * y2 * z2 - 6.0 * x2 * y2 + 2.0 * z2 * x2;
+        float k4 = x2 - y2 + z2;
+
+        w.x = p.x + 64.0 * x * y * z * (x2 - z2) * k4 * (x4 - 6.0 * x2 * z2 + z4) * k1 * k2;
+        w.y = p.y + -16.0 * y2 * k3 * k4 * k4 + k1 * k1;
+        w.z = p.z + -8.0 * y * k4 * (x4 * x4 - 28.0 * x4 * x2 * z2 + 70.0 * x4 * z4 - 28.0 * x2 * z2 * z4 + z4 * z4) * k1 * k2;
+
+        m = dot(w, w);
+        if (m > 256.0) break;
+    }
+    return 0.25 * log(m) * sqrt(m) / dz;
+}
+
+// Distance to primitive `type` in its own frame. a, b: parameters packed by app/scene_gpu.cpp.
+float primitiveDistance(uint type, vec3 p, vec4 a, vec4 b) {
+    switch (type) {
+    case kPrimSphere: return sdSphere(p, a.x);
+    case kPrimBox: return sdBox(p, a.xyz);
+    case kPrimRoundBox: return sdRoundBox(p, a.xyz, a.w);
+    case kPrimBoxFrame: return sdBoxFrame(p, a.xyz, a.w);
+    case kPrimTorus: return sdTorus(p, a.xy);
+    case kPrimLink: return sdLink(p, a.x, a.y, a.z);
+    case kPrimCapsule: return sdVerticalCapsule(p, a.x, a.y);
+    case kPrimCappedCylinder: return sdCappedCylinder(p, a.x, a.y);
+    case kPrimCone: return sdCone(p, a.xy, a.z);
+    case kPrimOctahedron: return sdOctahedron(p, a.x);
+    case kPrimPyramid: return sdPyramid(p, a.x);
+    case kPrimHexPrism: return sdHexPrism(p, a.xy);
+    case kPrimMandelbulb: return sdMandelbulb(p);
+    }
+    return 1e30;
+}
+
+#endif

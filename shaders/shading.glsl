@@ -1,0 +1,42 @@
+// Pixel colours for the shading modes (kShading* in gpu_types.h).
+#ifndef HART_SHADING_GLSL
+#define HART_SHADING_GLSL
+
+#include "scene_distance.glsl"
+
+// The paper's look: flat object colour plus white * steps * 0.04, normalized by its largest
+// component so the brightest channel is 1.
+vec3 shadePaper(vec3 objectColor, uint steps) {
+    vec3 c = objectColor + vec3(float(steps) * 0.04);
+    return c / max(c.r, max(c.g, c.b));
+}
+
+// Normal by the tetrahedron technique: four evaluations instead of six for central differences.
+vec3 sceneNormal(vec3 p, uint objectCount) {
+    const float h = 0.0005;
+    const vec2 k = vec2(1.0, -1.0);
+    return normalize(k.xyy * sceneDistance(p + k.xyy * h, objectCount) +
+                     k.yyx * sceneDistance(p + k.yyx * h, objectCount) +
+                     k.yxy * sceneDistance(p + k.yxy * h, objectCount) +
+                     k.xxx * sceneDistance(p + k.xxx * h, objectCount));
+}
+
+vec3 shadeLit(vec3 objectColor, vec3 normal, vec3 viewDirection) {
+    const vec3 light = normalize(vec3(0.6, 0.8, 0.4));
+    float diffuse = max(dot(normal, light), 0.0);
+    float rim = 0.15 * max(dot(normal, -viewDirection), 0.0);
+    return objectColor * (0.2 + 0.8 * diffuse) + vec3(rim * 0.2);
+}
+
+// Step-count heatmap on a fixed log scale (1 step = dark blue, 1023+ = red), so images of
+// different configurations compare by eye.
+vec3 shadeSteps(uint steps) {
+    float x = clamp(log2(float(steps) + 1.0) / 10.0, 0.0, 1.0);
+    const vec3 stops[5] = vec3[5](vec3(0.05, 0.05, 0.35), vec3(0.0, 0.55, 0.9), vec3(0.1, 0.8, 0.3),
+                                  vec3(0.95, 0.85, 0.1), vec3(0.85, 0.1, 0.05));
+    float s = x * 4.0;
+    int i = min(int(s), 3);
+    return mix(stops[i], stops[i + 1], s - float(i));
+}
+
+#endif

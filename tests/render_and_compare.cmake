@@ -1,0 +1,47 @@
+# cmake -P driver for one golden test: render with the CLI (validation on, so any message fails),
+# check the stats file, compare with the golden through hart-imgdiff.
+foreach(var HART IMGDIFF SCENE CAMERA SIZE GOLDEN OUT_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "render_and_compare.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+get_filename_component(stem ${SCENE} NAME_WE)
+file(MAKE_DIRECTORY ${OUT_DIR})
+set(image ${OUT_DIR}/${stem}_${CAMERA}.png)
+set(stats ${OUT_DIR}/${stem}_${CAMERA}.json)
+file(REMOVE ${image} ${stats})
+
+execute_process(COMMAND ${HART} render ${SCENE} --camera ${CAMERA} --width ${SIZE} --height ${SIZE}
+                        --out ${image} --stats ${stats}
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "hart render failed (${rc}): ${err}")
+endif()
+if(err MATCHES "validation")
+  message(FATAL_ERROR "validation messages: ${err}")
+endif()
+
+file(READ ${stats} json)
+foreach(field width height hit_pixels miss_pixels mean_steps_hit mean_steps_miss gpu_ms device driver)
+  string(JSON value ERROR_VARIABLE missing GET "${json}" ${field})
+  if(missing)
+    message(FATAL_ERROR "${stats}: field ${field} missing")
+  endif()
+endforeach()
+string(JSON hits GET "${json}" hit_pixels)
+string(JSON misses GET "${json}" miss_pixels)
+math(EXPR total "${hits} + ${misses}")
+math(EXPR expected "${SIZE} * ${SIZE}")
+if(NOT total EQUAL expected OR hits EQUAL 0)
+  message(FATAL_ERROR "${stats}: hit_pixels ${hits} + miss_pixels ${misses} should be ${expected}, with some hits")
+endif()
+
+if(NOT EXISTS ${GOLDEN})
+  message(FATAL_ERROR "no golden image ${GOLDEN}; create it with: cmake --build <build> --target update-golden")
+endif()
+execute_process(COMMAND ${IMGDIFF} ${image} ${GOLDEN} --diff-out ${OUT_DIR}/${stem}_${CAMERA}.diff.png
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "${stem} ${CAMERA}: ${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${image} differs from ${GOLDEN} (diff image beside it)")
+endif()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Re-renders every golden image. Run through `cmake --build build --target update-golden`, look at
+# the images, and commit them with a message that says why they changed.
+set -euo pipefail
+hart=$1 scenegen=$2 golden_dir=$3 size=$4
+scenes=$(mktemp -d)
+trap 'rm -rf "$scenes"' EXIT
+"$scenegen" paper --out "$scenes"
+mkdir -p "$golden_dir"
+for scene in link octahedron box_frame hex_prism pyramid mandelbulb low medium high; do
+  for camera in close normal; do
+    "$hart" render "$scenes/$scene.json" --camera "$camera" --width "$size" --height "$size" \
+      --out "$golden_dir/${scene}_${camera}.png"
+    echo "updated $golden_dir/${scene}_${camera}.png"
+  done
+done
