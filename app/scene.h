@@ -14,6 +14,9 @@ namespace hart {
 
 // Largest object count a scene may claim; beyond it loading is refused before allocating.
 inline constexpr std::size_t kMaxSceneObjects = 2'000'000;
+// Largest image side a scene or flag may ask for (lavapipe's maxImageDimension2D; the device's own
+// limit is checked again when the target is created).
+inline constexpr std::uint32_t kMaxImageSide = 16384;
 
 struct SceneObject {
     PrimitiveType type = PrimitiveType::Sphere;
