@@ -1,0 +1,85 @@
+// hart-scenegen: writes the paper's scenes, or a random scene, as scene files.
+#include <charconv>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "paper_scenes.h"
+#include "random_scene.h"
+#include "scene_json.h"
+
+namespace {
+
+constexpr const char* kProgram = "hart-scenegen";
+
+void writePaperScenes(const std::filesystem::path& outDir) {
+    std::filesystem::create_directories(outDir);
+    for (const hart::Scene& scene : hart::paperScenes()) {
+        const std::filesystem::path path = outDir / (scene.name + ".json");
+        hart::saveScene(scene, path);
+        std::printf("%s\n", path.string().c_str());
+    }
+}
+
+int run(int argc, char** argv) {
+    CLI::App app{"Writes the paper's scenes, or a random scene, as hart scene files."};
+    app.name(kProgram);
+    app.require_subcommand(1);
+    // One line per error; CLI11's default adds a second "Run with --help" line.
+    app.failure_message([](const CLI::App*, const CLI::Error& error) { return std::string(kProgram) + ": " + error.what() + "\n"; });
+
+    std::filesystem::path paperOut;
+    CLI::App* paper = app.add_subcommand("paper", "write the paper's nine scenes as DIR/<name>.json");
+    paper->add_option("--out", paperOut, "output folder (created if missing)")->required();
+
+    hart::RandomSceneOptions options;
+    std::string layout = "uniform";
+    std::filesystem::path randomOut;
+    const std::string countRange = "1 .. " + std::to_string(hart::kMaxSceneObjects) + " (kMaxSceneObjects)";
+    const CLI::Validator countCheck(
+        [&countRange](const std::string& text) {
+            std::size_t count = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), count);
+            const bool isCount = error == std::errc() && end == text.data() + text.size() && count >= 1 &&
+                                 count <= hart::kMaxSceneObjects;
+            return isCount ? std::string() : "expected an object count in " + countRange + ", got " + text;
+        },
+        countRange);
+    CLI::App* random = app.add_subcommand("random", "write a random scene of mixed primitives");
+    random->add_option("--count", options.count, "number of objects")->required()->check(countCheck);
+    random->add_option("--seed", options.seed, "random seed; the same seed gives the same file")->capture_default_str();
+    random->add_option("--layout", layout, "where objects go")
+        ->check(CLI::IsMember({"grid", "uniform", "clustered"}))
+        ->capture_default_str();
+    random->add_flag("--non-overlapping", options.nonOverlapping, "no two objects' bounding boxes intersect");
+    random->add_option("--out", randomOut, "scene file to write")->required();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        return app.exit(error);
+    }
+
+    if (paper->parsed()) {
+        writePaperScenes(paperOut);
+    } else {
+        options.layout = *hart::findLayout(layout);   // IsMember above admits only known names
+        hart::saveScene(hart::randomScene(options), randomOut);
+        std::printf("%s\n", randomOut.string().c_str());
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "%s: %s\n", kProgram, error.what());
+        return 1;
+    }
+}
