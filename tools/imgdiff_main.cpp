@@ -1,0 +1,81 @@
+// hart-imgdiff: compares two images with a named metric and a tolerance, as the golden tests do.
+// Exit status: 0 within tolerance, 1 not, 2 on any error (so a script can tell "differs" from "broken").
+#include "image_diff.h"
+
+#include <cmath>
+#include <exception>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace {
+
+constexpr int kExitPass = 0;
+constexpr int kExitFail = 1;
+constexpr int kExitError = 2;
+
+using namespace hart::imgdiff;
+
+// CLI11's number checks let NaN through; a NaN tolerance would fail every comparison silently.
+void requireNonNegative(const char* flag, double value) {
+    if (!std::isfinite(value) || value < 0.0)
+        throw CLI::ValidationError(flag, "must be a finite number >= 0, got " + (std::ostringstream{} << value).str());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Compares two images; exit 0 when the chosen metric is within the tolerance, "
+                 "1 when not, 2 on error."};
+    std::string pathA;
+    std::string pathB;
+    std::string metricText{metricName(kDefaultMetric)};
+    double tolerance = kDefaultBadPixelTolerance;
+    float pixelThreshold = kDefaultPixelThreshold;
+    std::string diffOut;
+    app.add_option("A", pathA, "First image; the diff image is drawn over it")->required();
+    app.add_option("B", pathB, "Second image, same size")->required();
+    app.add_option("--metric", metricText, "rmse | max_abs | bad_pixels (fraction of pixels)")
+        ->capture_default_str();
+    app.add_option("--tolerance", tolerance, "Largest passing value of the metric")->capture_default_str();
+    app.add_option("--pixel-threshold", pixelThreshold,
+                   "A pixel is bad when a channel differs by more than this (values in [0,1])")
+        ->capture_default_str();
+    app.add_option("--diff-out", diffOut, "Write a PNG: bad pixels in magenta over a dark grey A");
+
+    std::optional<DiffMetric> metric;
+    try {
+        app.parse(argc, argv);
+        metric = parseMetric(metricText);
+        if (!metric) throw CLI::ValidationError("--metric", "unknown metric '" + metricText +
+                                                                "' (expected rmse, max_abs or bad_pixels)");
+        requireNonNegative("--tolerance", tolerance);
+        requireNonNegative("--pixel-threshold", static_cast<double>(pixelThreshold));
+    } catch (const CLI::Success& helpRequested) {
+        return app.exit(helpRequested);
+    } catch (const CLI::ParseError& error) {
+        // One line, not CLI11's two; and status 2, not CLI11's own codes, for every bad flag.
+        std::cerr << "hart-imgdiff: " << error.what() << "\n";
+        return kExitError;
+    }
+
+    try {
+        const FloatImage a = readImage(pathA);
+        const FloatImage b = readImage(pathB);
+        if (a.width != b.width || a.height != b.height) {
+            std::cerr << "hart-imgdiff: " << pathA << " is " << a.width << "x" << a.height << " but " << pathB
+                      << " is " << b.width << "x" << b.height << "\n";
+            return kExitError;
+        }
+        const DiffStats stats = diffImages(a, b, pixelThreshold);
+        if (!diffOut.empty()) writeImage(diffOut, diffVisualization(a, b, pixelThreshold));
+        std::cout << summaryLine(stats, *metric, tolerance) << "\n";
+        return withinTolerance(stats, *metric, tolerance) ? kExitPass : kExitFail;
+    } catch (const std::exception& error) {
+        std::cerr << "hart-imgdiff: " << error.what() << "\n";
+        return kExitError;
+    }
+}
