@@ -4,6 +4,7 @@ add_library(hart_core STATIC
   camera.cpp
   cost_summary.cpp
   device_selection.cpp
+  distance_probe.cpp
   gpu_buffer.cpp
   gpu_context.cpp
   image_io.cpp

@@ -118,7 +118,8 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
 
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queueInfo{.queueFamilyIndex = queueFamily, .queueCount = 1, .pQueuePriorities = &priority};
-    vk::PhysicalDeviceVulkan13Features features13{.synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE};
+    // maintenance4: glslang targeting Vulkan 1.3 emits LocalSizeId for compute workgroup sizes.
+    vk::PhysicalDeviceVulkan13Features features13{.synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE, .maintenance4 = VK_TRUE};
     const vk::PhysicalDeviceFeatures2 features{.pNext = &features13, .features = {.fragmentStoresAndAtomics = VK_TRUE}};
     device = vk::raii::Device(physicalDevice, vk::DeviceCreateInfo{
         .pNext = &features, .queueCreateInfoCount = 1, .pQueueCreateInfos = &queueInfo});

@@ -17,13 +17,23 @@
 namespace hart {
 namespace {
 
-constexpr unsigned kMaxImageSide = 16384;
-
 Shading parseShading(const std::string& name) {
     if (name == "paper") return Shading::Paper;
     if (name == "lit") return Shading::Lit;
     if (name == "steps") return Shading::Steps;
     throw std::runtime_error("--shading " + name + ": expected paper, lit or steps");
+}
+
+// A scene or camera name as a file-name part: anything but [A-Za-z0-9._-] becomes '_', so a name
+// can never point the default output elsewhere.
+std::string fileNamePart(const std::string& name) {
+    std::string out = name;
+    for (char& c : out) {
+        const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
+        if (!safe) c = '_';
+    }
+    if (out.find_first_not_of('.') == std::string::npos) out = "_" + out;
+    return out;
 }
 
 nlohmann::json deviceJson(const DeviceInfo& info) {
@@ -36,8 +46,8 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     CLI::App* render = app.add_subcommand("render", "Render one scene from one camera to a PNG");
     render->add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md)")->required();
     render->add_option("--camera", o.camera, "Named camera (default: the scene's first)");
-    render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, kMaxImageSide));
-    render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, kMaxImageSide));
+    render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)");
     render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device");
@@ -57,7 +67,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     const Shading shading = parseShading(o.shading);
     const std::uint32_t width = o.width ? o.width : scene.width;
     const std::uint32_t height = o.height ? o.height : scene.height;
-    const std::filesystem::path out = o.out.empty() ? std::filesystem::path(scene.name + "_" + camera->name + ".png") : std::filesystem::path(o.out);
+    const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
 
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());

@@ -5,24 +5,18 @@
 #include "object_transform.h"
 
 namespace hart {
-namespace {
-
-// Scene-file parameters to the shader's (shaders/sdf_primitives.glsl primitiveDistance).
-void packParams(const SceneObject& object, glm::vec4& a, glm::vec4& b) {
+PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> params) {
     float packed[8] = {};
-    for (std::size_t i = 0; i < object.params.size() && i < 8; ++i) packed[i] = object.params[i];
-    if (object.type == PrimitiveType::Cone) {
+    for (std::size_t i = 0; i < params.size() && i < 8; ++i) packed[i] = params[i];
+    if (type == PrimitiveType::Cone) {
         // The shader takes (sin, cos) of the half angle: no trigonometry per evaluation.
-        const float angle = glm::radians(object.params[0]);
+        const float angle = glm::radians(params[0]);
         packed[0] = std::sin(angle);
         packed[1] = std::cos(angle);
-        packed[2] = object.params[1];
+        packed[2] = params[1];
     }
-    a = glm::vec4(packed[0], packed[1], packed[2], packed[3]);
-    b = glm::vec4(packed[4], packed[5], packed[6], packed[7]);
+    return {glm::vec4(packed[0], packed[1], packed[2], packed[3]), glm::vec4(packed[4], packed[5], packed[6], packed[7])};
 }
-
-} // namespace
 
 gpu::GpuObject packObject(const SceneObject& object) {
     // world -> object: p_obj = R^T (p - t) / s
@@ -33,7 +27,9 @@ gpu::GpuObject packObject(const SceneObject& object) {
     g.worldToObject0 = glm::vec4(toObject[0][0], toObject[1][0], toObject[2][0], offset.x);
     g.worldToObject1 = glm::vec4(toObject[0][1], toObject[1][1], toObject[2][1], offset.y);
     g.worldToObject2 = glm::vec4(toObject[0][2], toObject[1][2], toObject[2][2], offset.z);
-    packParams(object, g.params0, g.params1);
+    const PackedParams params = packPrimitiveParams(object.type, object.params);
+    g.params0 = params.a;
+    g.params1 = params.b;
     g.color = glm::vec4(object.color, object.scale);
     g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), 0u, 0u, 0u);
     return g;

@@ -9,7 +9,7 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/march.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
 )
-set(HART_SHADERS fullscreen.vert trace.frag)
+set(HART_SHADERS fullscreen.vert trace.frag probe.comp)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir}/shaders)

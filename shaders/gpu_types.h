@@ -46,6 +46,9 @@ HART_CONST(uint, kCostNonFinite, 4u);   // a distance came back NaN or infinite
 // Descriptor bindings of the trace pipeline (set 0).
 HART_CONST(uint, kBindingObjects, 0u);
 HART_CONST(uint, kBindingPixelCosts, 1u);
+// Descriptor bindings of the distance probe (set 0).
+HART_CONST(uint, kBindingProbePoints, 0u);
+HART_CONST(uint, kBindingProbeDistances, 1u);
 
 // One SDF instance. worldToObject maps a world point into the primitive's frame:
 // p_obj = mat3(rows) * p + translation column, with rotation and 1/scale folded in.
@@ -82,7 +85,15 @@ struct PixelCost {
     uint reserved1;
 };
 
+// Push constants of the distance probe: which primitive, with which packed parameters.
+struct ProbeParams {
+    vec4 params0;  // as GpuObject.params0
+    vec4 params1;
+    uvec4 count;   // x = point count, y = primitive type
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(ProbeParams) == 48);
 static_assert(sizeof(GpuObject) == 112);
 static_assert(offsetof(GpuObject, params0) == 48);
 static_assert(offsetof(GpuObject, color) == 80);

@@ -41,7 +41,7 @@ TEST(CameraBasis, FrameParamsCarryFovAspectAndMarch) {
 }
 
 std::vector<DeviceCandidate> machine() {
-    return {{"llvmpipe (LLVM 15.0.6, 256 bits)", vk::PhysicalDeviceType::eCpu, VK_API_VERSION_1_4, true},
+    return {{"llvmpipe (LLVM 15.0.6, 256 bits)", vk::PhysicalDeviceType::eCpu, VK_MAKE_API_VERSION(0, 1, 4, 0), true},
             {"Intel(R) UHD Graphics", vk::PhysicalDeviceType::eIntegratedGpu, VK_API_VERSION_1_3, true},
             {"NVIDIA H100", vk::PhysicalDeviceType::eDiscreteGpu, VK_API_VERSION_1_3, true},
             {"Old GPU", vk::PhysicalDeviceType::eDiscreteGpu, VK_API_VERSION_1_2, true}};

@@ -126,7 +126,9 @@ TEST_F(RenderTest, DeviceInfoIsReported) {
     EXPECT_FALSE(gpu.info.name.empty());
     EXPECT_FALSE(gpu.info.driver.empty());
     EXPECT_GT(gpu.info.timestampValidBits, 0u);
-    if (gpu.info.isLavapipe) EXPECT_GE(gpu.info.mesaMajor, 25) << "tools/install-deps.sh installs Mesa 25 from bookworm-backports";
+    if (gpu.info.isLavapipe) {
+        EXPECT_GE(gpu.info.mesaMajor, 25) << "tools/install-deps.sh installs Mesa 25 from bookworm-backports";
+    }
 }
 
 } // namespace
