@@ -66,6 +66,7 @@ void expectSameScene(const Scene& actual, const Scene& expected) {
     expectSameBits(actual.march.hitEpsilon, expected.march.hitEpsilon, "hitEpsilon");
     expectSameBits(actual.march.maxDistance, expected.march.maxDistance, "maxDistance");
     EXPECT_EQ(actual.march.maxSteps, expected.march.maxSteps);
+    expectSameBits(actual.march.boundThreshold, expected.march.boundThreshold, "boundThreshold");
     expectSameBits(actual.background, expected.background, "background");
     ASSERT_EQ(actual.cameras.size(), expected.cameras.size());
     for (std::size_t i = 0; i < expected.cameras.size(); ++i) {
@@ -88,6 +89,7 @@ void expectSameScene(const Scene& actual, const Scene& expected) {
         expectSameBits(a.rotationDegrees, e.rotationDegrees, at + "rotation");
         expectSameBits(a.scale, e.scale, at + "scale");
         expectSameBits(a.color, e.color, at + "color");
+        EXPECT_EQ(a.bound, e.bound) << at << "bound";
     }
 }
 
@@ -101,7 +103,7 @@ struct ErrorCase {
 
 std::ostream& operator<<(std::ostream& out, const ErrorCase& c) { return out << c.name; }
 
-const std::string kObjectFieldList = "(expected one of: type, params, position, rotation, scale, color)";
+const std::string kObjectFieldList = "(expected one of: type, params, position, rotation, scale, color, bound)";
 
 const ErrorCase kErrorCases[] = {
     // unknown fields, at every level
@@ -112,7 +114,7 @@ const ErrorCase kErrorCases[] = {
      "cameras[0].fov: unknown field (expected one of: name, position, forward, look_at, up, fov_y)"},
     {"UnknownImageField", [](Json& s) { s["image"] = {{"w", 1}}; }, "image.w: unknown field (expected one of: width, height)"},
     {"UnknownMarchField", [](Json& s) { s["march"] = {{"epsilon", 1}}; },
-     "march.epsilon: unknown field (expected one of: hit_epsilon, max_distance, max_steps)"},
+     "march.epsilon: unknown field (expected one of: hit_epsilon, max_distance, max_steps, bound_threshold)"},
     {"UnknownFieldBeforeMissingOne", [](Json& s) { s["objects"][0] = {{"tpye", "sphere"}, {"params", {1}}}; },
      "objects[0].tpye: unknown field " + kObjectFieldList},
     {"UnknownFieldNameIsSanitized", [](Json& s) { s["objects"][0]["a\nb"] = 1; }, "objects[0].a?b: unknown field " + kObjectFieldList},
@@ -185,6 +187,31 @@ const ErrorCase kErrorCases[] = {
     {"MaxStepsZero", [](Json& s) { s["march"] = {{"max_steps", 0}}; }, "march.max_steps: expected an integer in [1, 10000000], got 0"},
     {"MaxStepsTooMany", [](Json& s) { s["march"] = {{"max_steps", 10000001}}; },
      "march.max_steps: expected an integer in [1, 10000000], got 10000001"},
+    {"BoundThresholdZero", [](Json& s) { s["march"] = {{"bound_threshold", 0}}; },
+     "march.bound_threshold: expected a number > 0, got 0"},
+    {"BoundThresholdNegative", [](Json& s) { s["march"] = {{"bound_threshold", -0.001}}; },
+     "march.bound_threshold: expected a number > 0, got -0.001"},
+    {"BoundThresholdString", [](Json& s) { s["march"] = {{"bound_threshold", "0.01"}}; },
+     "march.bound_threshold: expected a number > 0, got \"0.01\""},
+    {"BoundThresholdUnderflowsToZero", [](Json& s) { s["march"] = {{"bound_threshold", 1e-50}}; },
+     "march.bound_threshold: expected a number > 0, got 1e-50"},
+    // bounds
+    {"BoundUnknownName",
+     [](Json& s) {
+         s["objects"].push_back(s["objects"][0]);
+         s["objects"].push_back(s["objects"][0]);
+         s["objects"][2]["bound"] = "cube";
+     },
+     "objects[2].bound: expected one of none, sphere, box, got \"cube\""},
+    {"BoundNamesAreCaseSensitive", [](Json& s) { s["objects"][0]["bound"] = "Sphere"; },
+     "objects[0].bound: expected one of none, sphere, box, got \"Sphere\""},
+    {"BoundEmptyString", [](Json& s) { s["objects"][0]["bound"] = ""; }, "objects[0].bound: expected one of none, sphere, box, got \"\""},
+    {"BoundNotString", [](Json& s) { s["objects"][0]["bound"] = 1; }, "objects[0].bound: expected one of none, sphere, box, got 1"},
+    {"BoundNull", [](Json& s) { s["objects"][0]["bound"] = nullptr; }, "objects[0].bound: expected one of none, sphere, box, got null"},
+    {"BoundArray", [](Json& s) { s["objects"][0]["bound"] = {"sphere"}; },
+     "objects[0].bound: expected one of none, sphere, box, got an array of 1 value"},
+    {"BoundNameIsTruncated", [](Json& s) { s["objects"][0]["bound"] = std::string(100, 'b'); },
+     "objects[0].bound: expected one of none, sphere, box, got \"" + std::string(40, 'b') + "...\""},
     {"MaxStepsFraction", [](Json& s) { s["march"] = {{"max_steps", 10.5}}; }, "march.max_steps: expected an integer in [1, 10000000], got 10.5"},
     // image sizes
     {"WidthZero", [](Json& s) { s["image"] = {{"width", 0}}; }, "image.width: expected an integer in [1, 16384], got 0"},
@@ -307,6 +334,7 @@ TEST(SceneDefaults, OptionalFieldsTakeDocumentedDefaults) {
     EXPECT_EQ(scene.march.hitEpsilon, 0.001f);
     EXPECT_EQ(scene.march.maxDistance, 1000.0f);
     EXPECT_EQ(scene.march.maxSteps, 100000u);
+    EXPECT_EQ(scene.march.boundThreshold, 0.001f);
     EXPECT_EQ(scene.background, glm::vec3(1.0f));
     ASSERT_EQ(scene.cameras.size(), 1u);
     EXPECT_EQ(scene.cameras[0].up, glm::vec3(0.0f, 1.0f, 0.0f));
@@ -318,6 +346,7 @@ TEST(SceneDefaults, OptionalFieldsTakeDocumentedDefaults) {
     EXPECT_EQ(object.rotationDegrees, glm::vec3(0.0f));
     EXPECT_EQ(object.scale, 1.0f);
     EXPECT_EQ(object.color, glm::vec3(1.0f));
+    EXPECT_EQ(object.bound, BoundKind::None);
 }
 
 TEST(SceneDefaults, PartialImageAndMarchKeepOtherDefaults) {
@@ -329,6 +358,17 @@ TEST(SceneDefaults, PartialImageAndMarchKeepOtherDefaults) {
     EXPECT_EQ(scene.height, 200u);
     EXPECT_EQ(scene.march.hitEpsilon, 0.001f);
     EXPECT_EQ(scene.march.maxSteps, 64u);
+    EXPECT_EQ(scene.march.boundThreshold, 0.001f);
+}
+
+TEST(SceneDefaults, BoundThresholdAloneKeepsOtherMarchDefaults) {
+    Json document = minimalScene();
+    document["march"] = {{"bound_threshold", 0.25}};
+    const Scene scene = parsed(document);
+    EXPECT_EQ(scene.march.boundThreshold, 0.25f);
+    EXPECT_EQ(scene.march.hitEpsilon, 0.001f);
+    EXPECT_EQ(scene.march.maxDistance, 1000.0f);
+    EXPECT_EQ(scene.march.maxSteps, 100000u);
 }
 
 TEST(SceneDefaults, NameDefaultsToSourceStemAndFieldOverridesIt) {
@@ -341,11 +381,11 @@ TEST(SceneDefaults, NameDefaultsToSourceStemAndFieldOverridesIt) {
 TEST(SceneValues, AllFieldsAreRead) {
     const Scene scene = parsed(Json::parse(R"({
         "name": "all", "image": {"width": 320, "height": 16384},
-        "march": {"hit_epsilon": 0.0005, "max_distance": 50, "max_steps": 10000000},
+        "march": {"hit_epsilon": 0.0005, "max_distance": 50, "max_steps": 10000000, "bound_threshold": 0.125},
         "background": [0, 0.5, 1],
         "cameras": [{"name": "c", "position": [1, 2, 3], "forward": [0, 0, -2], "up": [1, 0, 0], "fov_y": 179.5}],
         "objects": [{"type": "round_box", "params": [1, 2, 3, 0], "position": [4, 5, 6], "rotation": [10, 20, 30],
-                     "scale": 0.5, "color": [0.25, 0.5, 0.75]}]
+                     "scale": 0.5, "color": [0.25, 0.5, 0.75], "bound": "box"}]
     })"));
     EXPECT_EQ(scene.name, "all");
     EXPECT_EQ(scene.width, 320u);
@@ -353,6 +393,7 @@ TEST(SceneValues, AllFieldsAreRead) {
     EXPECT_EQ(scene.march.hitEpsilon, 0.0005f);
     EXPECT_EQ(scene.march.maxDistance, 50.0f);
     EXPECT_EQ(scene.march.maxSteps, 10000000u);
+    EXPECT_EQ(scene.march.boundThreshold, 0.125f);
     EXPECT_EQ(scene.background, glm::vec3(0.0f, 0.5f, 1.0f));
     const Camera& camera = scene.cameras.at(0);
     EXPECT_EQ(camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
@@ -366,6 +407,20 @@ TEST(SceneValues, AllFieldsAreRead) {
     EXPECT_EQ(object.rotationDegrees, glm::vec3(10.0f, 20.0f, 30.0f));
     EXPECT_EQ(object.scale, 0.5f);
     EXPECT_EQ(object.color, glm::vec3(0.25f, 0.5f, 0.75f));
+    EXPECT_EQ(object.bound, BoundKind::Box);
+}
+
+TEST(SceneValues, EachBoundNameGivesItsKind) {
+    Json document = minimalScene();
+    document["objects"] = Json::array();
+    for (const char* name : {"none", "sphere", "box"}) document["objects"].push_back({{"type", "sphere"}, {"params", {1}}, {"bound", name}});
+    document["objects"].push_back({{"type", "sphere"}, {"params", {1}}});
+    const Scene scene = parsed(document);
+    ASSERT_EQ(scene.objects.size(), 4u);
+    EXPECT_EQ(scene.objects[0].bound, BoundKind::None);
+    EXPECT_EQ(scene.objects[1].bound, BoundKind::Sphere);
+    EXPECT_EQ(scene.objects[2].bound, BoundKind::Box);
+    EXPECT_EQ(scene.objects[3].bound, BoundKind::None) << "omitted bound";
 }
 
 TEST(SceneValues, IntegralFloatsAreIntegers) {
@@ -445,16 +500,16 @@ Scene awkwardScene() {
     scene.name = "awkward \"quoted\" \u00e9";
     scene.width = 1;
     scene.height = 16384;
-    scene.march = {.hitEpsilon = 1e-7f, .maxDistance = 3.4e38f, .maxSteps = 10000000};
+    scene.march = {.hitEpsilon = 1e-7f, .maxDistance = 3.4e38f, .maxSteps = 10000000, .boundThreshold = 7.038531e-26f};
     scene.background = {0.1f, 0.0f, 1.0f};
     scene.cameras.push_back({.name = "a", .position = {0.9f, -0.35f, 1e-7f}, .forward = {-0.35f, -0.2f, -1.0f},
                              .up = {0.1f, 1.0f, 0.0f}, .fovYDegrees = 0.1f});
     scene.cameras.push_back({.name = "b", .position = {-0.0f, 1e30f, -1e-38f}, .forward = {1e-18f, 1e18f, 0.3f},
                              .up = {0.0f, 0.0f, -1.0f}, .fovYDegrees = 179.99f});
-    scene.objects.push_back({.type = PrimitiveType::Cone, .params = {89.99999f, 1e-7f}, .position = {0.1f, 0.2f, 0.3f},
+    scene.objects.push_back({.type = PrimitiveType::Cone, .bound = BoundKind::Box, .params = {89.99999f, 1e-7f}, .position = {0.1f, 0.2f, 0.3f},
                              .rotationDegrees = {-0.35f, 359.9f, 1e-45f}, .scale = 0.1f, .color = {0.1f, 0.7f, 1.0f}});
     // 7.038531e-26f is the float whose shortest decimal form reads back wrong through a double.
-    scene.objects.push_back({.type = PrimitiveType::Mandelbulb, .params = {}, .position = {7.038531e-26f, -7.038531e-26f, 0.0f},
+    scene.objects.push_back({.type = PrimitiveType::Mandelbulb, .bound = BoundKind::Sphere, .params = {}, .position = {7.038531e-26f, -7.038531e-26f, 0.0f},
                              .rotationDegrees = {std::numeric_limits<float>::max(), std::numeric_limits<float>::min(),
                                                  std::numeric_limits<float>::denorm_min()},
                              .scale = 7.038531e-26f, .color = {0.0f, 0.5f, 0.3333333f}});
@@ -497,23 +552,28 @@ TEST(SceneWriter, WritesEveryFieldAndForwardNotLookAt) {
     using Keys = std::vector<std::string>;
     EXPECT_EQ(keysOf(written), (Keys{"name", "image", "march", "background", "cameras", "objects"}));
     EXPECT_EQ(keysOf(written["image"]), (Keys{"width", "height"}));
-    EXPECT_EQ(keysOf(written["march"]), (Keys{"hit_epsilon", "max_distance", "max_steps"}));
+    EXPECT_EQ(keysOf(written["march"]), (Keys{"hit_epsilon", "max_distance", "max_steps", "bound_threshold"}));
     EXPECT_EQ(keysOf(written["cameras"][0]), (Keys{"name", "position", "forward", "up", "fov_y"}));
     EXPECT_EQ(written["cameras"][0]["forward"], Json::parse("[0, 0, -5]"));
-    EXPECT_EQ(keysOf(written["objects"][0]), (Keys{"type", "params", "position", "rotation", "scale", "color"}));
+    EXPECT_EQ(keysOf(written["objects"][0]), (Keys{"type", "params", "position", "rotation", "scale", "color", "bound"}));
     EXPECT_EQ(written["objects"][0]["type"], "sphere");
+    EXPECT_EQ(written["objects"][0]["bound"], "none") << "the default is written too";
+    EXPECT_EQ(written["march"]["bound_threshold"], 0.001);
 }
 
 TEST(SceneWriter, ShortFormsOneCameraAndOneObjectPerLine) {
     Scene scene = parsed(minimalScene());
     scene.objects[0].position = {0.1f, -0.35f, 1e-7f};
+    scene.objects.push_back(scene.objects[0]);
+    scene.objects[1].bound = BoundKind::Sphere;
+    scene.march.boundThreshold = 0.05f;
     scene.cameras.push_back(scene.cameras[0]);
     scene.cameras[1].name = "second";
     EXPECT_EQ(sceneToJson(scene),
               "{\n"
               "  \"name\": \"t\",\n"
               "  \"image\": {\"width\": 600, \"height\": 600},\n"
-              "  \"march\": {\"hit_epsilon\": 0.001, \"max_distance\": 1000, \"max_steps\": 100000},\n"
+              "  \"march\": {\"hit_epsilon\": 0.001, \"max_distance\": 1000, \"max_steps\": 100000, \"bound_threshold\": 0.05},\n"
               "  \"background\": [1, 1, 1],\n"
               "  \"cameras\": [\n"
               "    {\"name\": \"main\", \"position\": [0, 0, 3], \"forward\": [0, 0, -1], \"up\": [0, 1, 0], \"fov_y\": 60},\n"
@@ -521,9 +581,27 @@ TEST(SceneWriter, ShortFormsOneCameraAndOneObjectPerLine) {
               "  ],\n"
               "  \"objects\": [\n"
               "    {\"type\": \"sphere\", \"params\": [1], \"position\": [0.1, -0.35, 1e-07], \"rotation\": [0, 0, 0], "
-              "\"scale\": 1, \"color\": [1, 1, 1]}\n"
+              "\"scale\": 1, \"color\": [1, 1, 1], \"bound\": \"none\"},\n"
+              "    {\"type\": \"sphere\", \"params\": [1], \"position\": [0.1, -0.35, 1e-07], \"rotation\": [0, 0, 0], "
+              "\"scale\": 1, \"color\": [1, 1, 1], \"bound\": \"sphere\"}\n"
               "  ]\n"
               "}\n");
+}
+
+TEST(SceneWriter, RoundTripKeepsEveryBoundKind) {
+    Scene scene = parsed(minimalScene());
+    scene.march.boundThreshold = 0.3f;
+    scene.objects = {scene.objects[0], scene.objects[0], scene.objects[0]};
+    scene.objects[0].bound = BoundKind::Box;
+    scene.objects[1].bound = BoundKind::None;
+    scene.objects[2].bound = BoundKind::Sphere;
+    const Scene back = parseScene(sceneToJson(scene), "t.json");
+    expectSameScene(back, scene);
+    ASSERT_EQ(back.objects.size(), 3u);
+    EXPECT_EQ(back.objects[0].bound, BoundKind::Box);
+    EXPECT_EQ(back.objects[1].bound, BoundKind::None);
+    EXPECT_EQ(back.objects[2].bound, BoundKind::Sphere);
+    EXPECT_EQ(back.march.boundThreshold, 0.3f);
 }
 
 TEST(SceneWriter, EscapesNames) {
@@ -625,6 +703,18 @@ TEST(GoodCorpus, LinkSceneTopCameraLooksAtOrigin) {
     ASSERT_NE(close, nullptr);
     EXPECT_EQ(close->forward, glm::vec3(-0.35f, -0.2f, -1.0f));
     EXPECT_EQ(scene.objects.at(0).type, PrimitiveType::Link);
+}
+
+TEST(GoodCorpus, BoundsSceneGivesEachKindAndTheThreshold) {
+    const Scene scene = loadScene(kScenesDir / "good" / "bounds.json");
+    EXPECT_EQ(scene.march.boundThreshold, 0.01f);
+    EXPECT_EQ(scene.march.hitEpsilon, 0.001f) << "other march fields keep their defaults";
+    ASSERT_EQ(scene.objects.size(), 4u);
+    EXPECT_EQ(scene.objects[0].bound, BoundKind::Sphere);
+    EXPECT_EQ(scene.objects[1].bound, BoundKind::Box);
+    EXPECT_EQ(scene.objects[2].bound, BoundKind::None);
+    EXPECT_EQ(scene.objects[3].bound, BoundKind::None) << "omitted bound";
+    expectSameScene(parseScene(sceneToJson(scene), "bounds.json"), scene);
 }
 
 // file name -> message after "<path>: ", from the corpus manifest shared with tests/cli_tests.cmake.

@@ -1,4 +1,4 @@
-// Scene files: a validating reader that names the failing JSON path, and a round-trip writer.
+// Scene files: a validating reader that names the failing JSON path in every refusal.
 #include "scene_json.h"
 
 #include <algorithm>
@@ -15,10 +15,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
+#include "scene_json_detail.h"
 
 namespace hart {
 namespace {
+
 
 // Ordered: an error names the first offending field in file order, not in alphabetical order.
 using Json = nlohmann::ordered_json;
@@ -36,9 +37,9 @@ constexpr double kMinUpForwardSine = 1e-4;
 
 constexpr std::string_view kSceneFields[] = {"name", "image", "march", "background", "cameras", "objects"};
 constexpr std::string_view kImageFields[] = {"width", "height"};
-constexpr std::string_view kMarchFields[] = {"hit_epsilon", "max_distance", "max_steps"};
+constexpr std::string_view kMarchFields[] = {"hit_epsilon", "max_distance", "max_steps", "bound_threshold"};
 constexpr std::string_view kCameraFields[] = {"name", "position", "forward", "look_at", "up", "fov_y"};
-constexpr std::string_view kObjectFields[] = {"type", "params", "position", "rotation", "scale", "color"};
+constexpr std::string_view kObjectFields[] = {"type", "params", "position", "rotation", "scale", "color", "bound"};
 
 // Shortest text that reads back as this float: bounds as written in primitive_table.cpp.
 std::string floatText(float value) {
@@ -282,6 +283,9 @@ private:
         if (const Json* eps = optionalField(value, "hit_epsilon")) march.hitEpsilon = readFloat(*eps, path.field("hit_epsilon"), kPositive);
         if (const Json* dist = optionalField(value, "max_distance")) march.maxDistance = readFloat(*dist, path.field("max_distance"), kPositive);
         if (const Json* steps = optionalField(value, "max_steps")) march.maxSteps = readCount(*steps, path.field("max_steps"), 1, kMaxMarchSteps);
+        if (const Json* threshold = optionalField(value, "bound_threshold")) {
+            march.boundThreshold = readFloat(*threshold, path.field("bound_threshold"), kPositive);
+        }
         return march;
     }
 
@@ -366,7 +370,17 @@ private:
         if (const Json* rotation = optionalField(value, "rotation")) object.rotationDegrees = readVec3(*rotation, path.field("rotation"));
         if (const Json* scale = optionalField(value, "scale")) object.scale = readFloat(*scale, path.field("scale"), kPositive);
         if (const Json* color = optionalField(value, "color")) object.color = readVec3(*color, path.field("color"), kUnitInterval);
+        if (const Json* bound = optionalField(value, "bound")) object.bound = readBound(*bound, path.field("bound"));
         return object;
+    }
+
+    BoundKind readBound(const Json& value, const JsonPath& path) const {
+        using scene_json_detail::kBoundNames;
+        if (value.is_string()) {
+            const auto found = std::find(kBoundNames.begin(), kBoundNames.end(), value.get_ref<const std::string&>());
+            if (found != kBoundNames.end()) return static_cast<BoundKind>(found - kBoundNames.begin());
+        }
+        fail(path, "expected one of " + joined(kBoundNames) + ", got " + describe(value));
     }
 
     std::vector<float> readParams(const Json& object, const JsonPath& objectPath, const PrimitiveInfo& info) const {
@@ -395,77 +409,6 @@ std::string parserMessage(const nlohmann::json::exception& error) {
         message.remove_prefix(tagEnd + 2);
     }
     return truncated(message, kMaxParserMessageChars);
-}
-
-// ---- writer ----
-// Text is appended directly rather than through a json DOM: scenes reach millions of objects.
-
-// Appends the shortest text that the reader (decimal -> double -> float) turns back into value.
-// That double rounding can miss: an exhaustive search over all floats found +-7.038531e-26
-// (0x1.5c87fap-84), whose shortest form reads back as a neighbour. Those are written as the
-// float's exact double value, which always reads back.
-void appendNumber(std::string& out, float value) {
-    if (!std::isfinite(value)) {
-        out += "null"; // JSON has no NaN or infinity; the reader then names the field
-        return;
-    }
-    if (value == 0.0f && std::signbit(value)) {
-        out += "-0.0"; // "-0" would read back as the integer 0 and lose the sign
-        return;
-    }
-    char text[32];
-    auto end = std::to_chars(text, text + sizeof text, value).ptr;
-    double readBack = 0.0;
-    std::from_chars(text, end, readBack);
-    if (static_cast<float>(readBack) != value) end = std::to_chars(text, text + sizeof text, double{value}).ptr;
-    out.append(text, end);
-}
-
-void appendVec3(std::string& out, const glm::vec3& v) {
-    out += '[';
-    appendNumber(out, v.x);
-    out += ", ";
-    appendNumber(out, v.y);
-    out += ", ";
-    appendNumber(out, v.z);
-    out += ']';
-}
-
-void appendString(std::string& out, const std::string& text) {
-    out += Json(text).dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-void appendCamera(std::string& out, const Camera& camera) {
-    out += "{\"name\": ";
-    appendString(out, camera.name);
-    out += ", \"position\": ";
-    appendVec3(out, camera.position);
-    out += ", \"forward\": ";
-    appendVec3(out, camera.forward);
-    out += ", \"up\": ";
-    appendVec3(out, camera.up);
-    out += ", \"fov_y\": ";
-    appendNumber(out, camera.fovYDegrees);
-    out += '}';
-}
-
-void appendObject(std::string& out, const SceneObject& object) {
-    out += "{\"type\": \"";
-    out += primitiveInfo(object.type).name; // identifiers from primitive_table: nothing to escape
-    out += "\", \"params\": [";
-    for (std::size_t i = 0; i < object.params.size(); ++i) {
-        if (i > 0) out += ", ";
-        appendNumber(out, object.params[i]);
-    }
-    out += "], \"position\": ";
-    appendVec3(out, object.position);
-    out += ", \"rotation\": ";
-    appendVec3(out, object.rotationDegrees);
-    out += ", \"scale\": ";
-    appendNumber(out, object.scale);
-    out += ", \"color\": ";
-    appendVec3(out, object.color);
-    out += '}';
 }
 
 struct FileCloser {
@@ -499,33 +442,5 @@ Scene loadScene(const std::filesystem::path& path) {
     if (std::ferror(file.get())) throw cannotRead(errno); // a directory opens, then fails here with EISDIR
     return parseScene(text, source);
 }
-
-// One camera and one object per line: readable, and diffs of generated scenes stay small.
-std::string sceneToJson(const Scene& scene) {
-    std::string out = "{\n  \"name\": ";
-    appendString(out, scene.name);
-    out += ",\n  \"image\": {\"width\": " + std::to_string(scene.width) + ", \"height\": " + std::to_string(scene.height) + "}";
-    out += ",\n  \"march\": {\"hit_epsilon\": ";
-    appendNumber(out, scene.march.hitEpsilon);
-    out += ", \"max_distance\": ";
-    appendNumber(out, scene.march.maxDistance);
-    out += ", \"max_steps\": " + std::to_string(scene.march.maxSteps) + "}";
-    out += ",\n  \"background\": ";
-    appendVec3(out, scene.background);
-    out += ",\n  \"cameras\": [";
-    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
-        out += i == 0 ? "\n    " : ",\n    ";
-        appendCamera(out, scene.cameras[i]);
-    }
-    out += "\n  ],\n  \"objects\": [";
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        out += i == 0 ? "\n    " : ",\n    ";
-        appendObject(out, scene.objects[i]);
-    }
-    out += "\n  ]\n}\n";
-    return out;
-}
-
-void saveScene(const Scene& scene, const std::filesystem::path& path) { writeFileAtomically(path, sceneToJson(scene)); }
 
 } // namespace hart
