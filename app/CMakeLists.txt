@@ -8,6 +8,8 @@ add_library(hart_core STATIC
   gpu_buffer.cpp
   gpu_context.cpp
   image_io.cpp
+  numerical_bounds.cpp
+  object_bounds.cpp
   object_transform.cpp
   primitive_extent.cpp
   primitive_table.cpp
@@ -15,7 +17,8 @@ add_library(hart_core STATIC
   renderer.cpp
   scene.cpp
   scene_gpu.cpp
-  scene_json.cpp
+  scene_json_read.cpp
+  scene_json_write.cpp
   timestamp_pool.cpp
   trace_pipeline.cpp
 )

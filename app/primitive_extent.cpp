@@ -10,7 +10,7 @@
 namespace hart {
 namespace {
 
-// The power-8 Mandelbulb set lies within |p| <= 2^(1/7) ~= 1.104: beyond it |w| >= |p| > 2^(1/7)
+// The power-8 Mandelbulb set lies within |p| <= 2^(1/7) ~= 1.104 (gpu::kMandelbulbSetRadius): beyond it |w| >= |p| > 2^(1/7)
 // gives |w^8 + p| >= |w| (|w|^7 - 1) with |w|^7 - 1 > 1, so the orbit grows geometrically and
 // escapes (the trig-free power keeps |w^8| = |w|^8). 1.25 adds room for hits the 10-iteration
 // distance estimate reports within the hit epsilon outside the set: conservative, not tight.

@@ -1,5 +1,6 @@
 #include "render_command.h"
 
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -36,6 +37,20 @@ std::string fileNamePart(const std::string& name) {
     return out;
 }
 
+BoundKind parseBoundKind(const std::string& name) {
+    if (name == "none") return BoundKind::None;
+    if (name == "sphere") return BoundKind::Sphere;
+    if (name == "box") return BoundKind::Box;
+    throw std::runtime_error("--bounds " + name + ": expected none, sphere or box");
+}
+
+BoundEstimator parseBoundEstimator(const std::string& name) {
+    if (name == "auto") return BoundEstimator::Auto;
+    if (name == "analytic") return BoundEstimator::Analytic;
+    if (name == "numerical") return BoundEstimator::Numerical;
+    throw std::runtime_error("--bound-estimator " + name + ": expected auto, analytic or numerical");
+}
+
 nlohmann::json deviceJson(const DeviceInfo& info) {
     return {{"device", info.name}, {"driver", info.driver}, {"vulkan_api", info.apiVersion}};
 }
@@ -51,13 +66,26 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)");
     render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device");
+    render->add_option("--bounds", o.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
+        ->check(CLI::IsMember({"none", "sphere", "box"}));
+    render->add_option("--bound-estimator", o.boundEstimator,
+                       "auto (analytic where known, else numerical), analytic or numerical (the paper's sampling, made conservative)")
+        ->check(CLI::IsMember({"auto", "analytic", "numerical"}));
+    render->add_option("--bound-threshold", o.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
+        ->check(CLI::PositiveNumber);
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
     render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
 }
 
 int runRenderCommand(const RenderCommandOptions& o) {
-    const Scene scene = loadScene(o.scenePath);
+    Scene scene = loadScene(o.scenePath);
+    if (!o.bounds.empty()) {
+        const BoundKind kind = parseBoundKind(o.bounds);
+        for (SceneObject& object : scene.objects) object.bound = kind;
+    }
+    if (o.boundThreshold > 0.0f) scene.march.boundThreshold = o.boundThreshold;
+    const BoundEstimator estimator = parseBoundEstimator(o.boundEstimator);
     const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
     if (!camera) {
         std::string names;
@@ -72,7 +100,10 @@ int runRenderCommand(const RenderCommandOptions& o) {
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    Renderer renderer(gpu, scene);
+    const auto boundsStart = std::chrono::steady_clock::now();
+    const std::vector<ObjectBound> bounds = computeObjectBounds(scene, estimator, gpu);
+    const double boundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - boundsStart).count();
+    Renderer renderer(gpu, scene, bounds);
     const TraceVariant timed{.shading = shading, .recordCost = false};
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
     const FrameResult frame = renderer.render(*camera, width, height, timed);
@@ -88,6 +119,10 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["height"] = height;
         stats["shading"] = o.shading;
         stats["objects"] = scene.objects.size();
+        stats["bounds"] = o.bounds.empty() ? "scene" : o.bounds;
+        stats["bound_estimator"] = o.boundEstimator;
+        stats["bound_threshold"] = scene.march.boundThreshold;
+        stats["bounds_ms"] = boundsMs;
         stats["gpu_ms"] = frame.gpuMs;
         stats["wall_ms"] = frame.wallMs;
         stats["hart_version"] = HART_VERSION;

@@ -15,6 +15,9 @@ struct RenderCommandOptions {
     std::string shading = "paper";
     std::string out;        // empty: <scene>_<camera>.png
     std::string stats;      // empty: no stats file
+    std::string bounds;               // empty: each object's own; else none, sphere or box for all
+    std::string boundEstimator = "auto";
+    float boundThreshold = 0.0f;      // 0: the scene's
     std::string device;
     bool validation = false;
     unsigned warmup = 1;    // untimed frames first: the first draw pays for the shader JIT

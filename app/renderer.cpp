@@ -31,9 +31,9 @@ void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout f
 
 } // namespace
 
-Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender)
+Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds)
     : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext) {
-    const std::vector<gpu::GpuObject> packed = packObjects(scene);
+    const std::vector<gpu::GpuObject> packed = packObjects(scene, bounds);
     checkStorageRange(gpu, packed.size() * sizeof(gpu::GpuObject), "the object buffer (" + std::to_string(packed.size()) + " objects)");
     objects = createHostBufferWith<gpu::GpuObject>(gpu, packed, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");

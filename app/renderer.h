@@ -6,11 +6,13 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "gpu_buffer.h"
 #include "gpu_context.h"
 #include "gpu_types.h"
+#include "object_bounds.h"
 #include "image_io.h"
 #include "render_target.h"
 #include "scene.h"
@@ -28,8 +30,9 @@ struct FrameResult {
 
 class Renderer {
 public:
-    // Uploads the scene's objects. Throws std::runtime_error when they exceed a device limit.
-    Renderer(const GpuContext& gpu, const Scene& scene);
+    // Uploads the scene's objects with their early-out bounds (one per object, computeObjectBounds).
+    // Throws std::runtime_error when they exceed a device limit.
+    Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds);
 
     FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant);
 

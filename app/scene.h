@@ -18,8 +18,13 @@ inline constexpr std::size_t kMaxSceneObjects = 2'000'000;
 // limit is checked again when the target is created).
 inline constexpr std::uint32_t kMaxImageSide = 16384;
 
+// The early out around an object (the paper's section 6.2): outside the bound by at least the
+// threshold, the bound's distance stands in for the object's.
+enum class BoundKind : std::uint32_t { None = gpu::kBoundNone, Sphere = gpu::kBoundSphere, Box = gpu::kBoundBox };
+
 struct SceneObject {
     PrimitiveType type = PrimitiveType::Sphere;
+    BoundKind bound = BoundKind::None;      // scene-file field "bound": none, sphere or box
     std::vector<float> params;              // as in the file; count and ranges per primitive_table
     glm::vec3 position{0.0f};
     glm::vec3 rotationDegrees{0.0f};        // Euler angles, applied X, then Y, then Z (R = Rz*Ry*Rx)
@@ -39,6 +44,7 @@ struct MarchSettings {
     float hitEpsilon = 0.001f;
     float maxDistance = 1000.0f;
     std::uint32_t maxSteps = 100000;
+    float boundThreshold = 0.001f;          // the paper's early-out threshold, world units
 };
 
 struct Scene {

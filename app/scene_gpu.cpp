@@ -1,6 +1,7 @@
 #include "scene_gpu.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "object_transform.h"
 
@@ -18,7 +19,7 @@ PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> para
     return {glm::vec4(packed[0], packed[1], packed[2], packed[3]), glm::vec4(packed[4], packed[5], packed[6], packed[7])};
 }
 
-gpu::GpuObject packObject(const SceneObject& object) {
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound) {
     // world -> object: p_obj = R^T (p - t) / s
     const glm::mat3 toObject = glm::transpose(objectRotation(object.rotationDegrees)) / object.scale;
     const glm::vec3 offset = -(toObject * object.position);
@@ -31,14 +32,21 @@ gpu::GpuObject packObject(const SceneObject& object) {
     g.params0 = params.a;
     g.params1 = params.b;
     g.color = glm::vec4(object.color, object.scale);
-    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), 0u, 0u, 0u);
+    if (object.bound == BoundKind::Sphere) {
+        g.boundA = glm::vec4(bound.sphereCentre, bound.sphereRadius);
+    } else if (object.bound == BoundKind::Box) {
+        g.boundA = glm::vec4(0.5f * (bound.boxMin + bound.boxMax), 0.0f);
+        g.boundB = glm::vec4(0.5f * (bound.boxMax - bound.boxMin), 0.0f);
+    }
+    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), 0u, 0u);
     return g;
 }
 
-std::vector<gpu::GpuObject> packObjects(const Scene& scene) {
+std::vector<gpu::GpuObject> packObjects(const Scene& scene, std::span<const ObjectBound> bounds) {
+    if (bounds.size() != scene.objects.size()) throw std::invalid_argument("packObjects: one bound per object expected");
     std::vector<gpu::GpuObject> out;
     out.reserve(scene.objects.size());
-    for (const SceneObject& object : scene.objects) out.push_back(packObject(object));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.push_back(packObject(scene.objects[i], bounds[i]));
     return out;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gpu_types.h"
+#include "object_bounds.h"
 #include "scene.h"
 
 namespace hart {
@@ -17,7 +18,9 @@ struct PackedParams {
 // Scene-file parameters to what shaders/sdf_primitives.glsl primitiveDistance takes.
 PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> params);
 
-gpu::GpuObject packObject(const SceneObject& object);
-std::vector<gpu::GpuObject> packObjects(const Scene& scene);
+// bound: the object's early-out bound in object space; used when object.bound is not None.
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound);
+// bounds: one per object, as computeObjectBounds returns them.
+std::vector<gpu::GpuObject> packObjects(const Scene& scene, std::span<const ObjectBound> bounds);
 
 } // namespace hart

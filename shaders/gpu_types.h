@@ -33,6 +33,14 @@ HART_CONST(uint, kPrimHexPrism, 11u);
 HART_CONST(uint, kPrimMandelbulb, 12u);
 HART_CONST(uint, kPrimCount, 13u);
 
+// The power-8 Mandelbulb set lies within this radius, 2^(1/7) (proof in app/primitive_extent.cpp).
+HART_CONST(float, kMandelbulbSetRadius, 1.1040895f);
+
+// Early-out bound kinds (GpuObject.info.y).
+HART_CONST(uint, kBoundNone, 0u);
+HART_CONST(uint, kBoundSphere, 1u);
+HART_CONST(uint, kBoundBox, 2u);
+
 // Shading modes (specialization constant 0 of the trace fragment shader).
 HART_CONST(uint, kShadingPaper, 0u);
 HART_CONST(uint, kShadingLit, 1u);
@@ -59,7 +67,9 @@ struct GpuObject {
     vec4 params0;        // primitive parameters, packed per type by app/scene_gpu.cpp
     vec4 params1;
     vec4 color;          // rgb, w = uniform scale (object-space distance * scale = world distance)
-    uvec4 info;          // x = primitive type, yzw unused
+    vec4 boundA;         // object space; sphere: centre xyz, radius w; box: centre xyz
+    vec4 boundB;         // box: half extents xyz
+    uvec4 info;          // x = primitive type, y = bound kind (kBound*), zw unused
 };
 
 // Per-frame constants, sent as push constants (<= 128 bytes, Vulkan's guaranteed minimum).
@@ -69,7 +79,7 @@ struct FrameParams {
     vec4 cameraUp;      // xyz unit
     vec4 cameraForward; // xyz as given by the scene: NOT normalized (the paper's camera)
     vec4 background;    // rgb
-    vec4 march;         // x = hit epsilon, y = max distance
+    vec4 march;         // x = hit epsilon, y = max distance, z = early-out bound threshold
     uvec4 sizes;        // x = width, y = height, z = object count, w = max steps
 };
 
@@ -94,10 +104,11 @@ struct ProbeParams {
 
 #ifdef __cplusplus
 static_assert(sizeof(ProbeParams) == 48);
-static_assert(sizeof(GpuObject) == 112);
+static_assert(sizeof(GpuObject) == 144);
 static_assert(offsetof(GpuObject, params0) == 48);
 static_assert(offsetof(GpuObject, color) == 80);
-static_assert(offsetof(GpuObject, info) == 96);
+static_assert(offsetof(GpuObject, boundA) == 96);
+static_assert(offsetof(GpuObject, info) == 128);
 static_assert(sizeof(FrameParams) == 112);
 static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);

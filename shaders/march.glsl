@@ -13,10 +13,11 @@ struct MarchResult {
 // Steps t by the scene distance; a hit when that distance is below the hit epsilon, a miss when
 // t passes maxDistance or the steps run out. A NaN or infinite distance ends the ray as a miss
 // (flagged) instead of marching a NaN t until maxSteps.
-MarchResult march(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, uint objectCount) {
+MarchResult march(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, uint objectCount,
+                  float boundThreshold) {
     float t = 0.0;
     for (uint step = 0u; step < maxSteps; ++step) {
-        float d = sceneDistance(origin + t * direction, objectCount);
+        float d = sceneDistance(origin + t * direction, objectCount, boundThreshold);
         if (d < hitEpsilon) return MarchResult(t, step + 1u, kCostHit);
         if (isnan(d) || isinf(d)) return MarchResult(t, step + 1u, kCostNonFinite);
         t += d;

@@ -7,8 +7,10 @@
 
 layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer { GpuObject objects[]; };
 
-// Primitive evaluations since the start of the invocation, for the cost counters.
+// Evaluations since the start of the invocation, for the cost counters (dead code, and
+// removed by the compiler, in pipeline variants that do not record costs).
 uint g_sdfEvals = 0u;
+uint g_boundEvals = 0u;
 
 vec3 toObjectSpace(uint i, vec3 p) {
     return vec3(dot(objects[i].worldToObject0.xyz, p) + objects[i].worldToObject0.w,
@@ -16,15 +18,36 @@ vec3 toObjectSpace(uint i, vec3 p) {
                 dot(objects[i].worldToObject2.xyz, p) + objects[i].worldToObject2.w);
 }
 
-float objectDistance(uint i, vec3 p) {
-    float d = primitiveDistance(objects[i].info.x, toObjectSpace(i, p), objects[i].params0, objects[i].params1);
-    return d * objects[i].color.w; // uniform scale: object-space distance back to world units
+// Distance to an object's early-out bound, in object space.
+float boundDistance(uint kind, vec3 p, vec4 a, vec4 b) {
+    if (kind == kBoundSphere) return length(p - a.xyz) - a.w;
+    return sdBox(p - a.xyz, b.xyz);
 }
 
-float sceneDistance(vec3 p, uint objectCount) {
+// The object's own SDF, no early out. The uniform scale takes it back to world units.
+float exactObjectDistance(uint i, vec3 p) {
+    return primitiveDistance(objects[i].info.x, toObjectSpace(i, p), objects[i].params0, objects[i].params1) * objects[i].color.w;
+}
+
+// The paper's early out: while p is at least boundThreshold outside the object's bound, the
+// bound's distance (a lower bound of the object's, since the bound holds the whole surface)
+// stands in for the object's; otherwise the object's own SDF.
+float objectDistance(uint i, vec3 p, float boundThreshold) {
+    vec3 q = toObjectSpace(i, p);
+    float scale = objects[i].color.w;
+    uint kind = objects[i].info.y;
+    if (kind != kBoundNone) {
+        g_boundEvals += 1u;
+        float b = boundDistance(kind, q, objects[i].boundA, objects[i].boundB) * scale;
+        if (b >= boundThreshold) return b;
+    }
+    g_sdfEvals += 1u;
+    return primitiveDistance(objects[i].info.x, q, objects[i].params0, objects[i].params1) * scale;
+}
+
+float sceneDistance(vec3 p, uint objectCount, float boundThreshold) {
     float d = 1e30;
-    for (uint i = 0u; i < objectCount; ++i) d = min(d, objectDistance(i, p));
-    g_sdfEvals += objectCount;
+    for (uint i = 0u; i < objectCount; ++i) d = min(d, objectDistance(i, p, boundThreshold));
     return d;
 }
 
@@ -33,7 +56,7 @@ uint closestObject(vec3 p, uint objectCount) {
     uint best = 0u;
     float bestDistance = 1e30;
     for (uint i = 0u; i < objectCount; ++i) {
-        float d = objectDistance(i, p);
+        float d = exactObjectDistance(i, p);
         if (d < bestDistance) { bestDistance = d; best = i; }
     }
     return best;

@@ -99,7 +99,12 @@ float sdHexPrism(vec3 p, vec2 h) {
 
 // Power-8 Mandelbulb, IQ's trigonometry-free form: 10 iterations, bail out at |w|^2 > 256,
 // running derivative dz = 8 |w|^7 dz + 1, distance 0.25 log(m) sqrt(m) / dz.
+// One fix: far from the set that estimate tends to 0.5 r ln r, more than r itself (9.1 at
+// r = 8.5), so rays from the paper's farther cameras stepped through whole Mandelbulbs. The set
+// lies within kMandelbulbSetRadius, so |p| - kMandelbulbSetRadius is a true lower bound there;
+// beyond half a unit outside that sphere the smaller of the two is returned.
 float sdMandelbulb(vec3 p) {
+    float outside = length(p) - kMandelbulbSetRadius;
     vec3 w = p;
     float m = dot(w, w);
     float dz = 1.0;
@@ -124,7 +129,8 @@ float sdMandelbulb(vec3 p) {
         m = dot(w, w);
         if (m > 256.0) break;
     }
-    return 0.25 * log(m) * sqrt(m) / dz;
+    float estimate = 0.25 * log(m) * sqrt(m) / dz;
+    return outside > 0.5 ? min(estimate, outside) : estimate;
 }
 
 // Distance to primitive `type` in its own frame. a, b: parameters packed by app/scene_gpu.cpp.

@@ -11,14 +11,18 @@ vec3 shadePaper(vec3 objectColor, uint steps) {
     return c / max(c.r, max(c.g, c.b));
 }
 
-// Normal by the tetrahedron technique: four evaluations instead of six for central differences.
-vec3 sceneNormal(vec3 p, uint objectCount) {
-    const float h = 0.0005;
+// Normal of the hit object by the tetrahedron technique: four evaluations instead of six for
+// central differences, of that object's exact SDF (an early out's bound distance would bend it).
+// The offset h follows the pixel's footprint at the hit (footprint: the pixel's width at unit
+// distance), so a normal averages over what the pixel covers: fractal surfaces then shade
+// smoothly instead of as per-pixel noise that any change in the step sequence reshuffles.
+vec3 objectNormal(uint object, vec3 p, float t, float footprint) {
+    float h = max(0.0005, 0.5 * t * footprint);
     const vec2 k = vec2(1.0, -1.0);
-    return normalize(k.xyy * sceneDistance(p + k.xyy * h, objectCount) +
-                     k.yyx * sceneDistance(p + k.yyx * h, objectCount) +
-                     k.yxy * sceneDistance(p + k.yxy * h, objectCount) +
-                     k.xxx * sceneDistance(p + k.xxx * h, objectCount));
+    return normalize(k.xyy * exactObjectDistance(object, p + k.xyy * h) +
+                     k.yyx * exactObjectDistance(object, p + k.yyx * h) +
+                     k.yxy * exactObjectDistance(object, p + k.yxy * h) +
+                     k.xxx * exactObjectDistance(object, p + k.xxx * h));
 }
 
 vec3 shadeLit(vec3 objectColor, vec3 normal, vec3 viewDirection) {

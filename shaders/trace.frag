@@ -21,8 +21,10 @@ void main() {
     vec3 origin = frame.cameraOrigin.xyz;
     vec3 direction = cameraRayDirection(frame, gl_FragCoord.xy);
     uint objectCount = frame.sizes.z;
-    MarchResult result = march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount);
-    uint marchEvals = g_sdfEvals;
+    float boundThreshold = frame.march.z;
+    MarchResult result = march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
+    uint marchSdfEvals = g_sdfEvals;
+    uint marchBoundEvals = g_boundEvals;
 
     bool hit = (result.flags & kCostHit) != 0u;
     uint object = hit ? closestObject(origin + result.t * direction, objectCount) : 0xffffffffu;
@@ -35,7 +37,7 @@ void main() {
             color = shadePaper(objectColor, result.steps);
         } else {
             vec3 p = origin + result.t * direction;
-            color = shadeLit(objectColor, sceneNormal(p, objectCount), direction);
+            color = shadeLit(objectColor, objectNormal(object, p, result.t, 2.0 * frame.cameraOrigin.w / float(frame.sizes.y)), direction);
         }
     }
     outColor = vec4(color, 1.0);
@@ -43,6 +45,6 @@ void main() {
     if (kRecordCost) {
         uvec2 pixel = uvec2(gl_FragCoord.xy);
         uint index = pixel.y * frame.sizes.x + pixel.x;
-        pixelCosts[index] = PixelCost(result.steps, marchEvals, 0u, 0u, result.flags, object, 0u, 0u);
+        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, 0u, result.flags, object, 0u, 0u);
     }
 }

@@ -1,6 +1,10 @@
 # Golden images: every paper scene and camera rendered by the `hart` CLI at 200x200 and compared
 # with tests/golden/ by hart-imgdiff at its default metric and tolerance. Goldens change only
 # through `cmake --build build --target update-golden` (tools/update-golden.sh).
+# Two goldens per case, both brute force (no bounds): tests/golden/ in the paper's look, and
+# tests/golden/lit/ in lit shading. The paper's look brightens with the step count, which every
+# acceleration changes on purpose, so accelerated configurations are compared in lit shading,
+# which shows only geometry, and their hit count must be within a handful of pixels of brute force.
 set(HART_PAPER_SCENES link octahedron box_frame hex_prism pyramid mandelbulb low medium high)
 set(HART_PAPER_CAMERAS close normal)
 set(HART_GOLDEN_SIZE 200)
@@ -10,17 +14,55 @@ add_test(NAME golden.generate_paper_scenes
          COMMAND $<TARGET_FILE:hart-scenegen> paper --out ${paper_scene_dir})
 set_tests_properties(golden.generate_paper_scenes PROPERTIES FIXTURES_SETUP paper_scenes)
 
+# Configurations: name, then hart render flags ('|'-separated).
+set(HART_GOLDEN_CONFIGS
+  "paper" "--bounds|none|--shading|paper"
+  "none" "--bounds|none"
+  "sphere" "--bounds|sphere"
+  "box" "--bounds|box"
+  "sphere_numerical" "--bounds|sphere|--bound-estimator|numerical"
+  "box_numerical" "--bounds|box|--bound-estimator|numerical")
+set(HART_MAX_HIT_DELTA 8)
+# The Mandelbulb's distance is an estimate, not a 1-Lipschitz SDF: when an acceleration changes
+# a grazing ray's step sequence, it can settle in a neighbouring crevice and shade differently,
+# as isolated pixels over the surface (hit counts still agree). Those scenes allow 1% such
+# pixels instead of hart-imgdiff's default 0.1%; a clipped or missing object changes far more.
+set(HART_FRACTAL_SCENES mandelbulb high)
+set(HART_FRACTAL_BAD_PIXEL_TOLERANCE 0.01)
+
 foreach(scene ${HART_PAPER_SCENES})
   foreach(camera ${HART_PAPER_CAMERAS})
-    set(name golden.${scene}.${camera})
-    add_test(NAME ${name}
-             COMMAND ${CMAKE_COMMAND}
-               -DHART=$<TARGET_FILE:hart> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
-               -DSCENE=${paper_scene_dir}/${scene}.json -DCAMERA=${camera} -DSIZE=${HART_GOLDEN_SIZE}
-               -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${scene}_${camera}.png
-               -DOUT_DIR=${CMAKE_BINARY_DIR}/test-output/golden
-               -P ${CMAKE_CURRENT_SOURCE_DIR}/render_and_compare.cmake)
-    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED paper_scenes ENVIRONMENT "${HART_TEST_ENV}")
+    set(reference_stats ${CMAKE_BINARY_DIR}/test-output/golden/paper/${scene}_${camera}.json)
+    set(configs ${HART_GOLDEN_CONFIGS})
+    while(configs)
+      list(POP_FRONT configs config flags)
+      set(name golden.${scene}.${camera}.${config})
+      set(reference "")
+      set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/${scene}_${camera}.png)
+      if(NOT config STREQUAL "paper")
+        set(reference ${reference_stats})
+        set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/lit/${scene}_${camera}.png)
+        set(flags "${flags}|--shading|lit")
+      endif()
+      set(tolerance "")
+      if(NOT config MATCHES "^(paper|none)$" AND scene IN_LIST HART_FRACTAL_SCENES)
+        set(tolerance ${HART_FRACTAL_BAD_PIXEL_TOLERANCE})
+      endif()
+      add_test(NAME ${name}
+               COMMAND ${CMAKE_COMMAND}
+                 -DHART=$<TARGET_FILE:hart> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
+                 -DSCENE=${paper_scene_dir}/${scene}.json -DCAMERA=${camera} -DSIZE=${HART_GOLDEN_SIZE}
+                 -DEXTRA_ARGS=${flags} -DREFERENCE_STATS=${reference} -DMAX_HIT_DELTA=${HART_MAX_HIT_DELTA}
+                 -DGOLDEN=${golden} -DTOLERANCE=${tolerance}
+                 -DOUT_DIR=${CMAKE_BINARY_DIR}/test-output/golden/${config}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/render_and_compare.cmake)
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}")
+      if(config STREQUAL "paper")
+        set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED paper_scenes FIXTURES_SETUP brute_${scene}_${camera})
+      else()
+        set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "paper_scenes;brute_${scene}_${camera}")
+      endif()
+    endwhile()
   endforeach()
 endforeach()
 

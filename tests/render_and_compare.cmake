@@ -1,5 +1,8 @@
 # cmake -P driver for one golden test: render with the CLI (validation on, so any message fails),
 # check the stats file, compare with the golden through hart-imgdiff.
+# Optional: -DEXTRA_ARGS=a|b (more hart render flags), -DREFERENCE_STATS=stats.json with
+# -DMAX_HIT_DELTA=N (hit_pixels must be within N of the reference's), -DTOLERANCE=T (hart-imgdiff
+# --tolerance for its default bad_pixels metric, instead of its default).
 foreach(var HART IMGDIFF SCENE CAMERA SIZE GOLDEN OUT_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "render_and_compare.cmake: -D${var}=... is required")
@@ -10,9 +13,10 @@ file(MAKE_DIRECTORY ${OUT_DIR})
 set(image ${OUT_DIR}/${stem}_${CAMERA}.png)
 set(stats ${OUT_DIR}/${stem}_${CAMERA}.json)
 file(REMOVE ${image} ${stats})
+string(REPLACE "|" ";" extra_args "${EXTRA_ARGS}")
 
 execute_process(COMMAND ${HART} render ${SCENE} --camera ${CAMERA} --width ${SIZE} --height ${SIZE}
-                        --out ${image} --stats ${stats}
+                        --out ${image} --stats ${stats} ${extra_args}
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "hart render failed (${rc}): ${err}")
@@ -36,10 +40,27 @@ if(NOT total EQUAL expected OR hits EQUAL 0)
   message(FATAL_ERROR "${stats}: hit_pixels ${hits} + miss_pixels ${misses} should be ${expected}, with some hits")
 endif()
 
+if(REFERENCE_STATS)
+  file(READ ${REFERENCE_STATS} reference_json)
+  string(JSON reference_hits GET "${reference_json}" hit_pixels)
+  math(EXPR delta "${hits} - ${reference_hits}")
+  if(delta LESS 0)
+    math(EXPR delta "-${delta}")
+  endif()
+  if(delta GREATER MAX_HIT_DELTA)
+    message(FATAL_ERROR "hit_pixels ${hits} differs from the brute-force ${reference_hits} by ${delta} (> ${MAX_HIT_DELTA})")
+  endif()
+  message(STATUS "hit_pixels ${hits}, brute force ${reference_hits}")
+endif()
+
 if(NOT EXISTS ${GOLDEN})
   message(FATAL_ERROR "no golden image ${GOLDEN}; create it with: cmake --build <build> --target update-golden")
 endif()
-execute_process(COMMAND ${IMGDIFF} ${image} ${GOLDEN} --diff-out ${OUT_DIR}/${stem}_${CAMERA}.diff.png
+set(tolerance_args "")
+if(TOLERANCE)
+  set(tolerance_args --tolerance ${TOLERANCE})
+endif()
+execute_process(COMMAND ${IMGDIFF} ${image} ${GOLDEN} --diff-out ${OUT_DIR}/${stem}_${CAMERA}.diff.png ${tolerance_args}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${stem} ${CAMERA}: ${out}${err}")
 if(NOT rc EQUAL 0)

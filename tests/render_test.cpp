@@ -33,7 +33,7 @@ TEST_F(RenderTest, SphereCoversTheAnalyticPixelCount) {
     const float r = 1.0f, D = 4.0f, fov = 60.0f;
     const std::uint32_t W = 200, H = 200;
     const Scene scene = sphereScene(r, D, fov);
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const FrameResult frame = renderer.render(scene.cameras[0], W, H, {.recordCost = true});
     const CostSummary cost = summarizeCosts(frame.costs);
 
@@ -54,7 +54,7 @@ TEST_F(RenderTest, SphereCoversTheAnalyticPixelCount) {
 
 TEST_F(RenderTest, SameSceneRendersBitIdenticalTwice) {
     const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const FrameResult a = renderer.render(scene.cameras[0], 64, 48, {.shading = Shading::Lit, .recordCost = true});
     const FrameResult b = renderer.render(scene.cameras[0], 64, 48, {.shading = Shading::Lit, .recordCost = true});
     EXPECT_EQ(a.image.pixels, b.image.pixels);
@@ -67,7 +67,7 @@ TEST_F(RenderTest, SameSceneRendersBitIdenticalTwice) {
 
 TEST_F(RenderTest, CountingPassLeavesTheImageUnchanged) {
     const Scene scene = sphereScene(1.0f, 3.0f, 60.0f);
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const FrameResult timed = renderer.render(scene.cameras[0], 50, 50, {.recordCost = false});
     const FrameResult counted = renderer.render(scene.cameras[0], 50, 50, {.recordCost = true});
     EXPECT_EQ(timed.image.pixels, counted.image.pixels);
@@ -79,7 +79,7 @@ TEST_F(RenderTest, CountingPassLeavesTheImageUnchanged) {
 
 TEST_F(RenderTest, HitAndMissPixelsHaveTheirColours) {
     const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const FrameResult frame = renderer.render(scene.cameras[0], 40, 40, {.shading = Shading::Paper});
     auto pixel = [&](std::uint32_t x, std::uint32_t y) { return &frame.image.pixels[(y * 40 + x) * 4]; };
     const std::uint8_t* corner = pixel(0, 0);
@@ -94,7 +94,7 @@ TEST_F(RenderTest, HitAndMissPixelsHaveTheirColours) {
 
 TEST_F(RenderTest, CameraInsideAnObjectHitsEveryPixel) {
     const Scene scene = sphereScene(10.0f, 1.0f, 60.0f);
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const CostSummary cost = summarizeCosts(renderer.render(scene.cameras[0], 32, 32, {.recordCost = true}).costs);
     EXPECT_EQ(cost.hitPixels, 32u * 32u);
     EXPECT_DOUBLE_EQ(cost.meanStepsHit, 1.0);
@@ -103,7 +103,7 @@ TEST_F(RenderTest, CameraInsideAnObjectHitsEveryPixel) {
 TEST_F(RenderTest, MaxStepsEndsRaysAndIsCounted) {
     Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
     scene.march.maxSteps = 2;
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const CostSummary cost = summarizeCosts(renderer.render(scene.cameras[0], 32, 32, {.recordCost = true}).costs);
     EXPECT_EQ(cost.hitPixels, 0u);
     EXPECT_EQ(cost.stepLimitPixels, 32u * 32u);
@@ -112,7 +112,7 @@ TEST_F(RenderTest, MaxStepsEndsRaysAndIsCounted) {
 
 TEST_F(RenderTest, ImageLargerThanTheDeviceLimitIsRefused) {
     const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
-    Renderer renderer(gpu, scene);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const std::uint32_t tooWide = gpu.info.maxImageDimension2D + 1;
     try {
         renderer.render(scene.cameras[0], tooWide, 8, {});

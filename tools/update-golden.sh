@@ -6,11 +6,16 @@ hart=$1 scenegen=$2 golden_dir=$3 size=$4
 scenes=$(mktemp -d)
 trap 'rm -rf "$scenes"' EXIT
 "$scenegen" paper --out "$scenes"
-mkdir -p "$golden_dir"
+mkdir -p "$golden_dir/lit"
 for scene in link octahedron box_frame hex_prism pyramid mandelbulb low medium high; do
   for camera in close normal; do
-    "$hart" render "$scenes/$scene.json" --camera "$camera" --width "$size" --height "$size" \
-      --out "$golden_dir/${scene}_${camera}.png"
-    echo "updated $golden_dir/${scene}_${camera}.png"
+    # Brute force (no bounds), in the paper's look and in lit shading (tests/golden_tests.cmake says why).
+    for shading in paper lit; do
+      out="$golden_dir/${scene}_${camera}.png"
+      [ "$shading" = lit ] && out="$golden_dir/lit/${scene}_${camera}.png"
+      "$hart" render "$scenes/$scene.json" --camera "$camera" --width "$size" --height "$size" \
+        --bounds none --shading "$shading" --out "$out"
+      echo "updated $out"
+    done
   done
 done
