@@ -1,10 +1,13 @@
 # hart_core: the renderer library every executable uses. hart: the headless CLI.
 add_library(hart_core STATIC
   atomic_file.cpp
+  bench_results.cpp
   camera.cpp
+  cost_heatmap.cpp
   cost_summary.cpp
   device_selection.cpp
   distance_probe.cpp
+  frame_statistics.cpp
   gpu_buffer.cpp
   gpu_context.cpp
   image_io.cpp
@@ -33,6 +36,6 @@ target_link_libraries(hart_core
   PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json hart_shaders
   PRIVATE hart_warnings PkgConfig::OIIO Threads::Threads)
 
-add_executable(hart hart_main.cpp render_command.cpp)
-target_link_libraries(hart PRIVATE hart_core CLI11::CLI11 hart_warnings)
+add_executable(hart hart_main.cpp bench_command.cpp bench_plan.cpp render_command.cpp)
+target_link_libraries(hart PRIVATE hart_core hart_scenegen CLI11::CLI11 hart_warnings)
 set_target_properties(hart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

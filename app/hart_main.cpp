@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <vulkan/vulkan_raii.hpp>
 
+#include "bench_command.h"
 #include "render_command.h"
 #include "scene_json.h"
 
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string(HART_VERSION) + " (" + HART_GIT_COMMIT + ")");
     hart::RenderCommandOptions render;
     hart::addRenderCommand(app, render);
+    hart::BenchCommandOptions bench;
+    hart::addBenchCommand(app, bench);
 
     try {
         app.parse(argc, argv);
@@ -39,6 +42,11 @@ int main(int argc, char** argv) {
 
     try {
         if (app.got_subcommand("render")) return hart::runRenderCommand(render);
+        if (app.got_subcommand("bench")) {
+            std::string commandLine;
+            for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
+            return hart::runBenchCommand(bench, commandLine);
+        }
     } catch (const hart::SceneError& e) {
         return fail(e.what(), 1);
     } catch (const vk::SystemError& e) {

@@ -120,7 +120,8 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
     cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &toHost});
 }
 
-FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant) {
+FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
+                             bool readImage) {
     prepareSize(width, height, variant.recordCost);
     const vk::raii::Pipeline& pipe = pipeline(variant);
     const gpu::FrameParams frame = makeFrameParams(scene, camera, width, height);
@@ -142,10 +143,12 @@ FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uin
     FrameResult result;
     result.gpuMs = timestamps.elapsedMs();
     result.wallMs = std::chrono::duration<double, std::milli>(end - start).count();
-    result.image.width = width;
-    result.image.height = height;
-    const auto pixels = readback.view<std::uint8_t>();
-    result.image.pixels.assign(pixels.begin(), pixels.end());
+    if (readImage) {
+        result.image.width = width;
+        result.image.height = height;
+        const auto pixels = readback.view<std::uint8_t>();
+        result.image.pixels.assign(pixels.begin(), pixels.end());
+    }
     if (variant.recordCost) {
         const auto c = costs.view<gpu::PixelCost>();
         result.costs.assign(c.begin(), c.end());

@@ -34,7 +34,9 @@ public:
     // Throws std::runtime_error when they exceed a device limit.
     Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds);
 
-    FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant);
+    // readImage = false skips copying the image to the host (timed benchmark frames).
+    FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
+                       bool readImage = true);
 
 private:
     void prepareSize(std::uint32_t width, std::uint32_t height, bool recordCost);

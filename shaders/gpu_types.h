@@ -72,6 +72,21 @@ struct GpuObject {
     uvec4 info;          // x = primitive type, y = bound kind (kBound*), zw unused
 };
 
+// BVH node bound kinds.
+HART_CONST(uint, kBvhNone, 0u);
+HART_CONST(uint, kBvhSphere, 1u);
+HART_CONST(uint, kBvhBox, 2u);
+
+// One node of the flattened BVH, in depth-first order: an interior node's left child is the next
+// node, its right child is link.x; a leaf covers objects [link.x, link.x + link.y) of the object
+// buffer, which the renderer uploads in BVH leaf order. link.z is the index of the first node
+// after this node's subtree (nodes.size() for the last), for traversals that skip a subtree.
+struct GpuBvhNode {
+    vec4 boundA;   // sphere: centre xyz, radius w; box: min xyz
+    vec4 boundB;   // box: max xyz
+    uvec4 link;    // x = right child or first object, y = object count (0: interior), z = skip, w = 0
+};
+
 // Per-frame constants, sent as push constants (<= 128 bytes, Vulkan's guaranteed minimum).
 struct FrameParams {
     vec4 cameraOrigin;  // xyz, w = tan(fovY / 2)
@@ -113,6 +128,8 @@ static_assert(sizeof(FrameParams) == 112);
 static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);
 static_assert(sizeof(PixelCost) == 32);
+static_assert(sizeof(GpuBvhNode) == 48);
+static_assert(offsetof(GpuBvhNode, link) == 32);
 static_assert(offsetof(PixelCost, flags) == 16);
 } // namespace hart::gpu
 #endif

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(hart_tests
   camera_test.cpp
   distance_probe_test.cpp
+  frame_statistics_test.cpp
   image_diff_test.cpp
   render_test.cpp
   scene_json_test.cpp

@@ -1,0 +1,154 @@
+#include "bench_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <thread>
+
+#include <unistd.h>
+
+#include "bench_plan.h"
+#include "bench_results.h"
+#include "cost_heatmap.h"
+#include "gpu_context.h"
+#include "image_io.h"
+#include "object_bounds.h"
+#include "renderer.h"
+
+namespace hart {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string utcNow() {
+    const std::time_t now = std::time(nullptr);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    return buffer;
+}
+
+// One line per case; on a terminal it rewrites itself and estimates the time left.
+class Progress {
+public:
+    explicit Progress(std::size_t caseCount) : total(caseCount), terminal(::isatty(STDERR_FILENO) != 0) {}
+
+    void caseDone(std::size_t done, const std::string& id, double medianMs) const {
+        const double elapsed = secondsSince(start);
+        const double remaining = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+        if (terminal) {
+            std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %.2f ms  elapsed %.0f s, about %.0f s left", done, total, id.c_str(),
+                         medianMs, elapsed, remaining);
+            if (done == total) std::fprintf(stderr, "\n");
+        } else {
+            std::fprintf(stderr, "hart bench: [%zu/%zu] %s median %.3f ms (%.0f s elapsed)\n", done, total, id.c_str(), medianMs, elapsed);
+        }
+    }
+
+private:
+    std::size_t total;
+    bool terminal;
+    Clock::time_point start = Clock::now();
+};
+
+Scene withBounds(const Scene& scene, const std::string& bounds) {
+    Scene out = scene;
+    if (bounds == "scene") return out;
+    const BoundKind kind = bounds == "sphere" ? BoundKind::Sphere : bounds == "box" ? BoundKind::Box : BoundKind::None;
+    for (SceneObject& object : out.objects) object.bound = kind;
+    return out;
+}
+
+BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
+                    const std::filesystem::path& outDir) {
+    const Scene scene = withBounds(plan.scenes[c.scene], c.bounds);
+    const Camera* camera = scene.findCamera(c.camera);
+    if (!camera) throw std::runtime_error(scene.name + ": no camera named " + c.camera);
+
+    BenchRecord r;
+    r.id = c.id(plan.scenes);
+    r.scene = scene.name;
+    r.camera = c.camera;
+    r.bounds = c.bounds;
+    r.width = c.width;
+    r.height = c.height;
+    r.objects = scene.objects.size();
+    r.warmupFrames = o.warmup;
+
+    const Clock::time_point boundsStart = Clock::now();
+    const std::vector<ObjectBound> bounds = computeObjectBounds(scene, BoundEstimator::Auto, gpu);
+    r.boundsMs = secondsSince(boundsStart) * 1000.0;
+    Renderer renderer(gpu, scene, bounds);
+
+    const TraceVariant timed{.shading = Shading::Paper, .recordCost = false};
+    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
+    const Clock::time_point start = Clock::now();
+    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
+        const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
+        r.gpuMs.push_back(f.gpuMs);
+        r.wallMs.push_back(f.wallMs);
+    }
+    r.gpu = frameStatistics(r.gpuMs);
+    r.wall = frameStatistics(r.wallMs);
+
+    // The counting pass: never timed, so counters cannot perturb the frames above.
+    const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true});
+    r.cost = summarizeCosts(counted.costs);
+    r.image = "images/" + r.id + ".png";
+    r.heatmap = "heatmaps/" + r.id + ".png";
+    writePng(outDir / r.image, counted.image);
+    writePng(outDir / r.heatmap, evaluationHeatmap(counted.costs, c.width, c.height));
+    return r;
+}
+
+} // namespace
+
+void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
+    CLI::App* bench = app.add_subcommand("bench", "Time a matrix of scenes and configurations with GPU timestamps");
+    bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(CLI::IsMember({"paper", "quick", "scaling"}));
+    bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
+    bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
+    bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(CLI::Range(0.01, 3600.0));
+    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, 1000000u));
+    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, 1000u));
+    bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)");
+    bench->add_option("--device", o.device, "Vulkan device: index or part of its name");
+    bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
+}
+
+int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine) {
+    const BenchPlan plan = makeBenchPlan({.suite = o.suite, .sceneFiles = o.scenes, .axes = parseConfigAxes(o.configs),
+                                          .width = o.width, .height = o.height});
+    GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
+    if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
+
+    const std::filesystem::path outDir = o.out;
+    const nlohmann::json run{{"suite", plan.suite},
+                             {"command", commandLine},
+                             {"device", gpu.info.name},
+                             {"driver", gpu.info.driver},
+                             {"vulkan_api", gpu.info.apiVersion},
+                             {"cpu_count", std::thread::hardware_concurrency()},
+                             {"hart_version", HART_VERSION},
+                             {"hart_commit", HART_GIT_COMMIT},
+                             {"date", utcNow()},
+                             {"seconds_per_case", o.frames ? 0.0 : o.seconds},
+                             {"frames_per_case", o.frames},
+                             {"warmup_frames", o.warmup}};
+    std::vector<BenchRecord> records;
+    const Progress progress(plan.cases.size());
+    for (const BenchCase& c : plan.cases) {
+        records.push_back(runCase(gpu, plan, c, o, outDir));
+        if (gpu.validationMessages() > 0) {
+            throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
+        }
+        writeBenchResults(outDir, run, records);
+        progress.caseDone(records.size(), records.back().id, records.back().gpu.median);
+    }
+    return 0;
+}
+
+} // namespace hart

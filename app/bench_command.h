@@ -1,0 +1,30 @@
+// `hart bench`: a matrix of cases, each timed with GPU timestamps over many frames after warm-up,
+// then counted in a separate pass; results, images and heatmaps written as it goes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace hart {
+
+struct BenchCommandOptions {
+    std::string suite;
+    std::vector<std::string> scenes;
+    std::string configs;
+    double seconds = 2.0;   // timed seconds per case (wall clock), unless frames is set
+    unsigned frames = 0;    // exact timed frame count; 0: use seconds
+    unsigned warmup = 3;    // untimed frames first: the first pays for the shader JIT
+    unsigned width = 0;
+    unsigned height = 0;
+    std::string out = "bench-out";
+    std::string device;
+    bool validation = false;
+};
+
+void addBenchCommand(CLI::App& app, BenchCommandOptions& options);
+
+int runBenchCommand(const BenchCommandOptions& options, const std::string& commandLine);
+
+} // namespace hart

@@ -1,0 +1,50 @@
+// What `hart bench` runs: the scenes, and the cases (scene x camera x configuration x size).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+
+namespace hart {
+
+struct BenchCase {
+    std::size_t scene = 0;      // index into BenchPlan::scenes
+    std::string camera;
+    std::string bounds;         // none, sphere, box, or "scene" (each object's own)
+    std::uint32_t width = 600;
+    std::uint32_t height = 600;
+
+    // A file-name-safe identifier, unique within a run: <scene>-<camera>-<bounds>-<W>x<H>.
+    std::string id(const std::vector<Scene>& scenes) const;
+};
+
+struct BenchPlan {
+    std::string suite;          // the named suite, or "custom"
+    std::vector<Scene> scenes;
+    std::vector<BenchCase> cases;
+};
+
+// Axes from --configs, e.g. "bounds=none,sphere,box". Empty: the suite's own.
+struct BenchConfigAxes {
+    std::vector<std::string> bounds;
+};
+
+// Parses --configs; throws std::runtime_error naming the offending word.
+BenchConfigAxes parseConfigAxes(const std::string& text);
+
+struct BenchPlanRequest {
+    std::string suite;                    // paper, scaling, quick; empty with scene files
+    std::vector<std::string> sceneFiles;
+    BenchConfigAxes axes;
+    std::uint32_t width = 0;              // 0: the suite's or scene's own
+    std::uint32_t height = 0;
+};
+
+// The paper suite: its six shapes x {none, sphere, box} bounds and Low/Medium/High, each with
+// cameras close and normal, at 600x600. quick: a few 64x64 cases for tests. scaling: random
+// scenes of growing object count. Throws std::runtime_error (or SceneError) on bad requests.
+BenchPlan makeBenchPlan(const BenchPlanRequest& request);
+
+} // namespace hart

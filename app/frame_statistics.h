@@ -1,0 +1,22 @@
+// Statistics of a run of frame times: the paper's 5%-trimmed mean, and order statistics.
+#pragma once
+
+#include <span>
+
+namespace hart {
+
+struct FrameStatistics {
+    std::size_t frames = 0;
+    double trimmedMean = 0.0; // mean after dropping the lowest and highest 5% (the paper's statistic)
+    double median = 0.0;
+    double p5 = 0.0;          // percentiles by linear interpolation between order statistics
+    double p95 = 0.0;
+    double min = 0.0;
+    double max = 0.0;
+    double mean = 0.0;
+};
+
+// The paper sorts the frame times and removes floor(5% of n) from each end before averaging.
+FrameStatistics frameStatistics(std::span<const double> times);
+
+} // namespace hart
