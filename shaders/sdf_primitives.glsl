@@ -72,8 +72,17 @@ float sdOctahedron(vec3 p, float s) {
     return length(vec3(q.x, q.y - s + k, q.z - k));
 }
 
-// Unit square base on y = 0 centred at the origin, apex at (0, h, 0).
+// Unit square base on y = 0 centred at the origin, apex at (0, h, 0). IQ's formula measures the
+// slanted faces only; near the base it is not a distance (0.497 at 0.01 below the base's centre
+// for h = 4), so rays from below stepped through it. Two exact corrections, the pyramid being
+// convex and inside the column over its base: below y = 0 the nearest point is on the base
+// square; inside, the nearest face may be the base (max with -y).
 float sdPyramid(vec3 p, float h) {
+    vec3 original = p;
+    if (original.y < 0.0) {
+        vec2 outsideBase = max(abs(original.xz) - 0.5, 0.0);
+        return sqrt(original.y * original.y + dot(outsideBase, outsideBase));
+    }
     float m2 = h * h + 0.25;
     p.xz = abs(p.xz);
     p.xz = (p.z > p.x) ? p.zx : p.xz;
@@ -84,7 +93,8 @@ float sdPyramid(vec3 p, float h) {
     float a = m2 * (q.x + s) * (q.x + s) + q.y * q.y;
     float b = m2 * (q.x + 0.5 * t) * (q.x + 0.5 * t) + (q.y - m2 * t) * (q.y - m2 * t);
     float d2 = min(q.y, -q.x * m2 - q.y * 0.5) > 0.0 ? 0.0 : min(a, b);
-    return sqrt((d2 + q.z * q.z) / m2) * sign(max(q.z, -p.y));
+    float d = sqrt((d2 + q.z * q.z) / m2) * sign(max(q.z, -p.y));
+    return d < 0.0 ? max(d, -original.y) : d;
 }
 
 // h.x: apothem in the xy plane, h.y: half depth along z. This is IQ's formula with its sign
