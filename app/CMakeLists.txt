@@ -2,6 +2,7 @@
 add_library(hart_core STATIC
   atomic_file.cpp
   bench_results.cpp
+  bvh_builder.cpp
   camera.cpp
   cost_heatmap.cpp
   cost_summary.cpp
@@ -19,9 +20,12 @@ add_library(hart_core STATIC
   render_target.cpp
   renderer.cpp
   scene.cpp
+  scene_buffers.cpp
   scene_gpu.cpp
   scene_json_read.cpp
   scene_json_write.cpp
+  scene_probe.cpp
+  scene_setup.cpp
   timestamp_pool.cpp
   trace_pipeline.cpp
 )
@@ -36,6 +40,6 @@ target_link_libraries(hart_core
   PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json hart_shaders
   PRIVATE hart_warnings PkgConfig::OIIO Threads::Threads)
 
-add_executable(hart hart_main.cpp bench_command.cpp bench_plan.cpp render_command.cpp)
+add_executable(hart hart_main.cpp bench_command.cpp bench_compare.cpp bench_plan.cpp render_command.cpp)
 target_link_libraries(hart PRIVATE hart_core hart_scenegen CLI11::CLI11 hart_warnings)
 set_target_properties(hart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

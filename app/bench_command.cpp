@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include "bench_compare.h"
 #include "bench_plan.h"
 #include "bench_results.h"
 #include "cost_heatmap.h"
@@ -117,9 +118,26 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)");
     bench->add_option("--device", o.device, "Vulkan device: index or part of its name");
     bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
+    // Every option above is about running; --against runs nothing, so it refuses them.
+    const std::vector<CLI::Option*> runOptions = bench->get_options([&](CLI::Option* option) { return option != bench->get_help_ptr(); });
+    CLI::Option* compare = bench->add_option("--compare", o.compare,
+        "An earlier results.json: after the run, report time ratios and counter changes per case; exit 3 when a counter "
+        "changed beyond tolerance");
+    CLI::Option* against = bench->add_option("--against", o.against, "With --compare: a results.json to compare, running nothing")
+                               ->needs(compare);
+    for (CLI::Option* option : runOptions) against->excludes(option);
+    bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
+        ->check(CLI::Range(0.0, 100.0))->needs(compare);
+    bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
+        ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare);
 }
 
 int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine) {
+    // Read the old file first: a typo in its name should not cost a whole run.
+    const std::optional<BenchResultsFile> oldRun = o.compare.empty() ? std::nullopt : std::optional(loadBenchResults(o.compare));
+    const BenchCompareTolerance tolerance{.relative = o.counterTolerance / 100.0, .pixels = o.hitTolerance};
+    if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance);
+
     const BenchPlan plan = makeBenchPlan({.suite = o.suite, .sceneFiles = o.scenes, .axes = parseConfigAxes(o.configs),
                                           .width = o.width, .height = o.height});
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
@@ -148,7 +166,10 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         writeBenchResults(outDir, run, records);
         progress.caseDone(records.size(), records.back().id, records.back().gpu.median);
     }
-    return 0;
+    if (!oldRun) return 0;
+    nlohmann::json cases = nlohmann::json::array();
+    for (const BenchRecord& r : records) cases.push_back(toJson(r));
+    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
 }
 
 } // namespace hart

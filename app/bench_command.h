@@ -1,5 +1,6 @@
 // `hart bench`: a matrix of cases, each timed with GPU timestamps over many frames after warm-up,
-// then counted in a separate pass; results, images and heatmaps written as it goes.
+// then counted in a separate pass; results, images and heatmaps written as it goes. With
+// --compare, the results are then compared with an earlier run's (bench_compare.h).
 #pragma once
 
 #include <string>
@@ -21,6 +22,10 @@ struct BenchCommandOptions {
     std::string out = "bench-out";
     std::string device;
     bool validation = false;
+    std::string compare;           // an earlier results.json: compare this run (or `against`) with it
+    std::string against;           // a results.json to compare instead of running anything
+    double counterTolerance = 0.1; // percent a per-pixel counter may change before it fails
+    unsigned hitTolerance = 8;     // pixels a pixel count (hit_pixels, ...) may change before it fails
 };
 
 void addBenchCommand(CLI::App& app, BenchCommandOptions& options);

@@ -4,6 +4,13 @@
 
 namespace hart {
 
+void checkStorageBufferRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what) {
+    if (bytes > gpu.info.maxStorageBufferRange) {
+        throw std::runtime_error(what + " needs " + std::to_string(bytes >> 20) + " MiB, more than this device's maxStorageBufferRange of " +
+                                 std::to_string(gpu.info.maxStorageBufferRange >> 20) + " MiB");
+    }
+}
+
 GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what) {
     GpuBuffer b;
     b.size = size;

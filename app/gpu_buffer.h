@@ -23,6 +23,10 @@ struct GpuBuffer {
 // device-local memory where the device has host-visible VRAM. `what` names the buffer in errors.
 GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what);
 
+// Throws std::runtime_error, naming `what` and the limit, when bytes exceed the device's
+// maxStorageBufferRange (what one storage-buffer binding can see).
+void checkStorageBufferRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what);
+
 template <class T>
 GpuBuffer createHostBufferWith(const GpuContext& gpu, std::span<const T> data, vk::BufferUsageFlags usage, const std::string& what) {
     GpuBuffer b = createHostBuffer(gpu, data.size_bytes(), usage, what);

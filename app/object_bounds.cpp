@@ -33,14 +33,15 @@ ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
     return bound;
 }
 
-std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu) {
+std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
+                                             bool allObjects) {
     using ShapeKey = std::pair<PrimitiveType, std::vector<float>>;
     std::map<ShapeKey, ObjectBound> byShape;
     std::unique_ptr<DistanceProbe> probe;
     std::vector<ObjectBound> bounds;
     bounds.reserve(scene.objects.size());
     for (const SceneObject& object : scene.objects) {
-        if (object.bound == BoundKind::None) { // nothing to estimate
+        if (object.bound == BoundKind::None && !allObjects) { // nothing to estimate
             bounds.emplace_back();
             continue;
         }

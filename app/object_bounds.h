@@ -36,8 +36,11 @@ bool hasAnalyticBound(PrimitiveType type);
 // the tight origin-centred sphere and the sphere around the AABB's centre.
 ObjectBound analyticBound(PrimitiveType type, std::span<const float> params);
 
-// One bound per scene object (in scene order; left empty where object.bound is None). Identical
-// shapes (type and parameters) are estimated once. Numerical estimation runs the real distance functions on gpu.
-std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu);
+// One bound per scene object (in scene order). With allObjects false, objects whose bound is None
+// get an empty bound (nothing to estimate); a BVH needs every object's, so it passes true.
+// Identical shapes (type and parameters) are estimated once. Numerical estimation runs the
+// real distance functions on gpu.
+std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
+                                             bool allObjects = false);
 
 } // namespace hart

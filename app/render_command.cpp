@@ -14,6 +14,7 @@
 #include "image_io.h"
 #include "renderer.h"
 #include "scene_json.h"
+#include "scene_setup.h"
 
 namespace hart {
 namespace {
@@ -35,20 +36,6 @@ std::string fileNamePart(const std::string& name) {
     }
     if (out.find_first_not_of('.') == std::string::npos) out = "_" + out;
     return out;
-}
-
-BoundKind parseBoundKind(const std::string& name) {
-    if (name == "none") return BoundKind::None;
-    if (name == "sphere") return BoundKind::Sphere;
-    if (name == "box") return BoundKind::Box;
-    throw std::runtime_error("--bounds " + name + ": expected none, sphere or box");
-}
-
-BoundEstimator parseBoundEstimator(const std::string& name) {
-    if (name == "auto") return BoundEstimator::Auto;
-    if (name == "analytic") return BoundEstimator::Analytic;
-    if (name == "numerical") return BoundEstimator::Numerical;
-    throw std::runtime_error("--bound-estimator " + name + ": expected auto, analytic or numerical");
 }
 
 nlohmann::json deviceJson(const DeviceInfo& info) {
@@ -73,19 +60,27 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
         ->check(CLI::IsMember({"auto", "analytic", "numerical"}));
     render->add_option("--bound-threshold", o.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
         ->check(CLI::PositiveNumber);
+    render->add_option("--bvh", o.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
+    render->add_option("--bvh-traversal", o.bvhTraversal, "pruned (nearest first, branch and bound) or paper")
+        ->check(CLI::IsMember({"paper", "pruned"}));
+    render->add_option("--bvh-build", o.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
+    render->add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
     render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
 }
 
 int runRenderCommand(const RenderCommandOptions& o) {
-    Scene scene = loadScene(o.scenePath);
-    if (!o.bounds.empty()) {
-        const BoundKind kind = parseBoundKind(o.bounds);
-        for (SceneObject& object : scene.objects) object.bound = kind;
-    }
-    if (o.boundThreshold > 0.0f) scene.march.boundThreshold = o.boundThreshold;
-    const BoundEstimator estimator = parseBoundEstimator(o.boundEstimator);
+    const Scene loaded = loadScene(o.scenePath);
+    AccelerationOptions acceleration;
+    acceleration.estimator = parseBoundEstimator(o.boundEstimator, "--bound-estimator");
+    acceleration.bvh = parseBvhKind(o.bvh, "--bvh");
+    acceleration.traversal = parseTraversal(o.bvhTraversal, "--bvh-traversal");
+    acceleration.bvhBuild = parseBvhBuild(o.bvhBuild, "--bvh-build");
+    acceleration.bvhLeafSize = o.bvhLeafSize;
+    if (!o.bounds.empty()) acceleration.bounds = parseBoundKind(o.bounds, "--bounds");
+    if (o.boundThreshold > 0.0f) acceleration.boundThreshold = o.boundThreshold;
+    const Scene& scene = loaded;
     const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
     if (!camera) {
         std::string names;
@@ -100,17 +95,15 @@ int runRenderCommand(const RenderCommandOptions& o) {
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    const auto boundsStart = std::chrono::steady_clock::now();
-    const std::vector<ObjectBound> bounds = computeObjectBounds(scene, estimator, gpu);
-    const double boundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - boundsStart).count();
-    Renderer renderer(gpu, scene, bounds);
-    const TraceVariant timed{.shading = shading, .recordCost = false};
+    const PreparedScene prepared = prepareScene(loaded, acceleration, gpu);
+    Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
+    const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal};
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
     const FrameResult frame = renderer.render(*camera, width, height, timed);
 
     std::string statsText;
     if (!o.stats.empty()) {
-        const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true});
+        const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal});
         nlohmann::json stats = toJson(summarizeCosts(counted.costs));
         stats.update(deviceJson(gpu.info));
         stats["scene"] = scene.name;
@@ -121,8 +114,17 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["objects"] = scene.objects.size();
         stats["bounds"] = o.bounds.empty() ? "scene" : o.bounds;
         stats["bound_estimator"] = o.boundEstimator;
-        stats["bound_threshold"] = scene.march.boundThreshold;
-        stats["bounds_ms"] = boundsMs;
+        stats["bound_threshold"] = prepared.scene.march.boundThreshold;
+        stats["bounds_ms"] = prepared.boundsMs;
+        stats["bvh"] = o.bvh;
+        stats["bvh_traversal"] = prepared.bvh ? o.bvhTraversal : "none";
+        if (prepared.bvh) {
+            stats["bvh_build"] = o.bvhBuild;
+            stats["bvh_build_ms"] = prepared.bvh->buildMs;
+            stats["bvh_nodes"] = prepared.bvh->nodes.size();
+            stats["bvh_leaves"] = prepared.bvh->leafCount;
+            stats["bvh_depth"] = prepared.bvh->depth;
+        }
         stats["gpu_ms"] = frame.gpuMs;
         stats["wall_ms"] = frame.wallMs;
         stats["hart_version"] = HART_VERSION;

@@ -18,6 +18,10 @@ struct RenderCommandOptions {
     std::string bounds;               // empty: each object's own; else none, sphere or box for all
     std::string boundEstimator = "auto";
     float boundThreshold = 0.0f;      // 0: the scene's
+    std::string bvh = "none";
+    std::string bvhTraversal = "pruned";
+    std::string bvhBuild = "binned";
+    unsigned bvhLeafSize = 0;         // 0: the build method's default
     std::string device;
     bool validation = false;
     unsigned warmup = 1;    // untimed frames first: the first draw pays for the shader JIT

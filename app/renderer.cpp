@@ -6,19 +6,10 @@
 #include <string>
 
 #include "camera.h"
-#include "scene_gpu.h"
+#include "scene_buffers.h"
 
 namespace hart {
 namespace {
-
-std::string mib(std::uint64_t bytes) { return std::to_string(bytes / (1024 * 1024)) + " MiB"; }
-
-void checkStorageRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what) {
-    if (bytes > gpu.info.maxStorageBufferRange) {
-        throw std::runtime_error(what + " needs " + mib(bytes) + ", more than this device's maxStorageBufferRange of " +
-                                 mib(gpu.info.maxStorageBufferRange));
-    }
-}
 
 void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
                   vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess, vk::PipelineStageFlags2 dstStage,
@@ -31,14 +22,12 @@ void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout f
 
 } // namespace
 
-Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds)
+Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh)
     : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext) {
-    const std::vector<gpu::GpuObject> packed = packObjects(scene, bounds);
-    checkStorageRange(gpu, packed.size() * sizeof(gpu::GpuObject), "the object buffer (" + std::to_string(packed.size()) + " objects)");
-    objects = createHostBufferWith<gpu::GpuObject>(gpu, packed, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
+    buffers = createSceneBuffers(gpu, scene, bounds, bvh);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
 
-    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 4};
+    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 6};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2, .poolSizeCount = 1, .pPoolSizes = &poolSize});
     const vk::DescriptorSetLayout setLayouts[] = {*layout.setLayout, *layout.setLayout};
@@ -48,16 +37,19 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
     costSet = std::move(sets[1]);
     writeDescriptors(plainSet, unusedCosts);
 
-    vk::raii::CommandBuffers buffers(gpu.device, vk::CommandBufferAllocateInfo{
+    vk::raii::CommandBuffers allocated(gpu.device, vk::CommandBufferAllocateInfo{
         .commandPool = *gpu.commandPool, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
-    commands = std::move(buffers.front());
+    commands = std::move(allocated.front());
     fence = vk::raii::Fence(gpu.device, vk::FenceCreateInfo{});
 }
 
 void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costBuffer) const {
-    const vk::DescriptorBufferInfo objectInfo{.buffer = *objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const vk::DescriptorBufferInfo objectInfo{.buffer = *buffers.objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo costInfo{.buffer = *costBuffer.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const vk::DescriptorBufferInfo nodeInfo{.buffer = *buffers.bvhNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const std::array writes{
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingBvhNodes, .descriptorCount = 1,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &nodeInfo},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingObjects, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &objectInfo},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingPixelCosts, .descriptorCount = 1,
@@ -74,14 +66,17 @@ void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool recor
         costs = GpuBuffer{};
     }
     if (recordCost && costs.size != pixels * sizeof(gpu::PixelCost)) {
-        checkStorageRange(gpu, pixels * sizeof(gpu::PixelCost),
+        checkStorageBufferRange(gpu, pixels * sizeof(gpu::PixelCost),
                           "the per-pixel cost buffer at " + std::to_string(width) + "x" + std::to_string(height));
         costs = createHostBuffer(gpu, pixels * sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "the per-pixel cost buffer");
         writeDescriptors(costSet, costs);
     }
 }
 
-const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& variant) {
+const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
+    if (requested.traversal != Traversal::Linear && !buffers.hasBvh) throw std::invalid_argument("Renderer: a BVH traversal needs a BVH");
+    TraceVariant variant = requested;
+    variant.bvhNodeBound = buffers.bvhNodeBound;
     auto it = pipelines.find(variant);
     if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
     return it->second;

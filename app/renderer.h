@@ -11,10 +11,12 @@
 
 #include "gpu_buffer.h"
 #include "gpu_context.h"
+#include "bvh_builder.h"
 #include "gpu_types.h"
 #include "object_bounds.h"
 #include "image_io.h"
 #include "render_target.h"
+#include "scene_buffers.h"
 #include "scene.h"
 #include "timestamp_pool.h"
 #include "trace_pipeline.h"
@@ -30,9 +32,10 @@ struct FrameResult {
 
 class Renderer {
 public:
-    // Uploads the scene's objects with their early-out bounds (one per object, computeObjectBounds).
-    // Throws std::runtime_error when they exceed a device limit.
-    Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds);
+    // Uploads the scene's objects with their early-out bounds (one per object, computeObjectBounds)
+    // and, when bvh is given, its nodes, with the objects in its leaf order. Variants with a BVH
+    // traversal need one. Throws std::runtime_error when a buffer exceeds a device limit.
+    Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh = nullptr);
 
     // readImage = false skips copying the image to the host (timed benchmark frames).
     FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
@@ -49,7 +52,7 @@ private:
     const Scene& scene;
     TraceLayout layout;
     TimestampPool timestamps;
-    GpuBuffer objects;
+    SceneBuffers buffers;
     GpuBuffer unusedCosts;                 // bound where the variant writes no costs
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet plainSet = nullptr;

@@ -21,6 +21,8 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingPixelCosts, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingBvhNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
     };
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
         .bindingCount = static_cast<std::uint32_t>(bindings.size()), .pBindings = bindings.data()});
@@ -35,13 +37,19 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
     const vk::raii::ShaderModule vertex = shaderModule(gpu, fullscreen_vert_spv);
     const vk::raii::ShaderModule fragment = shaderModule(gpu, trace_frag_spv);
 
+    // constant_id 0..3 in trace.frag, scene_query.glsl and bvh_traversal.glsl.
     struct SpecData {
         std::uint32_t shading;
         vk::Bool32 recordCost;
-    } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE};
+        std::uint32_t traversal;
+        std::uint32_t bvhNodeBound;
+    } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
+                     static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
+        vk::SpecializationMapEntry{.constantID = 2, .offset = offsetof(SpecData, traversal), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = 3, .offset = offsetof(SpecData, bvhNodeBound), .size = sizeof(std::uint32_t)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};

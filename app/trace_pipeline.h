@@ -11,14 +11,22 @@ namespace hart {
 
 enum class Shading : std::uint32_t { Paper = gpu::kShadingPaper, Lit = gpu::kShadingLit, Steps = gpu::kShadingSteps };
 
+enum class Traversal : std::uint32_t {
+    Linear = gpu::kTraversalLinear, // every object at every step
+    Paper = gpu::kTraversalPaper,   // the paper's BVH query
+    Pruned = gpu::kTraversalPruned, // nearest-first branch and bound
+};
+
 struct TraceVariant {
     Shading shading = Shading::Paper;
     bool recordCost = false; // write a PixelCost per pixel (the counting pass, never the timed one)
+    Traversal traversal = Traversal::Linear;
+    std::uint32_t bvhNodeBound = gpu::kBvhBox; // kBvhSphere or kBvhBox: the renderer's BVH decides
 
     auto operator<=>(const TraceVariant&) const = default;
 };
 
-// Layouts shared by every variant: set 0 = {objects, pixel costs}, push constants = FrameParams.
+// Layouts shared by every variant: set 0 = {objects, pixel costs, BVH nodes}, push constants = FrameParams.
 struct TraceLayout {
     explicit TraceLayout(const GpuContext& gpu);
 

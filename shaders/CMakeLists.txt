@@ -5,11 +5,13 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu_types.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sdf_primitives.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_distance.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/bvh_traversal.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_query.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/camera_ray.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/march.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
 )
-set(HART_SHADERS fullscreen.vert trace.frag probe.comp)
+set(HART_SHADERS fullscreen.vert trace.frag probe.comp scene_probe.comp)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir}/shaders)

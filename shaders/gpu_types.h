@@ -54,9 +54,13 @@ HART_CONST(uint, kCostNonFinite, 4u);   // a distance came back NaN or infinite
 // Descriptor bindings of the trace pipeline (set 0).
 HART_CONST(uint, kBindingObjects, 0u);
 HART_CONST(uint, kBindingPixelCosts, 1u);
+HART_CONST(uint, kBindingBvhNodes, 2u);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);
+// The scene probe keeps the trace pass's objects (0) and BVH nodes (2) and adds these.
+HART_CONST(uint, kBindingScenePoints, 3u);
+HART_CONST(uint, kBindingSceneDistances, 4u);
 
 // One SDF instance. worldToObject maps a world point into the primitive's frame:
 // p_obj = mat3(rows) * p + translation column, with rotation and 1/scale folded in.
@@ -76,6 +80,13 @@ struct GpuObject {
 HART_CONST(uint, kBvhNone, 0u);
 HART_CONST(uint, kBvhSphere, 1u);
 HART_CONST(uint, kBvhBox, 2u);
+
+// How the scene distance is queried (specialization constant of every scene-distance shader).
+HART_CONST(uint, kTraversalLinear, 0u);  // every object at every step (brute force)
+HART_CONST(uint, kTraversalPaper, 1u);   // the paper's BVH: node distance outside, both children inside
+HART_CONST(uint, kTraversalPruned, 2u);  // nearest-first branch and bound
+// Deepest BVH the traversal stack holds (the builder's trees are far shallower).
+HART_CONST(uint, kBvhMaxDepth, 64u);
 
 // One node of the flattened BVH, in depth-first order: an interior node's left child is the next
 // node, its right child is link.x; a leaf covers objects [link.x, link.x + link.y) of the object
@@ -117,8 +128,15 @@ struct ProbeParams {
     uvec4 count;   // x = point count, y = primitive type
 };
 
+// Push constants of the scene probe.
+struct SceneProbeParams {
+    uvec4 counts;  // x = point count, y = object count
+    vec4 march;    // z = early-out bound threshold, as FrameParams.march
+};
+
 #ifdef __cplusplus
 static_assert(sizeof(ProbeParams) == 48);
+static_assert(sizeof(SceneProbeParams) == 32);
 static_assert(sizeof(GpuObject) == 144);
 static_assert(offsetof(GpuObject, params0) == 48);
 static_assert(offsetof(GpuObject, color) == 80);

@@ -2,7 +2,7 @@
 #ifndef HART_MARCH_GLSL
 #define HART_MARCH_GLSL
 
-#include "scene_distance.glsl"
+#include "scene_query.glsl"
 
 struct MarchResult {
     float t;        // distance along the ray of the last sample
@@ -17,7 +17,7 @@ MarchResult march(vec3 origin, vec3 direction, float hitEpsilon, float maxDistan
                   float boundThreshold) {
     float t = 0.0;
     for (uint step = 0u; step < maxSteps; ++step) {
-        float d = sceneDistance(origin + t * direction, objectCount, boundThreshold);
+        float d = sceneQuery(origin + t * direction, objectCount, boundThreshold);
         if (d < hitEpsilon) return MarchResult(t, step + 1u, kCostHit);
         if (isnan(d) || isinf(d)) return MarchResult(t, step + 1u, kCostNonFinite);
         t += d;

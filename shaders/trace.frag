@@ -25,9 +25,10 @@ void main() {
     MarchResult result = march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
     uint marchSdfEvals = g_sdfEvals;
     uint marchBoundEvals = g_boundEvals;
+    uint marchNodesVisited = g_nodesVisited;
 
     bool hit = (result.flags & kCostHit) != 0u;
-    uint object = hit ? closestObject(origin + result.t * direction, objectCount) : 0xffffffffu;
+    uint object = hit ? sceneClosestObject(origin + result.t * direction, objectCount) : 0xffffffffu;
     vec3 color = frame.background.rgb;
     if (kShading == kShadingSteps) {
         color = shadeSteps(result.steps);
@@ -45,6 +46,6 @@ void main() {
     if (kRecordCost) {
         uvec2 pixel = uvec2(gl_FragCoord.xy);
         uint index = pixel.y * frame.sizes.x + pixel.x;
-        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, 0u, result.flags, object, 0u, 0u);
+        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, marchNodesVisited, result.flags, object, 0u, 0u);
     }
 }

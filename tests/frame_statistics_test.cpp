@@ -23,9 +23,9 @@ TEST(FrameStatistics, TrimsFivePercentFromEachEnd) {
     // sorted: 0, 1..18, 100; median between ranks 9 and 10 -> (9 + 10) / 2
     EXPECT_DOUBLE_EQ(s.median, 9.5);
     // p5: rank 0.05 * 19 = 0.95 -> 0 + 0.95 * (1 - 0)
-    EXPECT_DOUBLE_EQ(s.p5, 0.95);
+    EXPECT_NEAR(s.p5, 0.95, 1e-12);
     // p95: rank 18.05 -> 18 + 0.05 * (100 - 18)
-    EXPECT_DOUBLE_EQ(s.p95, 18.0 + 0.05 * 82.0);
+    EXPECT_NEAR(s.p95, 18.0 + 0.05 * 82.0, 1e-9); // 0.95 * 19 is not exact in binary
 }
 
 TEST(FrameStatistics, FewerThanTwentyFramesTrimNothing) {

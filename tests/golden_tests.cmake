@@ -22,6 +22,15 @@ set(HART_GOLDEN_CONFIGS
   "box" "--bounds|box"
   "sphere_numerical" "--bounds|sphere|--bound-estimator|numerical"
   "box_numerical" "--bounds|box|--bound-estimator|numerical")
+# The scene-wide BVH, for the paper's BVH scenes: binned SAH with the pruned traversal (hart's
+# default), and the paper's own builder and traversal.
+set(HART_BVH_SCENES low medium high)
+set(HART_BVH_CONFIGS
+  "bvh_box" "--bvh|box"
+  "bvh_sphere" "--bvh|sphere"
+  "bvh_box_over_sphere_bounds" "--bvh|box|--bounds|sphere"
+  "bvh_sphere_paper" "--bvh|sphere|--bvh-build|paper|--bvh-traversal|paper"
+  "bvh_box_paper" "--bvh|box|--bvh-build|paper|--bvh-traversal|paper")
 set(HART_MAX_HIT_DELTA 8)
 # The Mandelbulb's distance is an estimate, not a 1-Lipschitz SDF: when an acceleration changes
 # a grazing ray's step sequence, it can settle in a neighbouring crevice and shade differently,
@@ -34,6 +43,9 @@ foreach(scene ${HART_PAPER_SCENES})
   foreach(camera ${HART_PAPER_CAMERAS})
     set(reference_stats ${CMAKE_BINARY_DIR}/test-output/golden/paper/${scene}_${camera}.json)
     set(configs ${HART_GOLDEN_CONFIGS})
+    if(scene IN_LIST HART_BVH_SCENES)
+      list(APPEND configs ${HART_BVH_CONFIGS})
+    endif()
     while(configs)
       list(POP_FRONT configs config flags)
       set(name golden.${scene}.${camera}.${config})

@@ -1,0 +1,26 @@
+// The scene on the device: objects (in BVH leaf order when there is a BVH) and BVH nodes, as
+// the trace pass and the scene probe both bind them.
+#pragma once
+
+#include <span>
+
+#include "bvh_builder.h"
+#include "gpu_buffer.h"
+#include "object_bounds.h"
+#include "scene.h"
+
+namespace hart {
+
+struct SceneBuffers {
+    GpuBuffer objects;
+    GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
+    bool hasBvh = false;
+    std::uint32_t bvhNodeBound = gpu::kBvhBox;
+    std::uint32_t objectCount = 0;
+};
+
+// Throws std::runtime_error naming the limit when a buffer exceeds maxStorageBufferRange or the
+// BVH is deeper than the traversal stack.
+SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
+
+} // namespace hart

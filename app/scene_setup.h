@@ -1,0 +1,50 @@
+// From a loaded scene to what the renderer needs: the acceleration settings applied, every
+// object's early-out bound, and the BVH. Shared by hart render, hart bench and the demo.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bvh_builder.h"
+#include "gpu_context.h"
+#include "object_bounds.h"
+#include "scene.h"
+#include "trace_pipeline.h"
+
+namespace hart {
+
+enum class BvhKind { None, Sphere, Box };
+
+struct AccelerationOptions {
+    std::optional<BoundKind> bounds;          // overrides every object's; nullopt keeps the scene's
+    BoundEstimator estimator = BoundEstimator::Auto;
+    std::optional<float> boundThreshold;      // overrides the scene's march.bound_threshold
+    BvhKind bvh = BvhKind::None;
+    Traversal traversal = Traversal::Pruned;  // with a BVH; brute force (Linear) without
+    BvhBuildMethod bvhBuild = BvhBuildMethod::BinnedSah;
+    std::uint32_t bvhLeafSize = 0;            // 0: the method's default (paper: 1)
+};
+
+struct PreparedScene {
+    Scene scene;                      // with the overrides applied
+    std::vector<ObjectBound> bounds;  // one per object, object space
+    std::optional<FlatBvh> bvh;
+    Traversal traversal = Traversal::Linear;
+    double boundsMs = 0.0;            // estimating the bounds (analytic ones take microseconds)
+};
+
+PreparedScene prepareScene(const Scene& scene, const AccelerationOptions& options, const GpuContext& gpu);
+
+// Flag values to settings; each throws std::runtime_error naming the flag and what it expects.
+BoundKind parseBoundKind(const std::string& name, const std::string& flag);
+BoundEstimator parseBoundEstimator(const std::string& name, const std::string& flag);
+BvhKind parseBvhKind(const std::string& name, const std::string& flag);
+Traversal parseTraversal(const std::string& name, const std::string& flag);
+BvhBuildMethod parseBvhBuild(const std::string& name, const std::string& flag);
+
+const char* boundKindName(BoundKind kind);
+const char* bvhKindName(BvhKind kind);
+const char* traversalName(Traversal traversal);
+
+} // namespace hart

@@ -1,0 +1,21 @@
+// The scene distance as the march asks for it: brute force over every object, or through the
+// BVH with either traversal, chosen by specialization constant so unused paths never run.
+#ifndef HART_SCENE_QUERY_GLSL
+#define HART_SCENE_QUERY_GLSL
+
+#include "bvh_traversal.glsl"
+
+layout(constant_id = 2) const uint kTraversal = kTraversalLinear;
+
+float sceneQuery(vec3 p, uint objectCount, float boundThreshold) {
+    if (kTraversal == kTraversalPaper) return bvhDistancePaper(p, boundThreshold);
+    if (kTraversal == kTraversalPruned) return bvhDistancePruned(p, boundThreshold);
+    return sceneDistance(p, objectCount, boundThreshold);
+}
+
+uint sceneClosestObject(vec3 p, uint objectCount) {
+    if (kTraversal == kTraversalLinear) return closestObject(p, objectCount);
+    return bvhClosestObject(p);
+}
+
+#endif

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Checks a `hart bench` output folder: results.json has every field for every case, every timed
+frame is positive and finite, each case's image and heatmap exist as PNGs, and results.csv has
+the documented columns and one row per case. Prints every problem and exits 1 if there is one.
+
+    check_bench_results.py OUT_DIR --frames N [--suite NAME]
+"""
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+RUN_FIELDS = ["suite", "command", "device", "driver", "vulkan_api", "cpu_count", "hart_version", "hart_commit",
+              "date", "seconds_per_case", "frames_per_case", "warmup_frames"]
+CASE_FIELDS = ["id", "scene", "camera", "bounds", "bvh", "traversal", "width", "height", "objects", "warmup_frames",
+               "gpu", "wall", "gpu_frame_ms", "wall_frame_ms", "counters", "bounds_ms", "image", "heatmap"]
+STATISTICS = ["frames", "median_ms", "trimmed_mean_ms", "mean_ms", "p5_ms", "p95_ms", "min_ms", "max_ms"]
+COUNTERS = ["pixels", "hit_pixels", "miss_pixels", "hit_ratio", "step_limit_pixels", "non_finite_pixels",
+            "mean_steps_hit", "mean_steps_miss", "steps_per_pixel", "sdf_evals_per_pixel", "sdf_evals_per_pixel_hit",
+            "sdf_evals_per_pixel_miss", "bound_evals_per_pixel", "bvh_nodes_per_pixel"]
+CSV_COLUMNS = ["scene", "camera", "bounds", "bvh", "traversal", "width", "height", "frames", "median_ms",
+               "trimmed_mean_ms", "hit_pixels", "steps_per_pixel", "evals_per_pixel"]
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def positive_finite(value):
+    return is_number(value) and math.isfinite(value) and value > 0
+
+
+def check_case(case, index, frames, out_dir, problems):
+    where = f"cases[{index}] ({case.get('id', '?')})"
+    for field in CASE_FIELDS:
+        if field not in case:
+            problems.append(f"{where}: field {field} missing")
+    for section in ("gpu", "wall"):
+        stats = case.get(section, {})
+        for field in STATISTICS:
+            if not positive_finite(stats.get(field)):
+                problems.append(f"{where}: {section}.{field} is {stats.get(field)!r}, expected positive and finite")
+        if stats.get("frames") != frames:
+            problems.append(f"{where}: {section}.frames is {stats.get('frames')!r}, expected {frames}")
+        if all(positive_finite(stats.get(f)) for f in ("min_ms", "median_ms", "max_ms")) and \
+                not stats["min_ms"] <= stats["median_ms"] <= stats["max_ms"]:
+            problems.append(f"{where}: {section} min_ms <= median_ms <= max_ms does not hold")
+    for series in ("gpu_frame_ms", "wall_frame_ms"):
+        values = case.get(series)
+        if not isinstance(values, list) or len(values) != frames:
+            problems.append(f"{where}: {series} should hold {frames} frames, got {values!r}")
+            continue
+        for i, value in enumerate(values):
+            if not positive_finite(value):
+                problems.append(f"{where}: {series}[{i}] is {value!r}, expected positive and finite")
+    counters = case.get("counters", {})
+    for field in COUNTERS:
+        value = counters.get(field)
+        if field not in counters:
+            problems.append(f"{where}: counters.{field} missing")
+        elif not is_number(value) or not math.isfinite(value) or value < 0:
+            problems.append(f"{where}: counters.{field} is {value!r}, expected a finite number >= 0")
+    if all(is_number(counters.get(f)) for f in ("pixels", "hit_pixels", "miss_pixels")):
+        if counters["pixels"] != case.get("width", 0) * case.get("height", 0):
+            problems.append(f"{where}: counters.pixels {counters['pixels']} is not width x height")
+        if counters["hit_pixels"] + counters["miss_pixels"] != counters["pixels"]:
+            problems.append(f"{where}: hit_pixels + miss_pixels != pixels")
+    for field in ("image", "heatmap"):
+        path = out_dir / str(case.get(field, ""))
+        if not path.is_file() or path.read_bytes()[:8] != PNG_SIGNATURE:
+            problems.append(f"{where}: {field} {path} is not a PNG file")
+
+
+def check_csv(path, cases, problems):
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    header = rows[0].keys() if rows else []
+    for column in CSV_COLUMNS:
+        if column not in header:
+            problems.append(f"{path}: column {column} missing")
+    if len(rows) != len(cases):
+        problems.append(f"{path}: {len(rows)} rows for {len(cases)} cases")
+        return
+    for row, case in zip(rows, cases):
+        for column, expected in (("scene", case.get("scene")), ("camera", case.get("camera")), ("bounds", case.get("bounds")),
+                                 ("width", str(case.get("width"))), ("hit_pixels", str(case.get("counters", {}).get("hit_pixels")))):
+            if column in row and row[column] != expected:
+                problems.append(f"{path}: row {case.get('id')}: {column} is {row[column]!r}, results.json says {expected!r}")
+        for column in ("median_ms", "trimmed_mean_ms", "steps_per_pixel", "evals_per_pixel"):
+            try:
+                if column in row and not math.isfinite(float(row[column])):
+                    raise ValueError
+            except ValueError:
+                problems.append(f"{path}: row {case.get('id')}: {column} is {row[column]!r}, expected a finite number")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("out_dir", type=Path)
+    parser.add_argument("--frames", type=int, required=True, help="timed frames per case the run was asked for")
+    parser.add_argument("--suite", help="the suite the run should record")
+    args = parser.parse_args()
+
+    problems = []
+    results = json.loads((args.out_dir / "results.json").read_text())
+    run = results.get("run", {})
+    for field in RUN_FIELDS:
+        if field not in run:
+            problems.append(f"run: field {field} missing")
+    if args.suite and run.get("suite") != args.suite:
+        problems.append(f"run.suite is {run.get('suite')!r}, expected {args.suite!r}")
+    if run.get("frames_per_case") != args.frames:
+        problems.append(f"run.frames_per_case is {run.get('frames_per_case')!r}, expected {args.frames}")
+    cases = results.get("cases", [])
+    if not cases:
+        problems.append("results.json has no cases")
+    ids = [c.get("id") for c in cases]
+    if len(set(ids)) != len(ids):
+        problems.append(f"case ids are not unique: {ids}")
+    for index, case in enumerate(cases):
+        check_case(case, index, args.frames, args.out_dir, problems)
+    check_csv(args.out_dir / "results.csv", cases, problems)
+
+    for problem in problems:
+        print(f"{args.out_dir}: {problem}", file=sys.stderr)
+    if problems:
+        sys.exit(1)
+    print(f"{args.out_dir}: {len(cases)} case(s), every field present, {args.frames} positive finite frame(s) each")
+
+
+if __name__ == "__main__":
+    main()

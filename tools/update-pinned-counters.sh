@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Re-records tests/pinned/paper_counters.json: the paper suite's counters at 200x200, the work the
+# bench.pinned_paper_counters test holds every change to. Run it through
+# `cmake --build BUILD --target update-pinned-counters` (or directly: tools/update-pinned-counters.sh BUILD),
+# read the diff, and commit it with a message that says why the work changed.
+set -euo pipefail
+build=${1:?usage: tools/update-pinned-counters.sh BUILD_DIR}
+root=$(cd "$(dirname "$0")/.." && pwd)
+pinned=$root/tests/pinned/paper_counters.json
+# Counters do not depend on frame counts or timing; one frame per case keeps the test short.
+# tests/bench_tests.cmake runs the test with the bench_args recorded in the file.
+bench_args=(--suite paper --width 200 --height 200 --frames 1 --warmup 0)
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$build/hart" bench "${bench_args[@]}" --out "$out" --validation
+python3 - "$out/results.json" "$pinned" "${bench_args[@]}" <<'PY'
+import json, sys
+results_path, pinned_path, *bench_args = sys.argv[1:]
+results = json.load(open(results_path))
+run = results["run"]
+counters = ["hit_pixels", "steps_per_pixel", "sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"]
+pinned_run = {"pinned_by": "tools/update-pinned-counters.sh", "bench_args": bench_args,
+              **{k: run[k] for k in ("suite", "device", "driver", "hart_version", "hart_commit", "date")}}
+cases = [{**{k: c[k] for k in ("id", "scene", "camera", "bounds", "bvh", "traversal", "width", "height")},
+          "counters": {k: c["counters"][k] for k in counters}} for c in results["cases"]]
+# One case per line, so a diff shows which cases changed.
+lines = ",\n".join("  " + json.dumps(c) for c in cases)
+with open(pinned_path, "w") as f:
+    f.write('{\n "run": ' + json.dumps(pinned_run, indent=1).replace("\n", "\n ") + ',\n "cases": [\n' + lines + "\n ]\n}\n")
+print(f"updated {pinned_path}: {len(cases)} cases")
+PY
