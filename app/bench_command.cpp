@@ -14,6 +14,7 @@
 #include "gpu_context.h"
 #include "image_io.h"
 #include "object_bounds.h"
+#include "scene_setup.h"
 #include "renderer.h"
 
 namespace hart {
@@ -53,17 +54,18 @@ private:
     Clock::time_point start = Clock::now();
 };
 
-Scene withBounds(const Scene& scene, const std::string& bounds) {
-    Scene out = scene;
-    if (bounds == "scene") return out;
-    const BoundKind kind = bounds == "sphere" ? BoundKind::Sphere : bounds == "box" ? BoundKind::Box : BoundKind::None;
-    for (SceneObject& object : out.objects) object.bound = kind;
-    return out;
-}
-
 BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
                     const std::filesystem::path& outDir) {
-    const Scene scene = withBounds(plan.scenes[c.scene], c.bounds);
+    AccelerationOptions acceleration;
+    if (c.bounds != "scene") acceleration.bounds = parseBoundKind(c.bounds, "--configs bounds");
+    acceleration.bvh = parseBvhKind(c.bvh, "--configs bvh");
+    if (acceleration.bvh != BvhKind::None) {
+        acceleration.traversal = parseTraversal(c.traversal, "--configs traversal");
+        // The paper's variant is its builder with its query; hart's is binned SAH with pruning.
+        acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
+    }
+    const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu);
+    const Scene& scene = prepared.scene;
     const Camera* camera = scene.findCamera(c.camera);
     if (!camera) throw std::runtime_error(scene.name + ": no camera named " + c.camera);
 
@@ -72,17 +74,21 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.scene = scene.name;
     r.camera = c.camera;
     r.bounds = c.bounds;
+    r.bvh = c.bvh;
+    r.traversal = c.traversal;
+    if (prepared.bvh) {
+        r.bvhNodes = static_cast<std::uint32_t>(prepared.bvh->nodes.size());
+        r.bvhBuildMs = prepared.bvh->buildMs;
+    }
     r.width = c.width;
     r.height = c.height;
     r.objects = scene.objects.size();
     r.warmupFrames = o.warmup;
 
-    const Clock::time_point boundsStart = Clock::now();
-    const std::vector<ObjectBound> bounds = computeObjectBounds(scene, BoundEstimator::Auto, gpu);
-    r.boundsMs = secondsSince(boundsStart) * 1000.0;
-    Renderer renderer(gpu, scene, bounds);
+    r.boundsMs = prepared.boundsMs;
+    Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
 
-    const TraceVariant timed{.shading = Shading::Paper, .recordCost = false};
+    const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal};
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
     const Clock::time_point start = Clock::now();
     while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
@@ -94,7 +100,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.wall = frameStatistics(r.wallMs);
 
     // The counting pass: never timed, so counters cannot perturb the frames above.
-    const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true});
+    const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal});
     r.cost = summarizeCosts(counted.costs);
     r.image = "images/" + r.id + ".png";
     r.heatmap = "heatmaps/" + r.id + ".png";

@@ -1,5 +1,6 @@
 #include "bench_plan.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,10 +22,36 @@ std::vector<std::string> splitList(const std::string& text, char separator) {
     return out;
 }
 
-void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>& cameras,
-              const std::vector<std::string>& bounds, std::uint32_t width, std::uint32_t height) {
+// Every camera x bounds x BVH configuration; "none" BVH once, whatever the traversals.
+void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>& cameras, const std::vector<std::string>& bounds,
+              const std::vector<std::string>& bvhs, const std::vector<std::string>& traversals, std::uint32_t width,
+              std::uint32_t height) {
     for (const std::string& camera : cameras) {
-        for (const std::string& b : bounds) plan.cases.push_back({scene, camera, b, width, height});
+        for (const std::string& bvh : bvhs) {
+            const std::vector<std::string> noTraversal{"none"};
+            for (const std::string& traversal : bvh == "none" ? noTraversal : traversals) {
+                for (const std::string& b : bounds) plan.cases.push_back({scene, camera, b, bvh, traversal, width, height});
+            }
+        }
+    }
+}
+
+const std::vector<std::string> kNoBvh{"none"};
+const std::vector<std::string> kAllBvh{"none", "sphere", "box"};
+const std::vector<std::string> kAllTraversals{"paper", "pruned"};
+
+std::vector<std::string> orDefault(const std::vector<std::string>& axis, const std::vector<std::string>& fallback) {
+    return axis.empty() ? fallback : axis;
+}
+
+void checkValues(const std::string& word, const std::string& key, const std::vector<std::string>& values,
+                 const std::vector<std::string>& allowed) {
+    for (const std::string& v : values) {
+        if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+            std::string list;
+            for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+            throw std::runtime_error("--configs " + word + ": " + key + " " + v + " is not one of " + list);
+        }
     }
 }
 
@@ -37,7 +64,8 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 } // namespace
 
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
-    return scenes.at(scene).name + "-" + camera + "-" + bounds + "-" + std::to_string(width) + "x" + std::to_string(height);
+    const std::string bvhPart = bvh == "none" ? "" : "-bvh" + bvh + "-" + traversal;
+    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + "-" + std::to_string(width) + "x" + std::to_string(height);
 }
 
 BenchConfigAxes parseConfigAxes(const std::string& text) {
@@ -48,13 +76,18 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
         const std::string key = word.substr(0, eq);
         const std::vector<std::string> values = splitList(word.substr(eq + 1), ',');
         if (values.empty()) throw std::runtime_error("--configs " + word + ": no values after '='");
-        if (key != "bounds") throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds)");
-        for (const std::string& v : values) {
-            if (v != "none" && v != "sphere" && v != "box" && v != "scene") {
-                throw std::runtime_error("--configs " + word + ": bounds " + v + " is not one of none, sphere, box, scene");
-            }
+        if (key == "bounds") {
+            checkValues(word, key, values, {"none", "sphere", "box", "scene"});
+            axes.bounds = values;
+        } else if (key == "bvh") {
+            checkValues(word, key, values, kAllBvh);
+            axes.bvh = values;
+        } else if (key == "traversal") {
+            checkValues(word, key, values, kAllTraversals);
+            axes.traversal = values;
+        } else {
+            throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh or traversal)");
         }
-        axes.bounds = values;
     }
     return axes;
 }
@@ -71,7 +104,8 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
             plan.scenes.push_back(loadScene(file));
             const Scene& s = plan.scenes.back();
             const auto [w, h] = sized(s.width, s.height);
-            addCases(plan, plan.scenes.size() - 1, cameraNames(s), request.axes.bounds.empty() ? std::vector<std::string>{"scene"} : request.axes.bounds, w, h);
+            addCases(plan, plan.scenes.size() - 1, cameraNames(s), orDefault(request.axes.bounds, {"scene"}), orDefault(request.axes.bvh, kNoBvh),
+                     orDefault(request.axes.traversal, kAllTraversals), w, h);
         }
         return plan;
     }
@@ -82,8 +116,10 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
         const auto [w, h] = sized(600, 600);
         for (std::size_t i = 0; i < plan.scenes.size(); ++i) {
             const bool bvhScene = plan.scenes[i].name == "low" || plan.scenes[i].name == "medium" || plan.scenes[i].name == "high";
+            // The early-out experiment varies bounds; the BVH experiment varies the tree (bounds none, as the paper).
             const std::vector<std::string> defaultBounds = bvhScene ? std::vector<std::string>{"none"} : kAllBounds;
-            addCases(plan, i, {"close", "normal"}, request.axes.bounds.empty() ? defaultBounds : request.axes.bounds, w, h);
+            addCases(plan, i, {"close", "normal"}, orDefault(request.axes.bounds, defaultBounds),
+                     orDefault(request.axes.bvh, bvhScene ? kAllBvh : kNoBvh), orDefault(request.axes.traversal, kAllTraversals), w, h);
         }
     } else if (plan.suite == "quick") {
         // Seconds in total: enough to exercise every output for tests.
@@ -91,15 +127,19 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
         plan.scenes.push_back(*findPaperScene(all, "link"));
         plan.scenes.push_back(*findPaperScene(all, "low"));
         const auto [w, h] = sized(64, 64);
-        const std::vector<std::string> bounds = request.axes.bounds.empty() ? std::vector<std::string>{"none", "box"} : request.axes.bounds;
-        addCases(plan, 0, {"close"}, bounds, w, h);
-        addCases(plan, 1, {"normal"}, bounds, w, h);
+        const std::vector<std::string> bounds = orDefault(request.axes.bounds, {"none", "box"});
+        addCases(plan, 0, {"close"}, bounds, orDefault(request.axes.bvh, kNoBvh), orDefault(request.axes.traversal, kAllTraversals), w, h);
+        addCases(plan, 1, {"normal"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, {"none", "box"}),
+                 orDefault(request.axes.traversal, {"pruned"}), w, h);
     } else if (plan.suite == "scaling") {
-        // Random non-overlapping scenes of growing size at constant density.
-        const auto [w, h] = sized(256, 256);
-        for (std::size_t count : {16u, 64u, 256u, 1024u}) {
+        // Random non-overlapping scenes of growing size at constant density; brute force only
+        // while it finishes in seconds per frame.
+        const auto [w, h] = sized(600, 600);
+        for (std::size_t count : {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u}) {
             plan.scenes.push_back(randomScene({.count = count, .seed = 1, .layout = RandomSceneOptions::Layout::Uniform, .nonOverlapping = true}));
-            addCases(plan, plan.scenes.size() - 1, {"main"}, request.axes.bounds.empty() ? std::vector<std::string>{"sphere"} : request.axes.bounds, w, h);
+            const std::vector<std::string> bvhs = count <= 256 ? std::vector<std::string>{"none", "box"} : std::vector<std::string>{"box"};
+            addCases(plan, plan.scenes.size() - 1, {"main"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, bvhs),
+                     orDefault(request.axes.traversal, {"pruned"}), w, h);
         }
     } else {
         throw std::runtime_error("--suite " + plan.suite + ": expected paper, quick or scaling");

@@ -13,10 +13,13 @@ struct BenchCase {
     std::size_t scene = 0;      // index into BenchPlan::scenes
     std::string camera;
     std::string bounds;         // none, sphere, box, or "scene" (each object's own)
+    std::string bvh = "none";   // none, sphere, box
+    std::string traversal = "none"; // with a BVH: paper (the paper's builder and query) or pruned (binned SAH, branch and bound)
     std::uint32_t width = 600;
     std::uint32_t height = 600;
 
-    // A file-name-safe identifier, unique within a run: <scene>-<camera>-<bounds>-<W>x<H>.
+    // A file-name-safe identifier, unique within a run:
+    // <scene>-<camera>-<bounds>[-bvh<kind>-<traversal>]-<W>x<H>.
     std::string id(const std::vector<Scene>& scenes) const;
 };
 
@@ -26,9 +29,12 @@ struct BenchPlan {
     std::vector<BenchCase> cases;
 };
 
-// Axes from --configs, e.g. "bounds=none,sphere,box". Empty: the suite's own.
+// Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned".
+// An empty axis: the suite's own.
 struct BenchConfigAxes {
     std::vector<std::string> bounds;
+    std::vector<std::string> bvh;
+    std::vector<std::string> traversal;
 };
 
 // Parses --configs; throws std::runtime_error naming the offending word.

@@ -25,8 +25,10 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"scene", r.scene},
             {"camera", r.camera},
             {"bounds", r.bounds},
-            {"bvh", "none"},
-            {"traversal", "none"},
+            {"bvh", r.bvh},
+            {"traversal", r.traversal},
+            {"bvh_nodes", r.bvhNodes},
+            {"bvh_build_ms", r.bvhBuildMs},
             {"width", r.width},
             {"height", r.height},
             {"objects", r.objects},
@@ -50,7 +52,7 @@ std::string benchCsvHeader() {
 std::string benchCsvRow(const BenchRecord& r) {
     const CostSummary& c = r.cost;
     const double hitRatio = c.pixels ? static_cast<double>(c.hitPixels) / static_cast<double>(c.pixels) : 0.0;
-    std::string row = r.id + "," + r.scene + "," + r.camera + "," + r.bounds + ",none,none," + std::to_string(r.width) + "," +
+    std::string row = r.id + "," + r.scene + "," + r.camera + "," + r.bounds + "," + r.bvh + "," + r.traversal + "," + std::to_string(r.width) + "," +
                       std::to_string(r.height) + "," + std::to_string(r.objects) + "," + std::to_string(r.gpu.frames);
     for (double v : {r.gpu.median, r.gpu.trimmedMean, r.gpu.p5, r.gpu.p95, r.gpu.min, r.gpu.max, r.wall.median}) row += "," + number(v);
     row += "," + std::to_string(c.hitPixels) + "," + std::to_string(c.missPixels);

@@ -18,6 +18,10 @@ struct BenchRecord {
     std::string scene;         // the scene file's stem / the suite's scene name
     std::string camera;
     std::string bounds;
+    std::string bvh = "none";
+    std::string traversal = "none";
+    std::uint32_t bvhNodes = 0;
+    double bvhBuildMs = 0.0;
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     std::size_t objects = 0;
