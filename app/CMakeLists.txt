@@ -26,6 +26,7 @@ add_library(hart_core STATIC
   scene_json_write.cpp
   scene_probe.cpp
   scene_setup.cpp
+  text_file.cpp
   timestamp_pool.cpp
   trace_pipeline.cpp
 )

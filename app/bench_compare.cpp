@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "text_file.h"
+
 namespace hart {
 namespace {
 
@@ -82,10 +84,6 @@ std::string toleranceText(const BenchCompareTolerance& t) {
     return printed("%g", t.relative * 100.0) + "% relative, pixel counts +-" + std::to_string(t.pixels);
 }
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
 } // namespace
 
 BenchResultsFile parseBenchResults(const Json& document, const std::string& source) {
@@ -104,15 +102,7 @@ BenchResultsFile parseBenchResults(const Json& document, const std::string& sour
 
 BenchResultsFile loadBenchResults(const std::filesystem::path& path) {
     const std::string source = path.string();
-    const auto cannotRead = [&](int error) { return std::runtime_error(source + ": cannot read file: " + std::strerror(error)); };
-    errno = 0;
-    const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(source.c_str(), "rb"));
-    if (!file) throw cannotRead(errno);
-    std::string text;
-    char buffer[1 << 16];
-    std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
-    if (std::ferror(file.get())) throw cannotRead(errno); // a directory opens, then fails here with EISDIR
+    const std::string text = readTextFile(path);
     Json document;
     try {
         document = Json::parse(text);

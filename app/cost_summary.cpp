@@ -7,21 +7,22 @@ double ratio(std::uint64_t sum, std::uint64_t count) { return count ? static_cas
 
 CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs) {
     CostSummary s;
-    std::uint64_t stepsHit = 0, stepsMiss = 0, evalsHit = 0, evalsMiss = 0, boundEvals = 0, nodes = 0;
+    std::uint64_t stepsHit = 0, stepsMiss = 0, evalsHit = 0, evalsMiss = 0, boundEvals = 0, nodesHit = 0, nodesMiss = 0;
     for (const gpu::PixelCost& c : costs) {
         if (c.flags & gpu::kCostHit) {
             ++s.hitPixels;
             stepsHit += c.steps;
             evalsHit += c.sdfEvals;
+            nodesHit += c.nodesVisited;
         } else {
             ++s.missPixels;
             stepsMiss += c.steps;
             evalsMiss += c.sdfEvals;
+            nodesMiss += c.nodesVisited;
             if (c.flags & gpu::kCostStepLimit) ++s.stepLimitPixels;
             if (c.flags & gpu::kCostNonFinite) ++s.nonFinitePixels;
         }
         boundEvals += c.boundEvals;
-        nodes += c.nodesVisited;
     }
     s.pixels = costs.size();
     s.meanStepsHit = ratio(stepsHit, s.hitPixels);
@@ -31,7 +32,9 @@ CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs) {
     s.sdfEvalsPerPixelHit = ratio(evalsHit, s.hitPixels);
     s.sdfEvalsPerPixelMiss = ratio(evalsMiss, s.missPixels);
     s.boundEvalsPerPixel = ratio(boundEvals, s.pixels);
-    s.nodesVisitedPerPixel = ratio(nodes, s.pixels);
+    s.nodesVisitedPerPixel = ratio(nodesHit + nodesMiss, s.pixels);
+    s.nodesVisitedPerPixelHit = ratio(nodesHit, s.hitPixels);
+    s.nodesVisitedPerPixelMiss = ratio(nodesMiss, s.missPixels);
     return s;
 }
 
@@ -51,6 +54,8 @@ nlohmann::json toJson(const CostSummary& s) {
         {"sdf_evals_per_pixel_miss", s.sdfEvalsPerPixelMiss},
         {"bound_evals_per_pixel", s.boundEvalsPerPixel},
         {"bvh_nodes_per_pixel", s.nodesVisitedPerPixel},
+        {"bvh_nodes_per_pixel_hit", s.nodesVisitedPerPixelHit},
+        {"bvh_nodes_per_pixel_miss", s.nodesVisitedPerPixelMiss},
     };
 }
 

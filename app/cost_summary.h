@@ -25,6 +25,8 @@ struct CostSummary {
     double sdfEvalsPerPixelMiss = 0.0;
     double boundEvalsPerPixel = 0.0;
     double nodesVisitedPerPixel = 0.0;
+    double nodesVisitedPerPixelHit = 0.0;
+    double nodesVisitedPerPixelMiss = 0.0;
 };
 
 CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs);

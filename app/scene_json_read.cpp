@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "text_file.h"
 #include "scene_json_detail.h"
 
 namespace hart {
@@ -411,10 +412,6 @@ std::string parserMessage(const nlohmann::json::exception& error) {
     return truncated(message, kMaxParserMessageChars);
 }
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
 } // namespace
 
 Scene parseScene(std::string_view jsonText, const std::string& sourceName) {
@@ -428,19 +425,13 @@ Scene parseScene(std::string_view jsonText, const std::string& sourceName) {
 }
 
 Scene loadScene(const std::filesystem::path& path) {
-    const std::string source = path.string();
-    const auto cannotRead = [&](int error) {
-        return SceneError(oneLine(source + ": cannot read file: " + std::strerror(error)));
-    };
-    errno = 0;
-    const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(source.c_str(), "rb"));
-    if (!file) throw cannotRead(errno);
     std::string text;
-    char buffer[1 << 16];
-    std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
-    if (std::ferror(file.get())) throw cannotRead(errno); // a directory opens, then fails here with EISDIR
-    return parseScene(text, source);
+    try {
+        text = readTextFile(path);
+    } catch (const FileReadError& e) {
+        throw SceneError(oneLine(e.what()));
+    }
+    return parseScene(text, path.string());
 }
 
 } // namespace hart

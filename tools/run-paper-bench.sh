@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# README's main job: the paper's experiment as one run. Times every case of the paper suite on
+# the GPU (lavapipe here), counts the work per pixel, and writes results, images, heatmaps,
+# plots and report.md into OUT. Usage: run-paper-bench.sh [OUT] [SECONDS_PER_CASE]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-out/paper}
+seconds=${2:-2}
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
+"$root/build/hart" bench --suite paper --seconds "$seconds" --out "$out"
+# Debian's matplotlib is in /usr/bin/python3, which a pyenv or venv python3 on PATH may hide.
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+"$python" "$root/tools/bench_report.py" "$out"
+echo "report: $out/report.md (results.json, results.csv, images/, heatmaps/, plots/)"
