@@ -61,7 +61,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     acceleration.bvh = parseBvhKind(c.bvh, "--configs bvh");
     if (acceleration.bvh != BvhKind::None) {
         acceleration.traversal = parseTraversal(c.traversal, "--configs traversal");
-        // The paper's variant is its builder with its query; hart's is binned SAH with pruning.
+        // The paper's variant is its builder with its query; hart's are binned SAH with pruning.
         acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
     }
     const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu);

@@ -39,6 +39,7 @@ void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>
 const std::vector<std::string> kNoBvh{"none"};
 const std::vector<std::string> kAllBvh{"none", "sphere", "box"};
 const std::vector<std::string> kAllTraversals{"paper", "pruned"};
+const std::vector<std::string> kKnownTraversals{"paper", "pruned", "nearest"};
 
 std::vector<std::string> orDefault(const std::vector<std::string>& axis, const std::vector<std::string>& fallback) {
     return axis.empty() ? fallback : axis;
@@ -83,7 +84,7 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
             checkValues(word, key, values, kAllBvh);
             axes.bvh = values;
         } else if (key == "traversal") {
-            checkValues(word, key, values, kAllTraversals);
+            checkValues(word, key, values, kKnownTraversals);
             axes.traversal = values;
         } else {
             throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh or traversal)");
@@ -139,7 +140,7 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
             plan.scenes.push_back(randomScene({.count = count, .seed = 1, .layout = RandomSceneOptions::Layout::Uniform, .nonOverlapping = true}));
             const std::vector<std::string> bvhs = count <= 256 ? std::vector<std::string>{"none", "box"} : std::vector<std::string>{"box"};
             addCases(plan, plan.scenes.size() - 1, {"main"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, bvhs),
-                     orDefault(request.axes.traversal, {"pruned"}), w, h);
+                     orDefault(request.axes.traversal, {"pruned", "nearest"}), w, h);
         }
     } else {
         throw std::runtime_error("--suite " + plan.suite + ": expected paper, quick or scaling");

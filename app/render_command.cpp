@@ -61,8 +61,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--bound-threshold", o.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
         ->check(CLI::PositiveNumber);
     render->add_option("--bvh", o.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
-    render->add_option("--bvh-traversal", o.bvhTraversal, "pruned (nearest first, branch and bound) or paper")
-        ->check(CLI::IsMember({"paper", "pruned"}));
+    render->add_option("--bvh-traversal", o.bvhTraversal,
+                       "pruned (the paper's query, nearest first, branch and bound), paper, or nearest (down to the leaves' bounds)")
+        ->check(CLI::IsMember({"paper", "pruned", "nearest"}));
     render->add_option("--bvh-build", o.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
     render->add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");

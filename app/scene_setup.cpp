@@ -36,7 +36,8 @@ BvhKind parseBvhKind(const std::string& name, const std::string& flag) {
 Traversal parseTraversal(const std::string& name, const std::string& flag) {
     if (name == "paper") return Traversal::Paper;
     if (name == "pruned") return Traversal::Pruned;
-    badValue(flag, name, "paper or pruned");
+    if (name == "nearest") return Traversal::Nearest;
+    badValue(flag, name, "paper, pruned or nearest");
 }
 
 BvhBuildMethod parseBvhBuild(const std::string& name, const std::string& flag) {
@@ -68,6 +69,7 @@ const char* traversalName(Traversal traversal) {
     case Traversal::Linear: return "none";
     case Traversal::Paper: return "paper";
     case Traversal::Pruned: return "pruned";
+    case Traversal::Nearest: return "nearest";
     }
     return "?";
 }

@@ -14,7 +14,8 @@ enum class Shading : std::uint32_t { Paper = gpu::kShadingPaper, Lit = gpu::kSha
 enum class Traversal : std::uint32_t {
     Linear = gpu::kTraversalLinear, // every object at every step
     Paper = gpu::kTraversalPaper,   // the paper's BVH query
-    Pruned = gpu::kTraversalPruned, // nearest-first branch and bound
+    Pruned = gpu::kTraversalPruned, // the paper's query, nearest first, branch and bound
+    Nearest = gpu::kTraversalNearest, // branch and bound down to the leaves' bounds
 };
 
 struct TraceVariant {

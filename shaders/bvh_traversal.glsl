@@ -49,13 +49,17 @@ float bvhDistancePaper(vec3 p, float boundThreshold) {
     return d;
 }
 
-// The same query with branch and bound: children nearer first, and any node whose bound is no
-// closer than the best distance so far is skipped (nothing inside it can be closer: the bound
-// contains its objects). A node the point is at least the threshold outside of still answers
-// with its own distance, as in the paper: the march needs a lower bound, not the exact minimum.
-// So it returns exactly what bvhDistancePaper does, visiting fewer nodes; it equals brute force
-// wherever the point is within the threshold of every bound on the way to the nearest leaf.
-float bvhDistancePruned(vec3 p, float boundThreshold) {
+// Branch and bound: children nearer first, and a node whose bound is no closer than the best
+// distance so far is skipped (nothing inside it can be closer: the bound contains its objects).
+// interiorEarlyOut (a compile-time constant at each call) picks what a node the point is at
+// least the threshold outside of answers:
+// - true (the pruned traversal): every node answers with its own distance, as in the paper, so
+//   the result is exactly bvhDistancePaper's, from fewer node visits;
+// - false (the nearest traversal): only leaves do; interior nodes are opened. Their bounds are
+//   big and loose, and answering with them makes the march crawl in tiny steps through big
+//   scenes. The result lies between the paper's query and brute force.
+// Both equal brute force wherever brute force is within the threshold of a surface.
+float bvhDistanceBranchAndBound(vec3 p, float boundThreshold, bool interiorEarlyOut) {
     uint stack[kBvhMaxDepth];
     float stackDistance[kBvhMaxDepth];
     uint top = 0u;
@@ -68,11 +72,12 @@ float bvhDistancePruned(vec3 p, float boundThreshold) {
         float nd = stackDistance[top];
         if (nd >= best) continue;
         g_nodesVisited += 1u;
-        if (nd >= boundThreshold) {
+        bool leaf = nodes[n].link.y > 0u;
+        if (nd >= boundThreshold && (leaf || interiorEarlyOut)) {
             best = nd;
             continue;
         }
-        if (nodes[n].link.y > 0u) {
+        if (leaf) {
             best = min(best, leafDistance(n, p, boundThreshold));
             continue;
         }

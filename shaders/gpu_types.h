@@ -84,7 +84,8 @@ HART_CONST(uint, kBvhBox, 2u);
 // How the scene distance is queried (specialization constant of every scene-distance shader).
 HART_CONST(uint, kTraversalLinear, 0u);  // every object at every step (brute force)
 HART_CONST(uint, kTraversalPaper, 1u);   // the paper's BVH: node distance outside, both children inside
-HART_CONST(uint, kTraversalPruned, 2u);  // nearest-first branch and bound
+HART_CONST(uint, kTraversalPruned, 2u);  // the paper's query with nearest-first branch and bound
+HART_CONST(uint, kTraversalNearest, 3u); // branch and bound down to the leaves' bounds
 // Deepest BVH the traversal stack holds (the builder's trees are far shallower).
 HART_CONST(uint, kBvhMaxDepth, 64u);
 

@@ -9,7 +9,8 @@ layout(constant_id = 2) const uint kTraversal = kTraversalLinear;
 
 float sceneQuery(vec3 p, uint objectCount, float boundThreshold) {
     if (kTraversal == kTraversalPaper) return bvhDistancePaper(p, boundThreshold);
-    if (kTraversal == kTraversalPruned) return bvhDistancePruned(p, boundThreshold);
+    if (kTraversal == kTraversalPruned) return bvhDistanceBranchAndBound(p, boundThreshold, true);
+    if (kTraversal == kTraversalNearest) return bvhDistanceBranchAndBound(p, boundThreshold, false);
     return sceneDistance(p, objectCount, boundThreshold);
 }
 

@@ -1,5 +1,5 @@
 // The BVH traversals on the device, through the scene probe (the real shader code), against
-// brute force: never larger, equal where the point is near a surface, and pruned == paper.
+// brute force: pruned == paper <= nearest <= brute force, and all equal near a surface.
 // These hold for exact SDFs, whose value is never below the distance to any bound around them.
 // The Mandelbulb's distance estimate is far below its true distance, so a node's (true) bound
 // distance can exceed it; its scenes (High) are checked through images in the golden tests.
@@ -58,8 +58,9 @@ class BvhTraversalTest : public ::testing::Test {
 protected:
     void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u); }
 
-    // Every traversal at every point: <= brute force; the two BVH traversals agree; and where
-    // brute force is within the threshold of a surface, all three are equal.
+    // Every traversal at every point: pruned == paper <= nearest <= brute force (nearest opens
+    // every interior node the paper's query stops at); where brute force is within the
+    // threshold of a surface, all are equal.
     void checkScene(const Scene& scene, float boundThreshold, std::size_t pointCount) {
         for (const BvhConfig& config : kConfigs) {
             if (config.build == BvhBuildMethod::Paper && scene.objects.size() > 1000) continue; // O(N^2) builder
@@ -73,19 +74,25 @@ protected:
             const std::vector<float> brute = probe.distances(points, Traversal::Linear);
             const std::vector<float> paper = probe.distances(points, Traversal::Paper);
             const std::vector<float> pruned = probe.distances(points, Traversal::Pruned);
-            std::size_t nearSurface = 0, larger = 0, disagree = 0, unequalNear = 0;
+            const std::vector<float> nearest = probe.distances(points, Traversal::Nearest);
+            std::size_t nearSurface = 0, larger = 0, disagree = 0, unordered = 0, unequalNear = 0;
             for (std::size_t i = 0; i < points.size(); ++i) {
                 const float tolerance = 1e-5f * (1.0f + std::abs(brute[i]));
-                if (paper[i] > brute[i] + tolerance || pruned[i] > brute[i] + tolerance) ++larger;
+                if (paper[i] > brute[i] + tolerance || pruned[i] > brute[i] + tolerance || nearest[i] > brute[i] + tolerance) ++larger;
                 if (std::abs(paper[i] - pruned[i]) > tolerance) ++disagree;
+                if (paper[i] > nearest[i] + tolerance) ++unordered;
                 if (brute[i] < boundThreshold) {
                     ++nearSurface;
-                    if (std::abs(pruned[i] - brute[i]) > tolerance || std::abs(paper[i] - brute[i]) > tolerance) ++unequalNear;
+                    if (std::abs(pruned[i] - brute[i]) > tolerance || std::abs(paper[i] - brute[i]) > tolerance ||
+                        std::abs(nearest[i] - brute[i]) > tolerance) {
+                        ++unequalNear;
+                    }
                 }
             }
             SCOPED_TRACE(scene.name + " " + config.name);
             EXPECT_EQ(larger, 0u) << "BVH distance above brute force";
             EXPECT_EQ(disagree, 0u) << "pruned and paper traversals disagree";
+            EXPECT_EQ(unordered, 0u) << "the paper's query above the nearest one";
             EXPECT_EQ(unequalNear, 0u) << "not equal to brute force near a surface (" << nearSurface << " such points)";
         }
     }
@@ -151,7 +158,8 @@ TEST_F(BvhTraversalTest, RandomSceneImagesMatchBruteForce) {
     const FrameResult brute = render(BvhKind::None, Traversal::Linear);
     const CostSummary bruteCost = summarizeCosts(brute.costs);
     ASSERT_GT(bruteCost.hitPixels, 300u);
-    for (auto [kind, traversal] : {std::pair{BvhKind::Box, Traversal::Pruned}, std::pair{BvhKind::Sphere, Traversal::Paper}}) {
+    for (auto [kind, traversal] : {std::pair{BvhKind::Box, Traversal::Pruned}, std::pair{BvhKind::Sphere, Traversal::Paper},
+                                   std::pair{BvhKind::Box, Traversal::Nearest}}) {
         const FrameResult accelerated = render(kind, traversal);
         const CostSummary cost = summarizeCosts(accelerated.costs);
         EXPECT_NEAR(double(cost.hitPixels), double(bruteCost.hitPixels), 8.0);

@@ -29,6 +29,7 @@ set(HART_BVH_CONFIGS
   "bvh_box" "--bvh|box"
   "bvh_sphere" "--bvh|sphere"
   "bvh_box_over_sphere_bounds" "--bvh|box|--bounds|sphere"
+  "bvh_box_nearest" "--bvh|box|--bvh-traversal|nearest"
   "bvh_sphere_paper" "--bvh|sphere|--bvh-build|paper|--bvh-traversal|paper"
   "bvh_box_paper" "--bvh|box|--bvh-build|paper|--bvh-traversal|paper")
 set(HART_MAX_HIT_DELTA 8)
