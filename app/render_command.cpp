@@ -72,7 +72,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
 }
 
 int runRenderCommand(const RenderCommandOptions& o) {
-    const Scene loaded = loadScene(o.scenePath);
+    const Scene scene = loadScene(o.scenePath);
     AccelerationOptions acceleration;
     acceleration.estimator = parseBoundEstimator(o.boundEstimator, "--bound-estimator");
     acceleration.bvh = parseBvhKind(o.bvh, "--bvh");
@@ -81,7 +81,6 @@ int runRenderCommand(const RenderCommandOptions& o) {
     acceleration.bvhLeafSize = o.bvhLeafSize;
     if (!o.bounds.empty()) acceleration.bounds = parseBoundKind(o.bounds, "--bounds");
     if (o.boundThreshold > 0.0f) acceleration.boundThreshold = o.boundThreshold;
-    const Scene& scene = loaded;
     const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
     if (!camera) {
         std::string names;
@@ -96,7 +95,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    const PreparedScene prepared = prepareScene(loaded, acceleration, gpu);
+    const PreparedScene prepared = prepareScene(scene, acceleration, gpu);
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal};
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
