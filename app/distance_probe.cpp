@@ -69,10 +69,7 @@ std::vector<float> DistanceProbe::primitiveDistances(PrimitiveType type, std::sp
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipelineLayout, 0, *set, {});
         cmd.pushConstants<gpu::ProbeParams>(*pipelineLayout, vk::ShaderStageFlagBits::eCompute, 0, push);
         cmd.dispatch(groups, 1, 1);
-        const vk::MemoryBarrier2 toHost{.srcStageMask = vk::PipelineStageFlagBits2::eComputeShader,
-                                        .srcAccessMask = vk::AccessFlagBits2::eShaderStorageWrite,
-                                        .dstStageMask = vk::PipelineStageFlagBits2::eHost, .dstAccessMask = vk::AccessFlagBits2::eHostRead};
-        cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &toHost});
+        recordHostReadBarrier(cmd, vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
     });
     const auto* out = static_cast<const float*>(distances.mapped);
     return std::vector<float>(out, out + query.size());

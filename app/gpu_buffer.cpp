@@ -11,6 +11,12 @@ void checkStorageBufferRange(const GpuContext& gpu, std::uint64_t bytes, const s
     }
 }
 
+void recordHostReadBarrier(vk::CommandBuffer commands, vk::PipelineStageFlags2 stages, vk::AccessFlags2 access) {
+    const vk::MemoryBarrier2 toHost{.srcStageMask = stages, .srcAccessMask = access, .dstStageMask = vk::PipelineStageFlagBits2::eHost,
+                                    .dstAccessMask = vk::AccessFlagBits2::eHostRead};
+    commands.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &toHost});
+}
+
 GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what) {
     GpuBuffer b;
     b.size = size;

@@ -27,6 +27,10 @@ GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::Buffe
 // maxStorageBufferRange (what one storage-buffer binding can see).
 void checkStorageBufferRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what);
 
+// A barrier making writes by `stages` (of kind `access`) visible to host reads of mapped memory,
+// recorded before a readback's fence is waited on.
+void recordHostReadBarrier(vk::CommandBuffer commands, vk::PipelineStageFlags2 stages, vk::AccessFlags2 access);
+
 template <class T>
 GpuBuffer createHostBufferWith(const GpuContext& gpu, std::span<const T> data, vk::BufferUsageFlags usage, const std::string& what) {
     GpuBuffer b = createHostBuffer(gpu, data.size_bytes(), usage, what);

@@ -5,16 +5,15 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <optional>
 #include <span>
 #include <vector>
 
+#include "bvh_builder.h"
 #include "gpu_buffer.h"
 #include "gpu_context.h"
-#include "bvh_builder.h"
 #include "gpu_types.h"
-#include "object_bounds.h"
 #include "image_io.h"
+#include "object_bounds.h"
 #include "render_target.h"
 #include "scene_buffers.h"
 #include "scene.h"

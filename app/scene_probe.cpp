@@ -82,10 +82,7 @@ std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Trave
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipelineLayout, 0, *set, {});
         cmd.pushConstants<gpu::SceneProbeParams>(*pipelineLayout, vk::ShaderStageFlagBits::eCompute, 0, push);
         cmd.dispatch(static_cast<std::uint32_t>((query.size() + kGroupSize - 1) / kGroupSize), 1, 1);
-        const vk::MemoryBarrier2 toHost{.srcStageMask = vk::PipelineStageFlagBits2::eComputeShader,
-                                        .srcAccessMask = vk::AccessFlagBits2::eShaderStorageWrite,
-                                        .dstStageMask = vk::PipelineStageFlagBits2::eHost, .dstAccessMask = vk::AccessFlagBits2::eHostRead};
-        cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &toHost});
+        recordHostReadBarrier(cmd, vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
     });
     const auto* out = static_cast<const float*>(results.mapped);
     return std::vector<float>(out, out + query.size());
