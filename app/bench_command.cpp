@@ -59,7 +59,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     AccelerationOptions acceleration;
     if (c.bounds != "scene") acceleration.bounds = parseBoundKind(c.bounds, "--configs bounds");
     acceleration.bvh = parseBvhKind(c.bvh, "--configs bvh");
-    if (acceleration.bvh != BvhKind::None) {
+    if (acceleration.bvh != BvhKind::None || c.traversal == "ray") {
         acceleration.traversal = parseTraversal(c.traversal, "--configs traversal");
         // The paper's variant is its builder with its query; hart's are binned SAH with pruning.
         acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;

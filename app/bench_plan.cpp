@@ -22,24 +22,34 @@ std::vector<std::string> splitList(const std::string& text, char separator) {
     return out;
 }
 
-// Every camera x bounds x BVH configuration; "none" BVH once, whatever the traversals.
+// Every camera x bounds x BVH configuration. The distance queries (paper, pruned, nearest) need a
+// BVH, so "none" BVH runs them once as brute force; ray culling runs with or without one, and
+// once per BVH whatever the bounds (it uses both of every object's bounds, not the early out).
 void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>& cameras, const std::vector<std::string>& bounds,
               const std::vector<std::string>& bvhs, const std::vector<std::string>& traversals, std::uint32_t width,
               std::uint32_t height) {
+    const bool withRay = std::find(traversals.begin(), traversals.end(), "ray") != traversals.end();
     for (const std::string& camera : cameras) {
         for (const std::string& bvh : bvhs) {
-            const std::vector<std::string> noTraversal{"none"};
-            for (const std::string& traversal : bvh == "none" ? noTraversal : traversals) {
+            std::vector<std::string> queries{"none"};
+            if (bvh != "none") {
+                queries.clear();
+                for (const std::string& t : traversals) {
+                    if (t != "ray") queries.push_back(t);
+                }
+            }
+            for (const std::string& traversal : queries) {
                 for (const std::string& b : bounds) plan.cases.push_back({scene, camera, b, bvh, traversal, width, height});
             }
+            if (withRay) plan.cases.push_back({scene, camera, bounds.front(), bvh, "ray", width, height});
         }
     }
 }
 
 const std::vector<std::string> kNoBvh{"none"};
 const std::vector<std::string> kAllBvh{"none", "sphere", "box"};
-const std::vector<std::string> kAllTraversals{"paper", "pruned"};
-const std::vector<std::string> kKnownTraversals{"paper", "pruned", "nearest"};
+const std::vector<std::string> kAllTraversals{"paper", "pruned", "ray"};
+const std::vector<std::string> kKnownTraversals{"paper", "pruned", "nearest", "ray"};
 
 std::vector<std::string> orDefault(const std::vector<std::string>& axis, const std::vector<std::string>& fallback) {
     return axis.empty() ? fallback : axis;
@@ -65,7 +75,7 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 } // namespace
 
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
-    const std::string bvhPart = bvh == "none" ? "" : "-bvh" + bvh + "-" + traversal;
+    const std::string bvhPart = bvh == "none" ? (traversal == "ray" ? "-ray" : "") : "-bvh" + bvh + "-" + traversal;
     return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + "-" + std::to_string(width) + "x" + std::to_string(height);
 }
 
@@ -140,7 +150,7 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
             plan.scenes.push_back(randomScene({.count = count, .seed = 1, .layout = RandomSceneOptions::Layout::Uniform, .nonOverlapping = true}));
             const std::vector<std::string> bvhs = count <= 256 ? std::vector<std::string>{"none", "box"} : std::vector<std::string>{"box"};
             addCases(plan, plan.scenes.size() - 1, {"main"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, bvhs),
-                     orDefault(request.axes.traversal, {"pruned", "nearest"}), w, h);
+                     orDefault(request.axes.traversal, {"pruned", "nearest", "ray"}), w, h);
         }
     } else {
         throw std::runtime_error("--suite " + plan.suite + ": expected paper, quick or scaling");

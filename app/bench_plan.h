@@ -14,12 +14,13 @@ struct BenchCase {
     std::string camera;
     std::string bounds;         // none, sphere, box, or "scene" (each object's own)
     std::string bvh = "none";   // none, sphere, box
-    std::string traversal = "none"; // with a BVH: paper (the paper's builder and query) or pruned (binned SAH, branch and bound)
+    std::string traversal = "none"; // with a BVH: paper (the paper's builder and query), pruned or nearest (binned SAH,
+                                    // branch and bound); ray (ray-versus-bound culling) with or without one
     std::uint32_t width = 600;
     std::uint32_t height = 600;
 
     // A file-name-safe identifier, unique within a run:
-    // <scene>-<camera>-<bounds>[-bvh<kind>-<traversal>]-<W>x<H>.
+    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>]-<W>x<H>.
     std::string id(const std::vector<Scene>& scenes) const;
 };
 

@@ -62,8 +62,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
         ->check(CLI::PositiveNumber);
     render->add_option("--bvh", o.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
     render->add_option("--bvh-traversal", o.bvhTraversal,
-                       "pruned (the paper's query, nearest first, branch and bound), paper, or nearest (down to the leaves' bounds)")
-        ->check(CLI::IsMember({"paper", "pruned", "nearest"}));
+                       "pruned (the paper's query, nearest first, branch and bound), paper, nearest (down to the leaves' bounds), "
+                       "or ray (ray-versus-bound culling: each ray marches only through the bounds it crosses; also without --bvh)")
+        ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
     render->add_option("--bvh-build", o.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
     render->add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
@@ -117,7 +118,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["bound_threshold"] = prepared.scene.march.boundThreshold;
         stats["bounds_ms"] = prepared.boundsMs;
         stats["bvh"] = o.bvh;
-        stats["bvh_traversal"] = prepared.bvh ? o.bvhTraversal : "none";
+        stats["bvh_traversal"] = traversalName(prepared.traversal);
         if (prepared.bvh) {
             stats["bvh_build"] = o.bvhBuild;
             stats["bvh_build_ms"] = prepared.bvh->buildMs;

@@ -74,7 +74,9 @@ void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool recor
 }
 
 const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
-    if (requested.traversal != Traversal::Linear && !buffers.hasBvh) throw std::invalid_argument("Renderer: a BVH traversal needs a BVH");
+    if (requested.traversal != Traversal::Linear && requested.traversal != Traversal::Ray && !buffers.hasBvh) {
+        throw std::invalid_argument("Renderer: a BVH traversal needs a BVH");
+    }
     TraceVariant variant = requested;
     variant.bvhNodeBound = buffers.bvhNodeBound;
     auto it = pipelines.find(variant);

@@ -32,12 +32,10 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound) {
     g.params0 = params.a;
     g.params1 = params.b;
     g.color = glm::vec4(object.color, object.scale);
-    if (object.bound == BoundKind::Sphere) {
-        g.boundA = glm::vec4(bound.sphereCentre, bound.sphereRadius);
-    } else if (object.bound == BoundKind::Box) {
-        g.boundA = glm::vec4(0.5f * (bound.boxMin + bound.boxMax), 0.0f);
-        g.boundB = glm::vec4(0.5f * (bound.boxMax - bound.boxMin), 0.0f);
-    }
+    // Both bounds go up whatever the early out: ray culling uses both (an empty bound is all zero).
+    g.boundSphere = glm::vec4(bound.sphereCentre, bound.sphereRadius);
+    g.boundBoxCentre = glm::vec4(0.5f * (bound.boxMin + bound.boxMax), 0.0f);
+    g.boundBoxHalf = glm::vec4(0.5f * (bound.boxMax - bound.boxMin), 0.0f);
     g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), 0u, 0u);
     return g;
 }

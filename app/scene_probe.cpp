@@ -59,6 +59,7 @@ const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
 
 std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Traversal traversal) {
     if (query.empty()) return {};
+    if (traversal == Traversal::Ray) throw std::invalid_argument("SceneProbe: ray culling is a march, not a distance query");
     if (traversal != Traversal::Linear && !buffers.hasBvh) throw std::invalid_argument("SceneProbe: a BVH traversal needs a BVH");
     if (query.size() > capacity) {
         capacity = query.size();

@@ -37,7 +37,8 @@ Traversal parseTraversal(const std::string& name, const std::string& flag) {
     if (name == "paper") return Traversal::Paper;
     if (name == "pruned") return Traversal::Pruned;
     if (name == "nearest") return Traversal::Nearest;
-    badValue(flag, name, "paper, pruned or nearest");
+    if (name == "ray") return Traversal::Ray;
+    badValue(flag, name, "paper, pruned, nearest or ray");
 }
 
 BvhBuildMethod parseBvhBuild(const std::string& name, const std::string& flag) {
@@ -70,6 +71,7 @@ const char* traversalName(Traversal traversal) {
     case Traversal::Paper: return "paper";
     case Traversal::Pruned: return "pruned";
     case Traversal::Nearest: return "nearest";
+    case Traversal::Ray: return "ray";
     }
     return "?";
 }
@@ -84,8 +86,9 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
     if (options.boundThreshold) scene.march.boundThreshold = *options.boundThreshold;
 
     const bool withBvh = options.bvh != BvhKind::None;
+    const bool culled = options.traversal == Traversal::Ray;
     const auto start = std::chrono::steady_clock::now();
-    prepared.bounds = computeObjectBounds(scene, options.estimator, gpu, withBvh);
+    prepared.bounds = computeObjectBounds(scene, options.estimator, gpu, withBvh || culled);
     prepared.boundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (withBvh) {
         BvhBuildOptions build{.method = options.bvhBuild,
@@ -94,6 +97,8 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
         else if (options.bvhBuild == BvhBuildMethod::Paper) build.maxLeafSize = 1;
         prepared.bvh = buildBvh(bvhInputs(scene, prepared.bounds), build);
         prepared.traversal = options.traversal;
+    } else if (culled) {
+        prepared.traversal = Traversal::Ray; // culling needs no BVH: every object's bound is tested
     }
     return prepared;
 }

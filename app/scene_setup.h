@@ -21,7 +21,7 @@ struct AccelerationOptions {
     BoundEstimator estimator = BoundEstimator::Auto;
     std::optional<float> boundThreshold;      // overrides the scene's march.bound_threshold
     BvhKind bvh = BvhKind::None;
-    Traversal traversal = Traversal::Pruned;  // with a BVH; brute force (Linear) without
+    Traversal traversal = Traversal::Pruned;  // with a BVH; without one, Ray still culls, others mean brute force
     BvhBuildMethod bvhBuild = BvhBuildMethod::BinnedSah;
     std::uint32_t bvhLeafSize = 0;            // 0: the method's default (paper: 1)
 };

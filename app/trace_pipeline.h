@@ -16,13 +16,14 @@ enum class Traversal : std::uint32_t {
     Paper = gpu::kTraversalPaper,   // the paper's BVH query
     Pruned = gpu::kTraversalPruned, // the paper's query, nearest first, branch and bound
     Nearest = gpu::kTraversalNearest, // branch and bound down to the leaves' bounds
+    Ray = gpu::kTraversalRay,         // ray-versus-bound culling, through the BVH when there is one
 };
 
 struct TraceVariant {
     Shading shading = Shading::Paper;
     bool recordCost = false; // write a PixelCost per pixel (the counting pass, never the timed one)
     Traversal traversal = Traversal::Linear;
-    std::uint32_t bvhNodeBound = gpu::kBvhBox; // kBvhSphere or kBvhBox: the renderer's BVH decides
+    std::uint32_t bvhNodeBound = gpu::kBvhBox; // kBvhNone, kBvhSphere or kBvhBox: the renderer's BVH decides
 
     auto operator<=>(const TraceVariant&) const = default;
 };

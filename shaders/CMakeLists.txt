@@ -9,6 +9,8 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_query.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/camera_ray.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/march.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/ray_interval.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/ray_cull.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
 )
 set(HART_SHADERS fullscreen.vert trace.frag probe.comp scene_probe.comp)

@@ -46,6 +46,9 @@ HART_CONST(uint, kShadingPaper, 0u);
 HART_CONST(uint, kShadingLit, 1u);
 HART_CONST(uint, kShadingSteps, 2u);
 
+// No object (a miss), in PixelCost.objectIndex and the march's result.
+HART_CONST(uint, kNoObject, 0xffffffffu);
+
 // PixelCost.flags bits.
 HART_CONST(uint, kCostHit, 1u);
 HART_CONST(uint, kCostStepLimit, 2u);   // the march ran out of steps (counted as a miss)
@@ -71,8 +74,11 @@ struct GpuObject {
     vec4 params0;        // primitive parameters, packed per type by app/scene_gpu.cpp
     vec4 params1;
     vec4 color;          // rgb, w = uniform scale (object-space distance * scale = world distance)
-    vec4 boundA;         // object space; sphere: centre xyz, radius w; box: centre xyz
-    vec4 boundB;         // box: half extents xyz
+    // Both object-space bounds, whichever the early out uses (info.y): ray culling intersects the
+    // ray with both. All zero when not computed (an object without an early out, no culling).
+    vec4 boundSphere;    // centre xyz, radius w
+    vec4 boundBoxCentre; // centre xyz
+    vec4 boundBoxHalf;   // half extents xyz
     uvec4 info;          // x = primitive type, y = bound kind (kBound*), zw unused
 };
 
@@ -86,6 +92,9 @@ HART_CONST(uint, kTraversalLinear, 0u);  // every object at every step (brute fo
 HART_CONST(uint, kTraversalPaper, 1u);   // the paper's BVH: node distance outside, both children inside
 HART_CONST(uint, kTraversalPruned, 2u);  // the paper's query with nearest-first branch and bound
 HART_CONST(uint, kTraversalNearest, 3u); // branch and bound down to the leaves' bounds
+HART_CONST(uint, kTraversalRay, 4u);     // ray-versus-bound intervals; only objects whose interval holds t
+// Object intervals one ray keeps at once (ray culling); more are gathered again further along the ray.
+HART_CONST(uint, kRayCullListSize, 16u);
 // Deepest BVH the traversal stack holds (the builder's trees are far shallower).
 HART_CONST(uint, kBvhMaxDepth, 64u);
 
@@ -138,11 +147,11 @@ struct SceneProbeParams {
 #ifdef __cplusplus
 static_assert(sizeof(ProbeParams) == 48);
 static_assert(sizeof(SceneProbeParams) == 32);
-static_assert(sizeof(GpuObject) == 144);
+static_assert(sizeof(GpuObject) == 160);
 static_assert(offsetof(GpuObject, params0) == 48);
 static_assert(offsetof(GpuObject, color) == 80);
-static_assert(offsetof(GpuObject, boundA) == 96);
-static_assert(offsetof(GpuObject, info) == 128);
+static_assert(offsetof(GpuObject, boundSphere) == 96);
+static_assert(offsetof(GpuObject, info) == 144);
 static_assert(sizeof(FrameParams) == 112);
 static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);

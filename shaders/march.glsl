@@ -8,6 +8,7 @@ struct MarchResult {
     float t;        // distance along the ray of the last sample
     uint steps;     // scene-distance evaluations made
     uint flags;     // kCostHit, kCostStepLimit, kCostNonFinite
+    uint object;    // the object hit when the march knows it, else kNoObject
 };
 
 // Steps t by the scene distance; a hit when that distance is below the hit epsilon, a miss when
@@ -18,12 +19,12 @@ MarchResult march(vec3 origin, vec3 direction, float hitEpsilon, float maxDistan
     float t = 0.0;
     for (uint step = 0u; step < maxSteps; ++step) {
         float d = sceneQuery(origin + t * direction, objectCount, boundThreshold);
-        if (d < hitEpsilon) return MarchResult(t, step + 1u, kCostHit);
-        if (isnan(d) || isinf(d)) return MarchResult(t, step + 1u, kCostNonFinite);
+        if (d < hitEpsilon) return MarchResult(t, step + 1u, kCostHit, kNoObject);
+        if (isnan(d) || isinf(d)) return MarchResult(t, step + 1u, kCostNonFinite, kNoObject);
         t += d;
-        if (t > maxDistance) return MarchResult(t, step + 1u, 0u);
+        if (t > maxDistance) return MarchResult(t, step + 1u, 0u, kNoObject);
     }
-    return MarchResult(t, maxSteps, kCostStepLimit);
+    return MarchResult(t, maxSteps, kCostStepLimit, kNoObject);
 }
 
 #endif

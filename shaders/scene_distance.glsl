@@ -18,10 +18,10 @@ vec3 toObjectSpace(uint i, vec3 p) {
                 dot(objects[i].worldToObject2.xyz, p) + objects[i].worldToObject2.w);
 }
 
-// Distance to an object's early-out bound, in object space.
-float boundDistance(uint kind, vec3 p, vec4 a, vec4 b) {
-    if (kind == kBoundSphere) return length(p - a.xyz) - a.w;
-    return sdBox(p - a.xyz, b.xyz);
+// Distance to object i's early-out bound, in object space.
+float boundDistance(uint i, uint kind, vec3 p) {
+    if (kind == kBoundSphere) return length(p - objects[i].boundSphere.xyz) - objects[i].boundSphere.w;
+    return sdBox(p - objects[i].boundBoxCentre.xyz, objects[i].boundBoxHalf.xyz);
 }
 
 // The object's own SDF, no early out. The uniform scale takes it back to world units.
@@ -38,7 +38,7 @@ float objectDistance(uint i, vec3 p, float boundThreshold) {
     uint kind = objects[i].info.y;
     if (kind != kBoundNone) {
         g_boundEvals += 1u;
-        float b = boundDistance(kind, q, objects[i].boundA, objects[i].boundB) * scale;
+        float b = boundDistance(i, kind, q) * scale;
         if (b >= boundThreshold) return b;
     }
     g_sdfEvals += 1u;

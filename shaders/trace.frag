@@ -13,6 +13,7 @@ layout(std430, set = 0, binding = kBindingPixelCosts) writeonly buffer PixelCost
 
 #include "camera_ray.glsl"
 #include "march.glsl"
+#include "ray_cull.glsl"
 #include "shading.glsl"
 
 layout(location = 0) out vec4 outColor;
@@ -22,13 +23,17 @@ void main() {
     vec3 direction = cameraRayDirection(frame, gl_FragCoord.xy);
     uint objectCount = frame.sizes.z;
     float boundThreshold = frame.march.z;
-    MarchResult result = march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
+    MarchResult result = kTraversal == kTraversalRay
+        ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
+        : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
     uint marchSdfEvals = g_sdfEvals;
     uint marchBoundEvals = g_boundEvals;
     uint marchNodesVisited = g_nodesVisited;
 
     bool hit = (result.flags & kCostHit) != 0u;
-    uint object = hit ? sceneClosestObject(origin + result.t * direction, objectCount) : 0xffffffffu;
+    uint object = !hit ? kNoObject
+                : result.object != kNoObject ? result.object
+                : sceneClosestObject(origin + result.t * direction, objectCount);
     vec3 color = frame.background.rgb;
     if (kShading == kShadingSteps) {
         color = shadeSteps(result.steps);

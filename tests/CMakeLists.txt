@@ -12,6 +12,7 @@ add_executable(hart_tests
   frame_statistics_test.cpp
   image_diff_test.cpp
   object_bounds_test.cpp
+  ray_cull_test.cpp
   render_test.cpp
   scene_json_test.cpp
   scenegen_test.cpp

@@ -21,7 +21,8 @@ set(HART_GOLDEN_CONFIGS
   "sphere" "--bounds|sphere"
   "box" "--bounds|box"
   "sphere_numerical" "--bounds|sphere|--bound-estimator|numerical"
-  "box_numerical" "--bounds|box|--bound-estimator|numerical")
+  "box_numerical" "--bounds|box|--bound-estimator|numerical"
+  "ray" "--bvh-traversal|ray")
 # The scene-wide BVH, for the paper's BVH scenes: binned SAH with the pruned traversal (hart's
 # default), and the paper's own builder and traversal.
 set(HART_BVH_SCENES low medium high)
@@ -31,7 +32,9 @@ set(HART_BVH_CONFIGS
   "bvh_box_over_sphere_bounds" "--bvh|box|--bounds|sphere"
   "bvh_box_nearest" "--bvh|box|--bvh-traversal|nearest"
   "bvh_sphere_paper" "--bvh|sphere|--bvh-build|paper|--bvh-traversal|paper"
-  "bvh_box_paper" "--bvh|box|--bvh-build|paper|--bvh-traversal|paper")
+  "bvh_box_paper" "--bvh|box|--bvh-build|paper|--bvh-traversal|paper"
+  "bvh_box_ray" "--bvh|box|--bvh-traversal|ray"
+  "bvh_sphere_ray" "--bvh|sphere|--bvh-traversal|ray")
 set(HART_MAX_HIT_DELTA 8)
 # The Mandelbulb's distance is an estimate, not a 1-Lipschitz SDF: when an acceleration changes
 # a grazing ray's step sequence, it can settle in a neighbouring crevice and shade differently,

@@ -22,7 +22,7 @@ from pathlib import Path
 CONFIG_FIELDS = ("bounds", "bvh", "traversal")
 # Display order of known values; others follow alphabetically.
 VALUE_ORDER = {"bounds": ["none", "sphere", "box", "scene"], "bvh": ["none", "sphere", "box"],
-               "traversal": ["none", "paper", "pruned"]}
+               "traversal": ["none", "paper", "pruned", "nearest", "ray"]}
 PLOT_PREFIXES = ("frame_time-", "speedup", "paper_medians", "paper_best_2core", "scaling-")
 
 

@@ -1,0 +1,223 @@
+// Ray-versus-bound culling (issue 7): before marching, the ray is intersected analytically with
+// every bound it can reach - through the BVH when there is one, node by node, nearest first - and
+// keeps each object's interval [enter, exit] of t in which it can be hit. The march starts at the
+// first entry, evaluates at each step only the objects whose interval holds t, jumps across gaps
+// to the next entry, drops an object as soon as its SDF proves the ray leaves its bound before
+// reaching it, and ends after the last exit. A ray that misses every bound evaluates no SDF.
+// With a BVH the tree is opened lazily, front to back, only as far as the ray has got, so a ray
+// that hits early never visits the nodes behind the hit. The list is bounded (kRayCullListSize):
+// where more objects reach one t than it holds, that step falls back to the full scene distance.
+#ifndef HART_RAY_CULL_GLSL
+#define HART_RAY_CULL_GLSL
+
+#include "bvh_traversal.glsl"
+#include "ray_interval.glsl"
+
+const float kNoEntry = 1e30;
+
+// The objects the ray is known to reach, unordered. Each keeps the t up to which the ray is
+// proven clear of it (its entry until first evaluated, then t + its distance at the last
+// evaluation) and its exit; it is done once that clear point passes its exit.
+uint g_cullObject[kRayCullListSize];
+float g_cullClear[kRayCullListSize];
+float g_cullExit[kRayCullListSize];
+uint g_cullCount = 0u;
+
+// The BVH nodes not yet opened, each with the t at which the ray enters it. Every object not yet
+// in the list lies in one of them, so the list holds every object entered before the smallest
+// of those t (the horizon).
+uint g_cullStack[kBvhMaxDepth + 1u];
+float g_cullStackEnter[kBvhMaxDepth + 1u];
+uint g_cullTop = 0u;
+
+// Object i's interval along the ray, both of its bounds intersected, each grown by pad (world
+// units) so that a ray passing within the hit epsilon of the surface still reaches it.
+vec2 objectInterval(uint i, vec3 origin, vec3 direction, float pad) {
+    g_boundEvals += 1u;
+    vec3 o = toObjectSpace(i, origin);
+    vec3 d = vec3(dot(objects[i].worldToObject0.xyz, direction), dot(objects[i].worldToObject1.xyz, direction),
+                  dot(objects[i].worldToObject2.xyz, direction));
+    float objectPad = pad / objects[i].color.w;
+    vec4 sphere = objects[i].boundSphere;
+    vec2 s = raySphereInterval(o, d, sphere.xyz, sphere.w + objectPad);
+    vec3 centre = objects[i].boundBoxCentre.xyz, halfExtent = objects[i].boundBoxHalf.xyz + objectPad;
+    vec2 b = rayBoxInterval(o, safeInverse(d), centre - halfExtent, centre + halfExtent);
+    return vec2(max(s.x, b.x), min(s.y, b.y));
+}
+
+bool candidateLive(uint j) { return g_cullClear[j] <= g_cullExit[j]; }
+
+void appendCandidate(uint object, float enter, float exit) {
+    g_cullObject[g_cullCount] = object;
+    g_cullClear[g_cullCount] = enter;
+    g_cullExit[g_cullCount] = exit;
+    g_cullCount += 1u;
+}
+
+void removeDoneCandidates() {
+    uint kept = 0u;
+    for (uint j = 0u; j < g_cullCount; ++j) {
+        if (!candidateLive(j)) continue;
+        g_cullObject[kept] = g_cullObject[j];
+        g_cullClear[kept] = g_cullClear[j];
+        g_cullExit[kept] = g_cullExit[j];
+        ++kept;
+    }
+    g_cullCount = kept;
+}
+
+// Without a BVH: every object's interval from t on. When more reach the ray than the list holds,
+// the nearest entries are kept and the returned horizon is the first entry left out.
+float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint objectCount, float pad) {
+    g_cullCount = 0u;
+    float horizon = kNoEntry;
+    for (uint i = 0u; i < objectCount; ++i) {
+        vec2 span = objectInterval(i, origin, direction, pad);
+        float enter = max(span.x, t);
+        if (enter > min(span.y, tMax)) continue;
+        if (g_cullCount < kRayCullListSize) { appendCandidate(i, enter, span.y); continue; }
+        uint farthest = 0u;
+        for (uint j = 1u; j < kRayCullListSize; ++j) {
+            if (g_cullClear[j] > g_cullClear[farthest]) farthest = j;
+        }
+        if (enter >= g_cullClear[farthest]) { horizon = min(horizon, enter); continue; }
+        horizon = min(horizon, g_cullClear[farthest]);
+        g_cullObject[farthest] = i;
+        g_cullClear[farthest] = enter;
+        g_cullExit[farthest] = span.y;
+    }
+    return horizon;
+}
+
+// Node bounds hold the objects' world boxes, which hold their rotated, grown object-space bounds
+// only when grown by up to sqrt(3) pad: nodes are grown by 2 pad.
+void pushNodeIfReached(uint n, vec3 origin, vec3 direction, vec3 invDirection, float t, float tMax, float pad) {
+    g_nodesVisited += 1u;
+    float nodePad = 2.0 * pad;
+    vec2 span = kBvhNodeBound == kBvhSphere
+        ? raySphereInterval(origin, direction, nodes[n].boundA.xyz, nodes[n].boundA.w + nodePad)
+        : rayBoxInterval(origin, invDirection, nodes[n].boundA.xyz - nodePad, nodes[n].boundB.xyz + nodePad);
+    float enter = max(span.x, t);
+    if (enter > min(span.y, tMax)) return;
+    g_cullStack[g_cullTop] = n;
+    g_cullStackEnter[g_cullTop] = enter;
+    g_cullTop += 1u;
+}
+
+float stackHorizon() {
+    float h = kNoEntry;
+    for (uint k = 0u; k < g_cullTop; ++k) h = min(h, g_cullStackEnter[k]);
+    return h;
+}
+
+// Opens BVH nodes, nearest child on top, until the horizon is past t; where the list is empty,
+// t moves straight on to the horizon (nothing lies before it). Returns the horizon, at or before
+// t only when the list is too full to take the next leaf.
+float openNodesUpTo(inout float t, vec3 origin, vec3 direction, float tMax, float pad) {
+    removeDoneCandidates();
+    vec3 invDirection = safeInverse(direction);
+    while (g_cullTop > 0u) {
+        // The top is usually the nearest node; the whole stack is scanned only when it is past t.
+        if (g_cullStackEnter[g_cullTop - 1u] > t) {
+            float horizon = stackHorizon();
+            if (horizon > t) {
+                if (g_cullCount > 0u || horizon > tMax) return horizon;
+                t = horizon;
+            }
+        }
+        uint n = g_cullStack[g_cullTop - 1u];
+        uint count = nodes[n].link.y;
+        if (count > 0u) {
+            if (g_cullCount + count > kRayCullListSize) return stackHorizon();
+            g_cullTop -= 1u;
+            uint first = nodes[n].link.x;
+            for (uint i = first; i < first + count; ++i) {
+                vec2 span = objectInterval(i, origin, direction, pad);
+                float enter = max(span.x, t);
+                if (enter <= min(span.y, tMax)) appendCandidate(i, enter, span.y);
+            }
+            continue;
+        }
+        g_cullTop -= 1u;
+        uint left = n + 1u, right = nodes[n].link.x;
+        // Far child first, so the near one is opened next: the order only affects speed.
+        uint before = g_cullTop;
+        pushNodeIfReached(left, origin, direction, invDirection, t, tMax, pad);
+        pushNodeIfReached(right, origin, direction, invDirection, t, tMax, pad);
+        if (g_cullTop == before + 2u && g_cullStackEnter[before] < g_cullStackEnter[before + 1u]) {
+            uint node = g_cullStack[before];
+            float enter = g_cullStackEnter[before];
+            g_cullStack[before] = g_cullStack[before + 1u];
+            g_cullStackEnter[before] = g_cullStackEnter[before + 1u];
+            g_cullStack[before + 1u] = node;
+            g_cullStackEnter[before + 1u] = enter;
+        }
+    }
+    return kNoEntry;
+}
+
+// The full scene distance, for a step where the list cannot hold every object around t.
+float fullSceneDistance(vec3 p, uint objectCount, float boundThreshold, bool throughBvh) {
+    if (throughBvh) return bvhDistanceBranchAndBound(p, boundThreshold, false);
+    return sceneDistance(p, objectCount, boundThreshold);
+}
+
+uint fullSceneClosestObject(vec3 p, uint objectCount, bool throughBvh) {
+    return throughBvh ? bvhClosestObject(p) : closestObject(p, objectCount);
+}
+
+// The march of march.glsl with culling: the same hit test (an object's distance below the hit
+// epsilon) and step limit. Each step evaluates only the objects whose clear point the ray has
+// reached, and moves to the nearest clear point or the horizon, whichever comes first: each
+// object is stepped by its own distance, not by the minimum over all of them.
+MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, uint objectCount,
+                        float boundThreshold, bool throughBvh) {
+    float t = 0.0;
+    float horizon;
+    g_cullCount = 0u;
+    if (throughBvh) {
+        g_cullTop = 0u;
+        pushNodeIfReached(0u, origin, direction, safeInverse(direction), t, maxDistance, hitEpsilon);
+        horizon = stackHorizon();
+    } else {
+        horizon = gatherAllObjects(origin, direction, t, maxDistance, objectCount, hitEpsilon);
+    }
+    uint steps = 0u;
+    while (steps < maxSteps) {
+        if (horizon <= t) {
+            horizon = throughBvh ? openNodesUpTo(t, origin, direction, maxDistance, hitEpsilon)
+                                 : gatherAllObjects(origin, direction, t, maxDistance, objectCount, hitEpsilon);
+        }
+        if (t > maxDistance || (g_cullCount == 0u && horizon >= kNoEntry)) return MarchResult(t, steps, 0u, kNoObject);
+        ++steps;
+        vec3 p = origin + t * direction;
+        if (horizon <= t) {
+            // More objects reach t than the list holds: one step by the full scene distance.
+            float d = fullSceneDistance(p, objectCount, boundThreshold, throughBvh);
+            if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, fullSceneClosestObject(p, objectCount, throughBvh));
+            if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);
+            t += d;
+            continue;
+        }
+        float next = horizon;
+        for (uint j = 0u; j < g_cullCount; ++j) {
+            if (!candidateLive(j)) continue;
+            if (g_cullClear[j] <= t) {
+                uint object = g_cullObject[j];
+                g_sdfEvals += 1u;
+                float d = exactObjectDistance(object, p);
+                if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, object);
+                if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);
+                // Past its exit the ray cannot reach it any more: done with it.
+                g_cullClear[j] = t + d;
+                if (!candidateLive(j)) continue;
+            }
+            next = min(next, g_cullClear[j]);
+        }
+        if (next >= kNoEntry) return MarchResult(t, steps, 0u, kNoObject);
+        t = next;
+    }
+    return MarchResult(t, maxSteps, kCostStepLimit, kNoObject);
+}
+
+#endif

@@ -1,0 +1,140 @@
+// Ray-versus-bound culling (the ray traversal) on the device: the same hits as brute force, zero
+// SDF evaluations for rays that miss every bound, and the fallbacks (a full candidate list,
+// a camera inside an object, the step limit) behave as the plain march does.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bvh_builder.h"
+#include "cost_summary.h"
+#include "gpu_context.h"
+#include "random_scene.h"
+#include "renderer.h"
+#include "scene_setup.h"
+
+namespace hart {
+namespace {
+
+class RayCullTest : public ::testing::Test {
+protected:
+    void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u) << "validation messages were printed above"; }
+
+    // Renders with brute force, the given traversal and BVH kind; returns the costs.
+    std::vector<gpu::PixelCost> render(const Scene& scene, BvhKind bvh, Traversal traversal, std::uint32_t size) {
+        AccelerationOptions options;
+        options.bvh = bvh;
+        options.traversal = traversal;
+        const PreparedScene prepared = prepareScene(scene, options, gpu);
+        Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
+        return renderer.render(scene.cameras.front(), size, size, {.recordCost = true, .traversal = prepared.traversal}).costs;
+    }
+
+    GpuContext gpu{GpuContextOptions{}};
+};
+
+Scene sphereScene(float radius, float distance) {
+    Scene scene;
+    scene.name = "sphere";
+    scene.objects.push_back({.type = PrimitiveType::Sphere, .params = {radius}, .color = {1, 0, 0}});
+    scene.cameras.push_back({.name = "axis", .position = {0, 0, distance}, .forward = {0, 0, -1}, .fovYDegrees = 60.0f});
+    return scene;
+}
+
+bool hit(const gpu::PixelCost& c) { return (c.flags & gpu::kCostHit) != 0u; }
+
+// Pixels hit by one and not the other.
+std::size_t hitMismatches(const std::vector<gpu::PixelCost>& a, const std::vector<gpu::PixelCost>& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) n += hit(a[i]) != hit(b[i]);
+    return n;
+}
+
+TEST_F(RayCullTest, MissRaysEvaluateNoSdf) {
+    const Scene scene = sphereScene(1.0f, 4.0f);
+    const auto costs = render(scene, BvhKind::None, Traversal::Ray, 100);
+    const CostSummary cost = summarizeCosts(costs);
+    EXPECT_GT(cost.hitPixels, 0u);
+    // A ray evaluates the sphere only when it crosses its bound grown by the hit epsilon: every
+    // other miss costs nothing but the interval test.
+    std::size_t evaluatingMisses = 0;
+    for (const gpu::PixelCost& c : costs) {
+        if (!hit(c) && c.sdfEvals > 0) ++evaluatingMisses;
+    }
+    EXPECT_LT(evaluatingMisses, cost.missPixels / 100) << "misses that evaluated the SDF";
+    EXPECT_EQ(costs.front().sdfEvals, 0u); // the corner
+    EXPECT_EQ(costs.front().steps, 0u);
+    EXPECT_EQ(costs.front().boundEvals, 1u);
+}
+
+TEST_F(RayCullTest, SphereHitsMatchBruteForce) {
+    const Scene scene = sphereScene(1.0f, 4.0f);
+    const auto brute = render(scene, BvhKind::None, Traversal::Linear, 120);
+    const auto culled = render(scene, BvhKind::None, Traversal::Ray, 120);
+    EXPECT_LE(hitMismatches(brute, culled), 2u);
+    // Rays start at the bound's entry, a hair from the surface.
+    EXPECT_LT(summarizeCosts(culled).meanStepsHit, summarizeCosts(brute).meanStepsHit);
+}
+
+TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
+    for (const auto layout : {RandomSceneOptions::Layout::Uniform, RandomSceneOptions::Layout::Clustered}) {
+        Scene scene = randomScene({.count = 300, .seed = 7, .layout = layout});
+        const auto brute = render(scene, BvhKind::None, Traversal::Linear, 96);
+        const std::size_t hits = summarizeCosts(brute).hitPixels;
+        ASSERT_GT(hits, 100u) << layoutName(layout);
+        for (const BvhKind bvh : {BvhKind::None, BvhKind::Box, BvhKind::Sphere}) {
+            const auto culled = render(scene, bvh, Traversal::Ray, 96);
+            EXPECT_LE(hitMismatches(brute, culled), 8u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+        }
+    }
+}
+
+// More overlapping bounds around one t than the candidate list holds: the step falls back to
+// the full scene distance and still finds the same surface.
+TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
+    Scene scene = sphereScene(1.0f, 6.0f);
+    scene.objects.clear();
+    for (std::uint32_t i = 0; i < 3 * gpu::kRayCullListSize; ++i) {
+        const float a = 0.37f * float(i);
+        scene.objects.push_back({.type = PrimitiveType::Torus, .params = {1.0f, 0.05f + 0.002f * float(i)},
+                                 .position = {0.02f * std::cos(a), 0.02f * std::sin(a), 0.0f},
+                                 .rotationDegrees = {7.0f * float(i), 11.0f * float(i), 0.0f}, .color = {0, 1, 0}});
+    }
+    const auto brute = render(scene, BvhKind::None, Traversal::Linear, 96);
+    ASSERT_GT(summarizeCosts(brute).hitPixels, 500u);
+    for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
+        const auto culled = render(scene, bvh, Traversal::Ray, 96);
+        EXPECT_LE(hitMismatches(brute, culled), 8u) << "bvh " << bvhKindName(bvh);
+        const CostSummary cost = summarizeCosts(culled);
+        EXPECT_EQ(cost.stepLimitPixels, 0u);
+        // The fallback ran: only a full-scene step evaluates more objects than the list holds.
+        std::uint32_t mostEvals = 0;
+        for (const gpu::PixelCost& c : culled) mostEvals = std::max(mostEvals, c.sdfEvals);
+        EXPECT_GT(mostEvals, 2 * gpu::kRayCullListSize) << "bvh " << bvhKindName(bvh);
+    }
+}
+
+TEST_F(RayCullTest, CameraInsideAnObjectHitsEveryPixel) {
+    const Scene scene = sphereScene(10.0f, 1.0f);
+    for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
+        const CostSummary cost = summarizeCosts(render(scene, bvh, Traversal::Ray, 32));
+        EXPECT_EQ(cost.hitPixels, 32u * 32u);
+        EXPECT_DOUBLE_EQ(cost.meanStepsHit, 1.0);
+    }
+}
+
+TEST_F(RayCullTest, MaxStepsEndsRaysAndIsCounted) {
+    Scene scene = sphereScene(1.0f, 4.0f);
+    scene.march.maxSteps = 1;
+    const auto costs = render(scene, BvhKind::None, Traversal::Ray, 32);
+    const CostSummary cost = summarizeCosts(costs);
+    EXPECT_EQ(cost.hitPixels, 0u);
+    for (const gpu::PixelCost& c : costs) EXPECT_LE(c.steps, 1u);
+    EXPECT_GT(cost.stepLimitPixels, 0u);
+}
+
+} // namespace
+} // namespace hart
