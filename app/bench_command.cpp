@@ -101,7 +101,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
 
     // The counting pass: never timed, so counters cannot perturb the frames above.
     const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal});
-    r.cost = summarizeCosts(counted.costs);
+    r.cost = summarizeCosts(counted.costs, c.width);
     r.image = "images/" + r.id + ".png";
     r.heatmap = "heatmaps/" + r.id + ".png";
     writePng(outDir / r.image, counted.image);

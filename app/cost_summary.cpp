@@ -1,11 +1,36 @@
 #include "cost_summary.h"
 
+#include <algorithm>
+
 namespace hart {
 namespace {
 double ratio(std::uint64_t sum, std::uint64_t count) { return count ? static_cast<double>(sum) / static_cast<double>(count) : 0.0; }
+
+// Sum of steps over sum of (pixels in group x the group's most steps), over groupW x groupH tiles.
+double stepEfficiency(std::span<const gpu::PixelCost> costs, std::uint32_t width, std::uint32_t groupW, std::uint32_t groupH) {
+    if (width == 0 || costs.empty()) return 0.0;
+    const std::uint64_t height = costs.size() / width;
+    std::uint64_t useful = 0, executed = 0;
+    for (std::uint64_t y0 = 0; y0 < height; y0 += groupH) {
+        for (std::uint64_t x0 = 0; x0 < width; x0 += groupW) {
+            std::uint64_t most = 0, sum = 0, count = 0;
+            for (std::uint64_t y = y0; y < std::min<std::uint64_t>(y0 + groupH, height); ++y) {
+                for (std::uint64_t x = x0; x < std::min<std::uint64_t>(x0 + groupW, width); ++x) {
+                    const std::uint32_t steps = costs[y * width + x].steps;
+                    most = std::max<std::uint64_t>(most, steps);
+                    sum += steps;
+                    ++count;
+                }
+            }
+            useful += sum;
+            executed += most * count;
+        }
+    }
+    return executed ? static_cast<double>(useful) / static_cast<double>(executed) : 1.0;
+}
 } // namespace
 
-CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs) {
+CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs, std::uint32_t width) {
     CostSummary s;
     std::uint64_t stepsHit = 0, stepsMiss = 0, evalsHit = 0, evalsMiss = 0, boundEvals = 0, nodesHit = 0, nodesMiss = 0;
     for (const gpu::PixelCost& c : costs) {
@@ -35,6 +60,8 @@ CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs) {
     s.nodesVisitedPerPixel = ratio(nodesHit + nodesMiss, s.pixels);
     s.nodesVisitedPerPixelHit = ratio(nodesHit, s.hitPixels);
     s.nodesVisitedPerPixelMiss = ratio(nodesMiss, s.missPixels);
+    s.simd8StepEfficiency = stepEfficiency(costs, width, 4, 2);
+    s.simd32StepEfficiency = stepEfficiency(costs, width, 8, 4);
     return s;
 }
 
@@ -56,6 +83,8 @@ nlohmann::json toJson(const CostSummary& s) {
         {"bvh_nodes_per_pixel", s.nodesVisitedPerPixel},
         {"bvh_nodes_per_pixel_hit", s.nodesVisitedPerPixelHit},
         {"bvh_nodes_per_pixel_miss", s.nodesVisitedPerPixelMiss},
+        {"simd8_step_efficiency", s.simd8StepEfficiency},
+        {"simd32_step_efficiency", s.simd32StepEfficiency},
     };
 }
 

@@ -27,9 +27,16 @@ struct CostSummary {
     double nodesVisitedPerPixel = 0.0;
     double nodesVisitedPerPixelHit = 0.0;
     double nodesVisitedPerPixelMiss = 0.0;
+    // SIMD lane efficiency of the march loop: useful steps / steps the lanes execute, when a group
+    // of pixels runs in lockstep until its slowest lane ends (1 = no divergence). Groups: 4x2
+    // pixels for lavapipe's 8 lanes, 8x4 for the 32 lanes of most GPUs (the true shapes are the
+    // driver's; these are the usual ones).
+    double simd8StepEfficiency = 0.0;
+    double simd32StepEfficiency = 0.0;
 };
 
-CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs);
+// costs: row-major, width pixels per row.
+CostSummary summarizeCosts(std::span<const gpu::PixelCost> costs, std::uint32_t width);
 
 nlohmann::json toJson(const CostSummary& summary);
 

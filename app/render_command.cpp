@@ -105,7 +105,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     std::string statsText;
     if (!o.stats.empty()) {
         const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal});
-        nlohmann::json stats = toJson(summarizeCosts(counted.costs));
+        nlohmann::json stats = toJson(summarizeCosts(counted.costs, width));
         stats.update(deviceJson(gpu.info));
         stats["scene"] = scene.name;
         stats["camera"] = camera->name;

@@ -8,6 +8,7 @@ add_executable(hart_tests
   bvh_builder_test.cpp
   bvh_traversal_test.cpp
   camera_test.cpp
+  cost_summary_test.cpp
   distance_probe_test.cpp
   frame_statistics_test.cpp
   image_diff_test.cpp

@@ -156,12 +156,12 @@ TEST_F(BvhTraversalTest, RandomSceneImagesMatchBruteForce) {
         return f;
     };
     const FrameResult brute = render(BvhKind::None, Traversal::Linear);
-    const CostSummary bruteCost = summarizeCosts(brute.costs);
+    const CostSummary bruteCost = summarizeCosts(brute.costs, brute.image.width);
     ASSERT_GT(bruteCost.hitPixels, 300u);
     for (auto [kind, traversal] : {std::pair{BvhKind::Box, Traversal::Pruned}, std::pair{BvhKind::Sphere, Traversal::Paper},
                                    std::pair{BvhKind::Box, Traversal::Nearest}}) {
         const FrameResult accelerated = render(kind, traversal);
-        const CostSummary cost = summarizeCosts(accelerated.costs);
+        const CostSummary cost = summarizeCosts(accelerated.costs, accelerated.image.width);
         EXPECT_NEAR(double(cost.hitPixels), double(bruteCost.hitPixels), 8.0);
         EXPECT_LT(cost.sdfEvalsPerPixel, bruteCost.sdfEvalsPerPixel / 10.0) << "the BVH should save most evaluations";
         const imgdiff::DiffStats diff = imgdiff::diffImages(toFloat(accelerated.image), toFloat(brute.image), imgdiff::kDefaultPixelThreshold);

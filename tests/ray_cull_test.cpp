@@ -44,6 +44,8 @@ Scene sphereScene(float radius, float distance) {
     return scene;
 }
 
+constexpr std::uint32_t kSize = 96; // pixels per side
+
 bool hit(const gpu::PixelCost& c) { return (c.flags & gpu::kCostHit) != 0u; }
 
 // Pixels hit by one and not the other.
@@ -55,8 +57,8 @@ std::size_t hitMismatches(const std::vector<gpu::PixelCost>& a, const std::vecto
 
 TEST_F(RayCullTest, MissRaysEvaluateNoSdf) {
     const Scene scene = sphereScene(1.0f, 4.0f);
-    const auto costs = render(scene, BvhKind::None, Traversal::Ray, 100);
-    const CostSummary cost = summarizeCosts(costs);
+    const auto costs = render(scene, BvhKind::None, Traversal::Ray, kSize);
+    const CostSummary cost = summarizeCosts(costs, kSize);
     EXPECT_GT(cost.hitPixels, 0u);
     // A ray evaluates the sphere only when it crosses its bound grown by the hit epsilon: every
     // other miss costs nothing but the interval test.
@@ -72,21 +74,21 @@ TEST_F(RayCullTest, MissRaysEvaluateNoSdf) {
 
 TEST_F(RayCullTest, SphereHitsMatchBruteForce) {
     const Scene scene = sphereScene(1.0f, 4.0f);
-    const auto brute = render(scene, BvhKind::None, Traversal::Linear, 120);
-    const auto culled = render(scene, BvhKind::None, Traversal::Ray, 120);
+    const auto brute = render(scene, BvhKind::None, Traversal::Linear, kSize);
+    const auto culled = render(scene, BvhKind::None, Traversal::Ray, kSize);
     EXPECT_LE(hitMismatches(brute, culled), 2u);
     // Rays start at the bound's entry, a hair from the surface.
-    EXPECT_LT(summarizeCosts(culled).meanStepsHit, summarizeCosts(brute).meanStepsHit);
+    EXPECT_LT(summarizeCosts(culled, kSize).meanStepsHit, summarizeCosts(brute, kSize).meanStepsHit);
 }
 
 TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
     for (const auto layout : {RandomSceneOptions::Layout::Uniform, RandomSceneOptions::Layout::Clustered}) {
         Scene scene = randomScene({.count = 300, .seed = 7, .layout = layout});
-        const auto brute = render(scene, BvhKind::None, Traversal::Linear, 96);
-        const std::size_t hits = summarizeCosts(brute).hitPixels;
+        const auto brute = render(scene, BvhKind::None, Traversal::Linear, kSize);
+        const std::size_t hits = summarizeCosts(brute, kSize).hitPixels;
         ASSERT_GT(hits, 100u) << layoutName(layout);
         for (const BvhKind bvh : {BvhKind::None, BvhKind::Box, BvhKind::Sphere}) {
-            const auto culled = render(scene, bvh, Traversal::Ray, 96);
+            const auto culled = render(scene, bvh, Traversal::Ray, kSize);
             EXPECT_LE(hitMismatches(brute, culled), 8u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
         }
     }
@@ -103,12 +105,12 @@ TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
                                  .position = {0.02f * std::cos(a), 0.02f * std::sin(a), 0.0f},
                                  .rotationDegrees = {7.0f * float(i), 11.0f * float(i), 0.0f}, .color = {0, 1, 0}});
     }
-    const auto brute = render(scene, BvhKind::None, Traversal::Linear, 96);
-    ASSERT_GT(summarizeCosts(brute).hitPixels, 500u);
+    const auto brute = render(scene, BvhKind::None, Traversal::Linear, kSize);
+    ASSERT_GT(summarizeCosts(brute, kSize).hitPixels, 500u);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
-        const auto culled = render(scene, bvh, Traversal::Ray, 96);
+        const auto culled = render(scene, bvh, Traversal::Ray, kSize);
         EXPECT_LE(hitMismatches(brute, culled), 8u) << "bvh " << bvhKindName(bvh);
-        const CostSummary cost = summarizeCosts(culled);
+        const CostSummary cost = summarizeCosts(culled, kSize);
         EXPECT_EQ(cost.stepLimitPixels, 0u);
         // The fallback ran: only a full-scene step evaluates more objects than the list holds.
         std::uint32_t mostEvals = 0;
@@ -120,7 +122,7 @@ TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
 TEST_F(RayCullTest, CameraInsideAnObjectHitsEveryPixel) {
     const Scene scene = sphereScene(10.0f, 1.0f);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
-        const CostSummary cost = summarizeCosts(render(scene, bvh, Traversal::Ray, 32));
+        const CostSummary cost = summarizeCosts(render(scene, bvh, Traversal::Ray, 32), 32);
         EXPECT_EQ(cost.hitPixels, 32u * 32u);
         EXPECT_DOUBLE_EQ(cost.meanStepsHit, 1.0);
     }
@@ -129,8 +131,8 @@ TEST_F(RayCullTest, CameraInsideAnObjectHitsEveryPixel) {
 TEST_F(RayCullTest, MaxStepsEndsRaysAndIsCounted) {
     Scene scene = sphereScene(1.0f, 4.0f);
     scene.march.maxSteps = 1;
-    const auto costs = render(scene, BvhKind::None, Traversal::Ray, 32);
-    const CostSummary cost = summarizeCosts(costs);
+    const auto costs = render(scene, BvhKind::None, Traversal::Ray, kSize);
+    const CostSummary cost = summarizeCosts(costs, kSize);
     EXPECT_EQ(cost.hitPixels, 0u);
     for (const gpu::PixelCost& c : costs) EXPECT_LE(c.steps, 1u);
     EXPECT_GT(cost.stepLimitPixels, 0u);

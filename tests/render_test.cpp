@@ -35,7 +35,7 @@ TEST_F(RenderTest, SphereCoversTheAnalyticPixelCount) {
     const Scene scene = sphereScene(r, D, fov);
     Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
     const FrameResult frame = renderer.render(scene.cameras[0], W, H, {.recordCost = true});
-    const CostSummary cost = summarizeCosts(frame.costs);
+    const CostSummary cost = summarizeCosts(frame.costs, W);
 
     // A ray through image-plane point (cx, cy) at unit depth hits the sphere iff its angle to the
     // axis is below asin(r / D): cx^2 + cy^2 < r^2 / (D^2 - r^2). The disc covers pi k^2 of the
@@ -95,7 +95,7 @@ TEST_F(RenderTest, HitAndMissPixelsHaveTheirColours) {
 TEST_F(RenderTest, CameraInsideAnObjectHitsEveryPixel) {
     const Scene scene = sphereScene(10.0f, 1.0f, 60.0f);
     Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
-    const CostSummary cost = summarizeCosts(renderer.render(scene.cameras[0], 32, 32, {.recordCost = true}).costs);
+    const CostSummary cost = summarizeCosts(renderer.render(scene.cameras[0], 32, 32, {.recordCost = true}).costs, 32);
     EXPECT_EQ(cost.hitPixels, 32u * 32u);
     EXPECT_DOUBLE_EQ(cost.meanStepsHit, 1.0);
 }
@@ -104,7 +104,7 @@ TEST_F(RenderTest, MaxStepsEndsRaysAndIsCounted) {
     Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
     scene.march.maxSteps = 2;
     Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
-    const CostSummary cost = summarizeCosts(renderer.render(scene.cameras[0], 32, 32, {.recordCost = true}).costs);
+    const CostSummary cost = summarizeCosts(renderer.render(scene.cameras[0], 32, 32, {.recordCost = true}).costs, 32);
     EXPECT_EQ(cost.hitPixels, 0u);
     EXPECT_EQ(cost.stepLimitPixels, 32u * 32u);
     EXPECT_DOUBLE_EQ(cost.meanStepsMiss, 2.0);
