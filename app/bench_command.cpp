@@ -76,6 +76,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.bounds = c.bounds;
     r.bvh = c.bvh;
     r.traversal = c.traversal;
+    r.path = c.path;
     if (prepared.bvh) {
         r.bvhNodes = static_cast<std::uint32_t>(prepared.bvh->nodes.size());
         r.bvhBuildMs = prepared.bvh->buildMs;
@@ -88,7 +89,8 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.boundsMs = prepared.boundsMs;
     Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
 
-    const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal};
+    const TracePath path = parseTracePath(c.path, "--configs path");
+    const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
     const Clock::time_point start = Clock::now();
     while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
@@ -100,7 +102,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.wall = frameStatistics(r.wallMs);
 
     // The counting pass: never timed, so counters cannot perturb the frames above.
-    const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal});
+    const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal, .path = path});
     r.cost = summarizeCosts(counted.costs, c.width);
     r.image = "images/" + r.id + ".png";
     r.heatmap = "heatmaps/" + r.id + ".png";

@@ -76,7 +76,8 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
     const std::string bvhPart = bvh == "none" ? (traversal == "ray" ? "-ray" : "") : "-bvh" + bvh + "-" + traversal;
-    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + "-" + std::to_string(width) + "x" + std::to_string(height);
+    const std::string pathPart = path == "compute" ? "-compute" : "";
+    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + pathPart + "-" + std::to_string(width) + "x" + std::to_string(height);
 }
 
 BenchConfigAxes parseConfigAxes(const std::string& text) {
@@ -96,14 +97,19 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
         } else if (key == "traversal") {
             checkValues(word, key, values, kKnownTraversals);
             axes.traversal = values;
+        } else if (key == "path") {
+            checkValues(word, key, values, {"fragment", "compute"});
+            axes.path = values;
         } else {
-            throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh or traversal)");
+            throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal or path)");
         }
     }
     return axes;
 }
 
-BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
+namespace {
+
+BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
     BenchPlan plan;
     const auto sized = [&](std::uint32_t w, std::uint32_t h) {
         return std::pair{request.width ? request.width : w, request.height ? request.height : h};
@@ -155,6 +161,26 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     } else {
         throw std::runtime_error("--suite " + plan.suite + ": expected paper, quick or scaling");
     }
+    return plan;
+}
+
+// Each case once per trace path, the paths of one configuration side by side.
+void expandPaths(BenchPlan& plan, const std::vector<std::string>& paths) {
+    std::vector<BenchCase> cases;
+    for (const BenchCase& c : plan.cases) {
+        for (const std::string& path : paths) {
+            cases.push_back(c);
+            cases.back().path = path;
+        }
+    }
+    plan.cases = std::move(cases);
+}
+
+} // namespace
+
+BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
+    BenchPlan plan = makeSuitePlan(request);
+    expandPaths(plan, orDefault(request.axes.path, {"fragment"}));
     return plan;
 }
 

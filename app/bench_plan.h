@@ -18,9 +18,10 @@ struct BenchCase {
                                     // branch and bound); ray (ray-versus-bound culling) with or without one
     std::uint32_t width = 600;
     std::uint32_t height = 600;
+    std::string path = "fragment"; // fragment or compute (the trace pipeline)
 
     // A file-name-safe identifier, unique within a run:
-    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>]-<W>x<H>.
+    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>][-compute]-<W>x<H>.
     std::string id(const std::vector<Scene>& scenes) const;
 };
 
@@ -30,12 +31,13 @@ struct BenchPlan {
     std::vector<BenchCase> cases;
 };
 
-// Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned".
+// Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned path=fragment,compute".
 // An empty axis: the suite's own.
 struct BenchConfigAxes {
     std::vector<std::string> bounds;
     std::vector<std::string> bvh;
     std::vector<std::string> traversal;
+    std::vector<std::string> path;
 };
 
 // Parses --configs; throws std::runtime_error naming the offending word.

@@ -20,6 +20,7 @@ struct BenchRecord {
     std::string bounds;
     std::string bvh = "none";
     std::string traversal = "none";
+    std::string path = "fragment";
     std::uint32_t bvhNodes = 0;
     double bvhBuildMs = 0.0;
     std::uint32_t width = 0;

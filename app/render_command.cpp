@@ -67,6 +67,8 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
     render->add_option("--bvh-build", o.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
     render->add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    render->add_option("--path", o.path, "Trace pipeline: fragment (a full-screen triangle) or compute (8x8 tiles into a storage image)")
+        ->check(CLI::IsMember({"fragment", "compute"}));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
     render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
@@ -98,13 +100,14 @@ int runRenderCommand(const RenderCommandOptions& o) {
 
     const PreparedScene prepared = prepareScene(scene, acceleration, gpu);
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
-    const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal};
+    const TracePath path = parseTracePath(o.path, "--path");
+    const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
     const FrameResult frame = renderer.render(*camera, width, height, timed);
 
     std::string statsText;
     if (!o.stats.empty()) {
-        const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal});
+        const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal, .path = path});
         nlohmann::json stats = toJson(summarizeCosts(counted.costs, width));
         stats.update(deviceJson(gpu.info));
         stats["scene"] = scene.name;
@@ -119,6 +122,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["bounds_ms"] = prepared.boundsMs;
         stats["bvh"] = o.bvh;
         stats["bvh_traversal"] = traversalName(prepared.traversal);
+        stats["path"] = o.path;
         if (prepared.bvh) {
             stats["bvh_build"] = o.bvhBuild;
             stats["bvh_build_ms"] = prepared.bvh->buildMs;

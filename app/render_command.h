@@ -20,6 +20,7 @@ struct RenderCommandOptions {
     float boundThreshold = 0.0f;      // 0: the scene's
     std::string bvh = "none";
     std::string bvhTraversal = "pruned";
+    std::string path = "fragment";
     std::string bvhBuild = "binned";
     unsigned bvhLeafSize = 0;         // 0: the build method's default
     std::string device;

@@ -19,7 +19,8 @@ RenderTarget::RenderTarget(const GpuContext& gpu, std::uint32_t w, std::uint32_t
         .arrayLayers = 1,
         .samples = vk::SampleCountFlagBits::e1,
         .tiling = vk::ImageTiling::eOptimal,
-        .usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc,
+        // Colour attachment for the fragment path, storage for the compute path.
+        .usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
         .initialLayout = vk::ImageLayout::eUndefined});
     const vk::MemoryRequirements req = image.getMemoryRequirements();
     try {

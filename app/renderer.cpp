@@ -27,9 +27,11 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
     buffers = createSceneBuffers(gpu, scene, bounds, bvh);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
 
-    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 6};
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 6},
+                               vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
-        .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2, .poolSizeCount = 1, .pPoolSizes = &poolSize});
+        .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
+        .poolSizeCount = static_cast<std::uint32_t>(poolSizes.size()), .pPoolSizes = poolSizes.data()});
     const vk::DescriptorSetLayout setLayouts[] = {*layout.setLayout, *layout.setLayout};
     vk::raii::DescriptorSets sets(gpu.device, vk::DescriptorSetAllocateInfo{
         .descriptorPool = *descriptorPool, .descriptorSetCount = 2, .pSetLayouts = setLayouts});
@@ -64,6 +66,12 @@ void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool recor
         target = std::make_unique<RenderTarget>(gpu, width, height);
         readback = createHostBuffer(gpu, pixels * 4, vk::BufferUsageFlagBits::eTransferDst, "the image readback buffer");
         costs = GpuBuffer{};
+        // The compute path writes the target as a storage image (in the general layout).
+        const vk::DescriptorImageInfo imageInfo{.imageView = *target->view, .imageLayout = vk::ImageLayout::eGeneral};
+        for (const vk::raii::DescriptorSet* set : {&plainSet, &costSet}) {
+            gpu.device.updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = **set, .dstBinding = gpu::kBindingTraceImage, .descriptorCount = 1,
+                                                                   .descriptorType = vk::DescriptorType::eStorageImage, .pImageInfo = &imageInfo}, {});
+        }
     }
     if (recordCost && costs.size != pixels * sizeof(gpu::PixelCost)) {
         checkStorageBufferRange(gpu, pixels * sizeof(gpu::PixelCost),
@@ -85,9 +93,23 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
 }
 
 void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
-                      const gpu::FrameParams& frame) const {
+                      const gpu::FrameParams& frame, TracePath path) const {
     const vk::Extent2D extent{target->width, target->height};
     timestamps.recordStart(cmd);
+    if (path == TracePath::Compute) {
+        imageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
+                     vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
+        cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
+        cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout.pipelineLayout, 0, *set, {});
+        cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
+        cmd.dispatch((extent.width + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize, (extent.height + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize, 1);
+        timestamps.recordEnd(cmd);
+        imageBarrier(cmd, *target->image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                     vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
+                     vk::AccessFlagBits2::eTransferRead);
+        recordReadback(cmd, vk::PipelineStageFlagBits2::eComputeShader);
+        return;
+    }
     imageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
                  vk::PipelineStageFlagBits2::eTopOfPipe, {}, vk::PipelineStageFlagBits2::eColorAttachmentOutput,
                  vk::AccessFlagBits2::eColorAttachmentWrite);
@@ -97,7 +119,7 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
                                          .pColorAttachments = &color});
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipe);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout.pipelineLayout, 0, *set, {});
-    cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, vk::ShaderStageFlagBits::eFragment, 0, frame);
+    cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
     cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height), 0.0f, 1.0f});
     cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
     cmd.draw(3, 1, 0, 0);
@@ -107,11 +129,15 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
     imageBarrier(cmd, *target->image, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eTransferSrcOptimal,
                  vk::PipelineStageFlagBits2::eColorAttachmentOutput, vk::AccessFlagBits2::eColorAttachmentWrite,
                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead);
+    recordReadback(cmd, vk::PipelineStageFlagBits2::eFragmentShader);
+}
+
+void Renderer::recordReadback(vk::CommandBuffer cmd, vk::PipelineStageFlags2 costWriteStage) const {
     const vk::BufferImageCopy region{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                                     .imageExtent = {extent.width, extent.height, 1}};
+                                     .imageExtent = {target->width, target->height, 1}};
     cmd.copyImageToBuffer(*target->image, vk::ImageLayout::eTransferSrcOptimal, *readback.buffer, region);
-    // Make the copy and the fragment shader's cost writes visible to the host.
-    recordHostReadBarrier(cmd, vk::PipelineStageFlagBits2::eCopy | vk::PipelineStageFlagBits2::eFragmentShader,
+    // Make the copy and the shader's cost writes visible to the host.
+    recordHostReadBarrier(cmd, vk::PipelineStageFlagBits2::eCopy | costWriteStage,
                           vk::AccessFlagBits2::eTransferWrite | vk::AccessFlagBits2::eShaderStorageWrite);
 }
 
@@ -123,7 +149,7 @@ FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uin
 
     commands.reset();
     commands.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-    record(*commands, pipe, variant.recordCost ? costSet : plainSet, frame);
+    record(*commands, pipe, variant.recordCost ? costSet : plainSet, frame, variant.path);
     commands.end();
 
     gpu.device.resetFences(*fence);

@@ -45,7 +45,8 @@ private:
     const vk::raii::Pipeline& pipeline(const TraceVariant& variant);
     void writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costs) const;
     void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
-                const gpu::FrameParams& frame) const;
+                const gpu::FrameParams& frame, TracePath path) const;
+    void recordReadback(vk::CommandBuffer commands, vk::PipelineStageFlags2 costWriteStage) const;
 
     const GpuContext& gpu;
     const Scene& scene;

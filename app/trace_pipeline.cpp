@@ -2,8 +2,10 @@
 
 #include <array>
 #include <span>
+#include <stdexcept>
 
 #include "shaders/fullscreen_vert.spv.h"
+#include "shaders/trace_comp.spv.h"
 #include "shaders/trace_frag.spv.h"
 
 namespace hart {
@@ -18,15 +20,17 @@ vk::raii::ShaderModule shaderModule(const GpuContext& gpu, std::span<const std::
 TraceLayout::TraceLayout(const GpuContext& gpu) {
     const std::array bindings{
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingObjects, .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingPixelCosts, .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingBvhNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment},
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTraceImage, .descriptorType = vk::DescriptorType::eStorageImage,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
     };
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
         .bindingCount = static_cast<std::uint32_t>(bindings.size()), .pBindings = bindings.data()});
-    const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eFragment, .offset = 0, .size = sizeof(gpu::FrameParams)};
+    const vk::PushConstantRange push{.stageFlags = kTraceStages, .offset = 0, .size = sizeof(gpu::FrameParams)};
     const vk::DescriptorSetLayout setLayouts[] = {*setLayout};
     pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
         .setLayoutCount = 1, .pSetLayouts = setLayouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
@@ -34,10 +38,7 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
 
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant) {
-    const vk::raii::ShaderModule vertex = shaderModule(gpu, fullscreen_vert_spv);
-    const vk::raii::ShaderModule fragment = shaderModule(gpu, trace_frag_spv);
-
-    // constant_id 0..3 in trace.frag, scene_query.glsl and bvh_traversal.glsl.
+    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl.
     struct SpecData {
         std::uint32_t shading;
         vk::Bool32 recordCost;
@@ -53,6 +54,14 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
+    if (variant.path == TracePath::Compute) {
+        const vk::raii::ShaderModule compute = shaderModule(gpu, trace_comp_spv);
+        return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
+            .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
+            .layout = *layout.pipelineLayout});
+    }
+    const vk::raii::ShaderModule vertex = shaderModule(gpu, fullscreen_vert_spv);
+    const vk::raii::ShaderModule fragment = shaderModule(gpu, trace_frag_spv);
     const std::array stages{
         vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vertex, .pName = "main"},
         vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fragment, .pName = "main",
@@ -86,6 +95,14 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         .pColorBlendState = &blend,
         .pDynamicState = &dynamic,
         .layout = *layout.pipelineLayout});
+}
+
+const char* tracePathName(TracePath path) { return path == TracePath::Compute ? "compute" : "fragment"; }
+
+TracePath parseTracePath(const std::string& name, const std::string& flag) {
+    if (name == "fragment") return TracePath::Fragment;
+    if (name == "compute") return TracePath::Compute;
+    throw std::runtime_error(flag + " " + name + ": expected fragment or compute");
 }
 
 } // namespace hart

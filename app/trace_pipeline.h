@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "gpu_context.h"
 #include "gpu_types.h"
@@ -19,16 +20,22 @@ enum class Traversal : std::uint32_t {
     Ray = gpu::kTraversalRay,         // ray-versus-bound culling, through the BVH when there is one
 };
 
+// Which pipeline traces: the full-screen fragment shader or the compute shader (8x8 tiles into a
+// storage image). The same pixel code either way.
+enum class TracePath : std::uint32_t { Fragment, Compute };
+
 struct TraceVariant {
     Shading shading = Shading::Paper;
     bool recordCost = false; // write a PixelCost per pixel (the counting pass, never the timed one)
     Traversal traversal = Traversal::Linear;
     std::uint32_t bvhNodeBound = gpu::kBvhBox; // kBvhNone, kBvhSphere or kBvhBox: the renderer's BVH decides
+    TracePath path = TracePath::Fragment;
 
     auto operator<=>(const TraceVariant&) const = default;
 };
 
-// Layouts shared by every variant: set 0 = {objects, pixel costs, BVH nodes}, push constants = FrameParams.
+// Layouts shared by every variant: set 0 = {objects, pixel costs, BVH nodes, the compute path's
+// storage image}, push constants = FrameParams.
 struct TraceLayout {
     explicit TraceLayout(const GpuContext& gpu);
 
@@ -36,7 +43,14 @@ struct TraceLayout {
     vk::raii::PipelineLayout pipelineLayout = nullptr;
 };
 
+// The stages that see set 0 and the push constants.
+inline constexpr vk::ShaderStageFlags kTraceStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStageFlagBits::eCompute;
+
+// A graphics pipeline drawing into colorFormat, or for TracePath::Compute a compute pipeline.
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant);
+
+const char* tracePathName(TracePath path);
+TracePath parseTracePath(const std::string& name, const std::string& flag);
 
 } // namespace hart

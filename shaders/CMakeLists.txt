@@ -12,8 +12,9 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/ray_interval.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/ray_cull.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/trace_pixel.glsl
 )
-set(HART_SHADERS fullscreen.vert trace.frag probe.comp scene_probe.comp)
+set(HART_SHADERS fullscreen.vert trace.frag trace.comp probe.comp scene_probe.comp)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir}/shaders)

@@ -58,6 +58,9 @@ HART_CONST(uint, kCostNonFinite, 4u);   // a distance came back NaN or infinite
 HART_CONST(uint, kBindingObjects, 0u);
 HART_CONST(uint, kBindingPixelCosts, 1u);
 HART_CONST(uint, kBindingBvhNodes, 2u);
+HART_CONST(uint, kBindingTraceImage, 5u); // the compute path's output (storage image)
+// Pixels per side of a compute-path workgroup.
+HART_CONST(uint, kTraceTileSize, 8u);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);

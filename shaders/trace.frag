@@ -3,54 +3,10 @@
 // The sphere tracer as a full-screen fragment shader: one ray per pixel.
 
 #include "gpu_types.h"
-
-layout(constant_id = 0) const uint kShading = kShadingPaper;
-layout(constant_id = 1) const bool kRecordCost = false; // separate variant so timed frames never pay for it
-
-layout(push_constant) uniform FramePush { FrameParams frame; };
-
-layout(std430, set = 0, binding = kBindingPixelCosts) writeonly buffer PixelCostBuffer { PixelCost pixelCosts[]; };
-
-#include "camera_ray.glsl"
-#include "march.glsl"
-#include "ray_cull.glsl"
-#include "shading.glsl"
+#include "trace_pixel.glsl"
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    vec3 origin = frame.cameraOrigin.xyz;
-    vec3 direction = cameraRayDirection(frame, gl_FragCoord.xy);
-    uint objectCount = frame.sizes.z;
-    float boundThreshold = frame.march.z;
-    MarchResult result = kTraversal == kTraversalRay
-        ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
-        : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
-    uint marchSdfEvals = g_sdfEvals;
-    uint marchBoundEvals = g_boundEvals;
-    uint marchNodesVisited = g_nodesVisited;
-
-    bool hit = (result.flags & kCostHit) != 0u;
-    uint object = !hit ? kNoObject
-                : result.object != kNoObject ? result.object
-                : sceneClosestObject(origin + result.t * direction, objectCount);
-    vec3 color = frame.background.rgb;
-    if (kShading == kShadingSteps) {
-        color = shadeSteps(result.steps);
-    } else if (hit) {
-        vec3 objectColor = objects[object].color.rgb;
-        if (kShading == kShadingPaper) {
-            color = shadePaper(objectColor, result.steps);
-        } else {
-            vec3 p = origin + result.t * direction;
-            color = shadeLit(objectColor, objectNormal(object, p, result.t, 2.0 * frame.cameraOrigin.w / float(frame.sizes.y)), direction);
-        }
-    }
-    outColor = vec4(color, 1.0);
-
-    if (kRecordCost) {
-        uvec2 pixel = uvec2(gl_FragCoord.xy);
-        uint index = pixel.y * frame.sizes.x + pixel.x;
-        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, marchNodesVisited, result.flags, object, 0u, 0u);
-    }
+    outColor = tracePixel(uvec2(gl_FragCoord.xy));
 }

@@ -40,6 +40,15 @@ add_test(NAME bench.quick.results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_results.py ${bench_out}/bench-quick
                  --frames 5 --suite quick)
 set_tests_properties(bench.quick.results PROPERTIES FIXTURES_REQUIRED bench_quick)
+# Both trace paths side by side: every case once per path, the compute one named so.
+hart_add_bench_test(quick.both_paths CLEAN_DIR ${bench_out}/bench-quick-paths
+  ARGS "bench|--suite|quick|--configs|path=fragment,compute|--frames|1|--warmup|0|--out|${bench_out}/bench-quick-paths"
+  TIMEOUT 120)
+set_tests_properties(bench.quick.both_paths PROPERTIES FIXTURES_SETUP bench_quick_paths)
+add_test(NAME bench.quick.both_paths.results
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_results.py ${bench_out}/bench-quick-paths
+                 --frames 1 --suite quick --paths fragment,compute)
+set_tests_properties(bench.quick.both_paths.results PROPERTIES FIXTURES_REQUIRED bench_quick_paths)
 
 # --compare: counters that match pass, a changed counter fails with status 3, time never fails.
 set(compared "[1-9][0-9]* case.s. compared")

@@ -14,13 +14,13 @@ from pathlib import Path
 
 RUN_FIELDS = ["suite", "command", "device", "driver", "vulkan_api", "cpu_count", "hart_version", "hart_commit",
               "date", "seconds_per_case", "frames_per_case", "warmup_frames"]
-CASE_FIELDS = ["id", "scene", "camera", "bounds", "bvh", "traversal", "width", "height", "objects", "warmup_frames",
+CASE_FIELDS = ["id", "scene", "camera", "bounds", "bvh", "traversal", "path", "width", "height", "objects", "warmup_frames",
                "gpu", "wall", "gpu_frame_ms", "wall_frame_ms", "counters", "bounds_ms", "image", "heatmap"]
 STATISTICS = ["frames", "median_ms", "trimmed_mean_ms", "mean_ms", "p5_ms", "p95_ms", "min_ms", "max_ms"]
 COUNTERS = ["pixels", "hit_pixels", "miss_pixels", "hit_ratio", "step_limit_pixels", "non_finite_pixels",
             "mean_steps_hit", "mean_steps_miss", "steps_per_pixel", "sdf_evals_per_pixel", "sdf_evals_per_pixel_hit",
             "sdf_evals_per_pixel_miss", "bound_evals_per_pixel", "bvh_nodes_per_pixel"]
-CSV_COLUMNS = ["scene", "camera", "bounds", "bvh", "traversal", "width", "height", "frames", "median_ms",
+CSV_COLUMNS = ["scene", "camera", "bounds", "bvh", "traversal", "path", "width", "height", "frames", "median_ms",
                "trimmed_mean_ms", "hit_pixels", "steps_per_pixel", "evals_per_pixel"]
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -102,6 +102,8 @@ def main():
     parser.add_argument("out_dir", type=Path)
     parser.add_argument("--frames", type=int, required=True, help="timed frames per case the run was asked for")
     parser.add_argument("--suite", help="the suite the run should record")
+    parser.add_argument("--paths", default="fragment",
+                        help="comma-separated trace paths every configuration must have run on, each once")
     args = parser.parse_args()
 
     problems = []
@@ -122,6 +124,14 @@ def main():
         problems.append(f"case ids are not unique: {ids}")
     for index, case in enumerate(cases):
         check_case(case, index, args.frames, args.out_dir, problems)
+    paths = args.paths.split(",")
+    configurations = {}
+    for case in cases:
+        key = tuple(case.get(k) for k in ("scene", "camera", "bounds", "bvh", "traversal", "width", "height"))
+        configurations.setdefault(key, []).append(case.get("path"))
+    for key, found in configurations.items():
+        if sorted(found) != sorted(paths):
+            problems.append(f"configuration {key} ran on paths {found}, expected each of {paths} once")
     check_csv(args.out_dir / "results.csv", cases, problems)
 
     for problem in problems:

@@ -22,7 +22,9 @@ set(HART_GOLDEN_CONFIGS
   "box" "--bounds|box"
   "sphere_numerical" "--bounds|sphere|--bound-estimator|numerical"
   "box_numerical" "--bounds|box|--bound-estimator|numerical"
-  "ray" "--bvh-traversal|ray")
+  "ray" "--bvh-traversal|ray"
+  "compute" "--path|compute"
+  "ray_compute" "--bvh-traversal|ray|--path|compute")
 # The scene-wide BVH, for the paper's BVH scenes: binned SAH with the pruned traversal (hart's
 # default), and the paper's own builder and traversal.
 set(HART_BVH_SCENES low medium high)

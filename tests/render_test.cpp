@@ -9,6 +9,7 @@
 #include "cost_summary.h"
 #include "gpu_context.h"
 #include "renderer.h"
+#include "scene_setup.h"
 
 namespace hart {
 namespace {
@@ -90,6 +91,26 @@ TEST_F(RenderTest, HitAndMissPixelsHaveTheirColours) {
     EXPECT_EQ(centre[0], 255); // red, brightened by steps * 0.04 then normalized
     EXPECT_LT(centre[1], 128);
     EXPECT_EQ(centre[1], centre[2]);
+}
+
+TEST_F(RenderTest, ComputePathMatchesTheFragmentPath) {
+    const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu, true));
+    // 61x37: partial 8x8 tiles on both edges.
+    for (const Traversal traversal : {Traversal::Linear, Traversal::Ray}) {
+        const TraceVariant fragment{.shading = Shading::Lit, .recordCost = true, .traversal = traversal};
+        TraceVariant compute = fragment;
+        compute.path = TracePath::Compute;
+        const FrameResult a = renderer.render(scene.cameras[0], 61, 37, fragment);
+        const FrameResult b = renderer.render(scene.cameras[0], 61, 37, compute);
+        EXPECT_EQ(a.image.pixels, b.image.pixels) << traversalName(traversal);
+        ASSERT_EQ(a.costs.size(), b.costs.size());
+        for (std::size_t i = 0; i < a.costs.size(); ++i) {
+            ASSERT_EQ(a.costs[i].steps, b.costs[i].steps) << "pixel " << i;
+            ASSERT_EQ(a.costs[i].sdfEvals, b.costs[i].sdfEvals) << "pixel " << i;
+        }
+        EXPECT_GT(b.gpuMs, 0.0);
+    }
 }
 
 TEST_F(RenderTest, CameraInsideAnObjectHitsEveryPixel) {

@@ -19,10 +19,12 @@ import sys
 from pathlib import Path
 
 # What makes one case's configuration differ from another's on the same scene, camera and size.
-CONFIG_FIELDS = ("bounds", "bvh", "traversal")
+CONFIG_FIELDS = ("bounds", "bvh", "traversal", "path")
+# Fields results files from before a field existed lack, with the value they meant.
+CONFIG_DEFAULTS = {"path": "fragment"}
 # Display order of known values; others follow alphabetically.
 VALUE_ORDER = {"bounds": ["none", "sphere", "box", "scene"], "bvh": ["none", "sphere", "box"],
-               "traversal": ["none", "paper", "pruned", "nearest", "ray"]}
+               "traversal": ["none", "paper", "pruned", "nearest", "ray"], "path": ["fragment", "compute"]}
 PLOT_PREFIXES = ("frame_time-", "speedup", "paper_medians", "paper_best_2core", "scaling-")
 
 
@@ -158,7 +160,10 @@ def check_relative_path(c, parent, key, field):
 
 def check_case(c, value, field):
     raw = c.obj(value, field)
-    case = {k: c.string(raw, k, field) for k in ("id", "scene", "camera") + CONFIG_FIELDS}
+    case = {k: c.string(raw, k, field) for k in ("id", "scene", "camera") + CONFIG_FIELDS
+            if k not in CONFIG_DEFAULTS or k in raw}
+    for k, default in CONFIG_DEFAULTS.items():
+        case.setdefault(k, default)
     for k in ("width", "height", "objects"):
         case[k] = c.integer(raw, k, field, 1)
     case["warmup_frames"] = c.integer(raw, "warmup_frames", field, 0)
@@ -264,11 +269,13 @@ def config_label(case):
         label += f" bvh={case['bvh']}" + (f"/{case['traversal']}" if case["traversal"] != "none" else "")
     elif case["traversal"] != "none":
         label += f" traversal={case['traversal']}"
+    if case["path"] != "fragment":
+        label += f" path={case['path']}"
     return label
 
 
 def is_baseline(case):
-    return case["bounds"] == "none" and case["bvh"] == "none"
+    return case["bounds"] == "none" and case["bvh"] == "none" and case["traversal"] == "none" and case["path"] == "fragment"
 
 
 def baselines(cases):

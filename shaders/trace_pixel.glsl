@@ -1,0 +1,55 @@
+// One pixel of the sphere tracer, the same for the fragment and the compute path: march the
+// camera ray, shade, and in the counting variant write the pixel's cost.
+#ifndef HART_TRACE_PIXEL_GLSL
+#define HART_TRACE_PIXEL_GLSL
+
+layout(constant_id = 0) const uint kShading = kShadingPaper;
+layout(constant_id = 1) const bool kRecordCost = false; // separate variant so timed frames never pay for it
+
+layout(push_constant) uniform FramePush { FrameParams frame; };
+
+layout(std430, set = 0, binding = kBindingPixelCosts) writeonly buffer PixelCostBuffer { PixelCost pixelCosts[]; };
+
+#include "camera_ray.glsl"
+#include "march.glsl"
+#include "ray_cull.glsl"
+#include "shading.glsl"
+
+// pixel: integer coordinates, y = 0 at the top.
+vec4 tracePixel(uvec2 pixel) {
+    vec3 origin = frame.cameraOrigin.xyz;
+    vec3 direction = cameraRayDirection(frame, vec2(pixel) + 0.5);
+    uint objectCount = frame.sizes.z;
+    float boundThreshold = frame.march.z;
+    MarchResult result = kTraversal == kTraversalRay
+        ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
+        : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
+    uint marchSdfEvals = g_sdfEvals;
+    uint marchBoundEvals = g_boundEvals;
+    uint marchNodesVisited = g_nodesVisited;
+
+    bool hit = (result.flags & kCostHit) != 0u;
+    uint object = !hit ? kNoObject
+                : result.object != kNoObject ? result.object
+                : sceneClosestObject(origin + result.t * direction, objectCount);
+    vec3 color = frame.background.rgb;
+    if (kShading == kShadingSteps) {
+        color = shadeSteps(result.steps);
+    } else if (hit) {
+        vec3 objectColor = objects[object].color.rgb;
+        if (kShading == kShadingPaper) {
+            color = shadePaper(objectColor, result.steps);
+        } else {
+            vec3 p = origin + result.t * direction;
+            color = shadeLit(objectColor, objectNormal(object, p, result.t, 2.0 * frame.cameraOrigin.w / float(frame.sizes.y)), direction);
+        }
+    }
+
+    if (kRecordCost) {
+        uint index = pixel.y * frame.sizes.x + pixel.x;
+        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, marchNodesVisited, result.flags, object, 0u, 0u);
+    }
+    return vec4(color, 1.0);
+}
+
+#endif
