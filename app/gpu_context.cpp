@@ -46,10 +46,25 @@ int parseMesaMajor(const std::string& driverInfo) {
     return std::atoi(driverInfo.c_str() + at + 5);
 }
 
-std::optional<std::uint32_t> graphicsQueueFamily(const vk::raii::PhysicalDevice& device) {
+bool hasDeviceExtensions(const vk::raii::PhysicalDevice& device, const std::vector<std::string>& wanted) {
+    const std::vector<vk::ExtensionProperties> available = device.enumerateDeviceExtensionProperties();
+    for (const std::string& name : wanted) {
+        bool found = false;
+        for (const vk::ExtensionProperties& p : available) found = found || name == p.extensionName.data();
+        if (!found) return false;
+    }
+    return true;
+}
+
+// A graphics queue family that also passes the options' filter, on a device with the options'
+// extensions; nullopt when there is none.
+std::optional<std::uint32_t> graphicsQueueFamily(const vk::raii::Instance& instance, const vk::raii::PhysicalDevice& device,
+                                                 const GpuContextOptions& options) {
+    if (!hasDeviceExtensions(device, options.deviceExtensions)) return std::nullopt;
     const std::vector<vk::QueueFamilyProperties> families = device.getQueueFamilyProperties();
     for (std::uint32_t i = 0; i < families.size(); ++i) {
-        if (families[i].queueFlags & vk::QueueFlagBits::eGraphics) return i;
+        if (!(families[i].queueFlags & vk::QueueFlagBits::eGraphics)) continue;
+        if (!options.queueFamilyFilter || options.queueFamilyFilter(*instance, *device, i)) return i;
     }
     return std::nullopt;
 }
@@ -65,6 +80,7 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     const vk::ApplicationInfo appInfo{.pApplicationName = "hart", .apiVersion = VK_API_VERSION_1_3};
     std::vector<const char*> layers;
     std::vector<const char*> extensions;
+    for (const std::string& name : options.instanceExtensions) extensions.push_back(name.c_str());
     if (validation) {
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -98,10 +114,10 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     std::vector<DeviceCandidate> candidates;
     for (const vk::raii::PhysicalDevice& d : devices) {
         const vk::PhysicalDeviceProperties p = d.getProperties();
-        candidates.push_back({p.deviceName.data(), p.deviceType, p.apiVersion, graphicsQueueFamily(d).has_value()});
+        candidates.push_back({p.deviceName.data(), p.deviceType, p.apiVersion, graphicsQueueFamily(instance, d, options).has_value()});
     }
     physicalDevice = std::move(devices[selectDevice(candidates, options.deviceSelector)]);
-    queueFamily = *graphicsQueueFamily(physicalDevice);
+    queueFamily = *graphicsQueueFamily(instance, physicalDevice, options);
 
     const auto props = physicalDevice.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
     const vk::PhysicalDeviceProperties& base = props.get<vk::PhysicalDeviceProperties2>().properties;
@@ -121,8 +137,12 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     // maintenance4: glslang targeting Vulkan 1.3 emits LocalSizeId for compute workgroup sizes.
     vk::PhysicalDeviceVulkan13Features features13{.synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE, .maintenance4 = VK_TRUE};
     const vk::PhysicalDeviceFeatures2 features{.pNext = &features13, .features = {.fragmentStoresAndAtomics = VK_TRUE}};
+    std::vector<const char*> deviceExtensions;
+    for (const std::string& name : options.deviceExtensions) deviceExtensions.push_back(name.c_str());
     device = vk::raii::Device(physicalDevice, vk::DeviceCreateInfo{
-        .pNext = &features, .queueCreateInfoCount = 1, .pQueueCreateInfos = &queueInfo});
+        .pNext = &features, .queueCreateInfoCount = 1, .pQueueCreateInfos = &queueInfo,
+        .enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensions.size()),
+        .ppEnabledExtensionNames = deviceExtensions.data()});
     queue = vk::raii::Queue(device, queueFamily, 0);
     commandPool = vk::raii::CommandPool(device, vk::CommandPoolCreateInfo{
         .flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer, .queueFamilyIndex = queueFamily});

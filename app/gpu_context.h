@@ -3,9 +3,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan_raii.hpp>
 
@@ -14,6 +16,11 @@ namespace hart {
 struct GpuContextOptions {
     std::string deviceSelector; // --device NAME|INDEX; empty picks the best (device_selection.h)
     bool validation = false;    // enable VK_LAYER_KHRONOS_validation (also on when HART_VALIDATION=1)
+    // For a window (hart-demo); empty for the headless tools. Extra extensions to enable, and a test
+    // the queue family must pass too (e.g. presentation support): devices without one are unusable.
+    std::vector<std::string> instanceExtensions = {};
+    std::vector<std::string> deviceExtensions = {};
+    std::function<bool(vk::Instance, vk::PhysicalDevice, std::uint32_t queueFamily)> queueFamilyFilter = {};
 };
 
 struct DeviceInfo {
