@@ -34,11 +34,20 @@ public:
     // Uploads the scene's objects with their early-out bounds (one per object, computeObjectBounds)
     // and, when bvh is given, its nodes, with the objects in its leaf order. Variants with a BVH
     // traversal need one. Throws std::runtime_error when a buffer exceeds a device limit.
+    // The scene must outlive the renderer: its march settings and background are read at every
+    // render(), so changing them needs no new renderer.
     Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh = nullptr);
 
     // readImage = false skips copying the image to the host (timed benchmark frames).
     FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
                        bool readImage = true);
+
+    // The image the last render() drew (nullptr before the first), for a caller that shows it (the
+    // demo blits it to a window). When render() has returned it holds the frame in
+    // kRenderedLayout, last written as a colour attachment and read by a copy; the next render()
+    // overwrites it, so the caller's reads must have completed (waited on) before then.
+    static constexpr vk::ImageLayout kRenderedLayout = vk::ImageLayout::eTransferSrcOptimal;
+    const RenderTarget* renderedTarget() const { return target.get(); }
 
 private:
     void prepareSize(std::uint32_t width, std::uint32_t height, bool recordCost);
