@@ -44,3 +44,5 @@ target_link_libraries(hart_core
 add_executable(hart hart_main.cpp bench_command.cpp bench_compare.cpp bench_plan.cpp render_command.cpp)
 target_link_libraries(hart PRIVATE hart_core hart_scenegen CLI11::CLI11 hart_warnings)
 set_target_properties(hart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(demo)

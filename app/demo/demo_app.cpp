@@ -1,0 +1,328 @@
+#include "demo_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "camera_controller.h"
+#include "cost_heatmap.h"
+#include "demo_input.h"
+#include "file_watch.h"
+#include "frame_presenter.h"
+#include "image_io.h"
+#include "overlay.h"
+#include "overlay_panel.h"
+#include "renderer.h"
+#include "scene_builder.h"
+#include "scene_json.h"
+#include "uploaded_image.h"
+#include "window.h"
+
+namespace hart {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kReloadPoll = std::chrono::milliseconds(250);
+
+// A prepared scene and its renderer, which keeps a reference to the scene: never moved.
+struct LiveScene {
+    LiveScene(PreparedScene scene, const GpuContext& gpu)
+        : prepared(std::move(scene)), fileMarch(prepared.scene.march),
+          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr) {}
+    LiveScene(const LiveScene&) = delete;
+    LiveScene& operator=(const LiveScene&) = delete;
+
+    PreparedScene prepared;
+    MarchSettings fileMarch; // before the overlay's overrides
+    Renderer renderer;
+};
+
+// Declared last among the Vulkan users: waits for the last frame before any of them is destroyed,
+// also when an exception leaves the loop.
+struct IdleBeforeTeardown {
+    explicit IdleBeforeTeardown(const GpuContext& context) : gpu(context) {}
+    IdleBeforeTeardown(const IdleBeforeTeardown&) = delete;
+    IdleBeforeTeardown& operator=(const IdleBeforeTeardown&) = delete;
+    ~IdleBeforeTeardown() {
+        try {
+            gpu.device.waitIdle();
+        } catch (...) { // a lost device: nothing left to wait for
+        }
+    }
+    const GpuContext& gpu;
+};
+
+GpuContextOptions windowGpuOptions(const DemoOptions& o) {
+    return {.deviceSelector = o.device, .validation = o.validation,
+            .instanceExtensions = GlfwLibrary::requiredInstanceExtensions(),
+            .deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME},
+            .queueFamilyFilter = &GlfwLibrary::presentationSupport};
+}
+
+std::uint32_t scaledSide(std::uint32_t side, float scale) {
+    const auto s = static_cast<std::uint32_t>(std::lround(static_cast<double>(side) * static_cast<double>(scale)));
+    return std::clamp(s, 1u, kMaxImageSide);
+}
+
+// A scene name as a file-name part: anything but [A-Za-z0-9._-] becomes '_'.
+std::string fileNamePart(std::string name) {
+    for (char& c : name) {
+        const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
+        if (!safe) c = '_';
+    }
+    return name.find_first_not_of('.') == std::string::npos ? "_" + name : name;
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const std::size_t mid = values.size() / 2;
+    return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+class Demo {
+public:
+    Demo(const DemoOptions& options, Scene scene);
+    int run();
+
+private:
+    void takeSceneUpdate();
+    void goToCamera(std::size_t index);
+    void applyKeys(const KeyActions& keys);
+    PanelFacts panelFacts(vk::Extent2D window, vk::Extent2D trace) const;
+    void saveScreenshot(const Rgba8Image& image);
+    void reportError(const std::string& error);
+
+    const DemoOptions& options;
+    DemoSettings settings;
+    GlfwLibrary glfw;
+    GpuContext gpu;
+    Window window;
+    FramePresenter presenter;
+    Overlay overlay;
+    std::unique_ptr<LiveScene> live;
+    UploadedImage heatmap;
+    SceneBuilder builder;
+    FileWatch watch;
+    IdleBeforeTeardown idle{gpu};
+
+    std::size_t cameraIndex = 0;
+    std::string cameraName;
+    CameraController controller;
+    FrameTimeHistory gpuTimes;
+    std::vector<double> allGpuMs;
+    float framesPerSecond = 0.0f;
+    bool showOverlay = true;
+    std::string sceneError;
+    std::string status;
+    double lastPrepareMs = 0.0;
+    unsigned screenshotCount = 0;
+};
+
+Demo::Demo(const DemoOptions& o, Scene scene)
+    : options(o), settings(demoSettings(o)), gpu(windowGpuOptions(o)),
+      window(glfw, "hart-demo: " + scene.name, windowSize(o, scene).width, windowSize(o, scene).height, !o.hidden),
+      presenter(gpu, window, window.createSurface(gpu.instance)),
+      overlay(gpu, window, presenter.renderPass(), presenter.imageCount()),
+      live(std::make_unique<LiveScene>(prepareScene(scene, settings.acceleration, gpu), gpu)), heatmap(gpu),
+      builder(o.scenePath, scene, settings.acceleration, {.deviceSelector = o.device, .validation = o.validation}),
+      watch(o.scenePath, kReloadPoll), cameraIndex(startCameraIndex(o, scene)), cameraName(scene.cameras[cameraIndex].name),
+      controller(scene.cameras[cameraIndex], defaultPivotDistance(scene, scene.cameras[cameraIndex])) {
+    if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart-demo: %s\n", warning.c_str());
+}
+
+void Demo::reportError(const std::string& error) {
+    if (error == sceneError) return; // once per distinct error
+    sceneError = error;
+    std::fprintf(stderr, "hart-demo: %s; keeping the last good scene\n", error.c_str());
+    std::fflush(stderr);
+}
+
+void Demo::takeSceneUpdate() {
+    std::optional<SceneUpdate> update = builder.takeUpdate();
+    if (!update) return;
+    lastPrepareMs = update->ms;
+    // Settings that could not be prepared go back to what is shown (the traversal needs no preparation).
+    if (!update->error.empty() && !builder.busy()) {
+        const Traversal traversal = settings.acceleration.traversal;
+        settings.acceleration = update->acceleration;
+        settings.acceleration.traversal = traversal;
+    }
+    if (update->reloaded) sceneError.clear();
+    if (update->prepared) {
+        gpu.device.waitIdle(); // the last frame may still read the old renderer's image
+        try {
+            live = std::make_unique<LiveScene>(std::move(*update->prepared), gpu);
+        } catch (const std::exception& e) {
+            update->error = e.what();
+            update->reloaded = false;
+        }
+    }
+    if (update->reloaded) {
+        std::printf("hart-demo: reloaded %s: %zu objects\n", options.scenePath.c_str(), live->prepared.scene.objects.size());
+        std::fflush(stdout);
+    }
+    if (!update->error.empty()) reportError(update->error);
+    // An untouched view follows the file's edits of its camera.
+    const std::vector<Camera>& cameras = live->prepared.scene.cameras;
+    std::size_t index = 0;
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        if (cameras[i].name == cameraName) index = i;
+    }
+    if (!controller.moved()) goToCamera(index);
+    else cameraIndex = std::min(cameraIndex, cameras.size() - 1);
+}
+
+void Demo::goToCamera(std::size_t index) {
+    const Scene& scene = live->prepared.scene;
+    cameraIndex = index % scene.cameras.size();
+    const Camera& camera = scene.cameras[cameraIndex];
+    cameraName = camera.name;
+    controller = CameraController(camera, defaultPivotDistance(scene, camera));
+}
+
+void Demo::applyKeys(const KeyActions& keys) {
+    const std::size_t count = live->prepared.scene.cameras.size();
+    if (keys.nextCamera) goToCamera(cameraIndex + 1);
+    if (keys.previousCamera) goToCamera(cameraIndex + count - 1);
+    if (keys.resetCamera) goToCamera(cameraIndex);
+    if (keys.toggleOverlay) showOverlay = !showOverlay;
+    if (keys.quit) window.requestClose();
+}
+
+PanelFacts Demo::panelFacts(vk::Extent2D windowExtent, vk::Extent2D trace) const {
+    PanelFacts facts;
+    facts.scenePath = options.scenePath;
+    facts.scene = &live->prepared;
+    facts.device = gpu.info.name;
+    facts.window = windowExtent;
+    facts.trace = trace;
+    facts.gpuTimes = &gpuTimes;
+    facts.framesPerSecond = framesPerSecond;
+    facts.camera = controller.moved() ? "free (from " + cameraName + ")" : cameraName;
+    for (const Camera& c : live->prepared.scene.cameras) facts.cameraNames.push_back(c.name);
+    facts.rebuilding = builder.busy();
+    facts.lastPrepareMs = lastPrepareMs;
+    facts.sceneError = sceneError;
+    facts.status = status;
+    return facts;
+}
+
+void Demo::saveScreenshot(const Rgba8Image& image) {
+    const std::string path = fileNamePart(live->prepared.scene.name) + "_shot_" + std::to_string(++screenshotCount) + ".png";
+    try {
+        writePng(path, image);
+        status = "saved " + path;
+    } catch (const std::exception& e) {
+        status = e.what();
+        std::fprintf(stderr, "hart-demo: %s\n", e.what());
+    }
+}
+
+int Demo::run() {
+    std::optional<Rgba8Image> lastImage;
+    unsigned frames = 0;
+    std::optional<Clock::time_point> firstFrameEnd;
+    Clock::time_point previousFrameEnd = Clock::now();
+    vk::Extent2D shownExtent = window.framebufferSize();
+
+    while (!window.shouldClose()) {
+        GlfwLibrary::pollEvents();
+        if (watch.changed(Clock::now())) builder.reload();
+        takeSceneUpdate();
+
+        overlay.newFrame();
+        const KeyActions keys = keyActions(window.takeKeyPresses());
+        applyKeys(keys);
+        const vk::Extent2D traceGuess{scaledSide(std::max(shownExtent.width, 1u), settings.resolutionScale),
+                                      scaledSide(std::max(shownExtent.height, 1u), settings.resolutionScale)};
+        PanelRequests requests;
+        const AccelerationOptions before = settings.acceleration;
+        if (showOverlay) requests = drawPanel(panelFacts(shownExtent, traceGuess), settings);
+        if (requests.camera >= 0) goToCamera(static_cast<std::size_t>(requests.camera));
+        if (needsPrepare(before, settings.acceleration)) builder.prepare(settings.acceleration);
+        applyCameraInput(controller, static_cast<float>(std::max(shownExtent.height, 1u)));
+
+        const std::optional<vk::Extent2D> extent = presenter.beginFrame();
+        if (!extent) { // minimized or resizing: keep reloading, draw nothing
+            overlay.skip();
+            GlfwLibrary::waitEvents(0.1);
+            continue;
+        }
+        shownExtent = *extent;
+        const std::uint32_t width = scaledSide(extent->width, settings.resolutionScale);
+        const std::uint32_t height = scaledSide(extent->height, settings.resolutionScale);
+
+        MarchSettings& march = live->prepared.scene.march;
+        march.hitEpsilon = settings.hitEpsilon.value_or(live->fileMarch.hitEpsilon);
+        march.maxSteps = settings.maxSteps.value_or(live->fileMarch.maxSteps);
+        const auto elapsed = firstFrameEnd ? std::chrono::duration<double>(Clock::now() - *firstFrameEnd).count() : 0.0;
+        const bool lastFrame = (options.frames > 0 && frames + 1 >= options.frames) || (options.seconds > 0.0 && elapsed >= options.seconds);
+        const bool screenshotKey = requests.screenshot || keys.screenshot;
+        const bool wantImage = screenshotKey || (lastFrame && !options.screenshot.empty());
+
+        const bool heatmapShading = settings.shading == DemoShading::Evaluations;
+        const TraceVariant variant = traceVariant(settings.shading, settings.acceleration.traversal, live->prepared.bvh.has_value());
+        FrameResult frame = live->renderer.render(controller.camera(), width, height, variant, wantImage && !heatmapShading);
+        BlitSource source;
+        if (heatmapShading) {
+            frame.image = evaluationHeatmap(frame.costs, width, height);
+            heatmap.upload(frame.image);
+            source = heatmap.source();
+        } else {
+            source = BlitSource{*live->renderer.renderedTarget()->image, {width, height},
+                                vk::PipelineStageFlagBits2::eColorAttachmentOutput | vk::PipelineStageFlagBits2::eCopy,
+                                vk::AccessFlagBits2::eColorAttachmentWrite};
+        }
+        presenter.endFrame(source, [&](vk::CommandBuffer cmd) { overlay.record(cmd); });
+
+        ++frames;
+        const Clock::time_point now = Clock::now();
+        const float instant = 1.0f / std::max(std::chrono::duration<float>(now - previousFrameEnd).count(), 1e-6f);
+        framesPerSecond = framesPerSecond == 0.0f ? instant : 0.9f * framesPerSecond + 0.1f * instant;
+        previousFrameEnd = now;
+        if (!firstFrameEnd) {
+            firstFrameEnd = now;
+            std::printf("hart-demo: %s: %zu objects, window %ux%u, trace %ux%u on %s\n", options.scenePath.c_str(),
+                        live->prepared.scene.objects.size(), extent->width, extent->height, width, height, gpu.info.name.c_str());
+            std::fflush(stdout);
+        } else { // the first frame pays for the shader JIT
+            allGpuMs.push_back(frame.gpuMs);
+            gpuTimes.push(static_cast<float>(frame.gpuMs));
+        }
+        if (screenshotKey) saveScreenshot(frame.image);
+        if (lastFrame) {
+            if (!options.screenshot.empty()) lastImage = std::move(frame.image);
+            break;
+        }
+    }
+    gpu.device.waitIdle();
+
+    const double seconds = firstFrameEnd ? std::chrono::duration<double>(previousFrameEnd - *firstFrameEnd).count() : 0.0;
+    std::printf("hart-demo: %u frames, %.1f fps after the first, GPU trace median %.2f ms\n", frames,
+                seconds > 0.0 ? static_cast<double>(frames - 1) / seconds : 0.0, median(allGpuMs));
+    std::fflush(stdout);
+    const std::uint32_t messages = gpu.validationMessages() + builder.validationMessages();
+    if (messages > 0) throw std::runtime_error(std::to_string(messages) + " validation message(s), see above; nothing written");
+    if (lastImage) writePng(options.screenshot, *lastImage);
+    return 0;
+}
+
+} // namespace
+
+int runDemo(const DemoOptions& options) {
+    // Everything the flags and the file can get wrong fails here, before a window opens.
+    Scene scene = loadScene(options.scenePath);
+    demoSettings(options);
+    windowSize(options, scene);
+    startCameraIndex(options, scene);
+    checkRunFlags(options);
+    Demo demo(options, std::move(scene));
+    return demo.run();
+}
+
+} // namespace hart

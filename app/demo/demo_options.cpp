@@ -1,0 +1,98 @@
+#include "demo_options.h"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "demo_input.h"
+
+namespace hart {
+namespace {
+
+std::uint32_t parseSide(std::string_view text) {
+    std::uint32_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value == 0 || value > kMaxImageSide) return 0;
+    return value;
+}
+
+} // namespace
+
+void addDemoOptions(CLI::App& app, DemoOptions& o) {
+    app.add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md); reloaded when it changes")->required();
+    app.add_option("--camera", o.camera, "Named camera to start at (default: the scene's first)");
+    app.add_option("--size", o.size, "Window size WxH, also the trace size at --scale 1 (default: the scene's image size)");
+    app.add_option("--scale", o.scale, "Resolution scale: trace size = window size x this")
+        ->check(CLI::Range(kMinResolutionScale, kMaxResolutionScale));
+    app.add_option("--shading", o.shading, "paper, lit, steps or evaluations (heatmap of SDF evaluations per pixel)")
+        ->check(CLI::IsMember({"paper", "lit", "steps", "evaluations"}));
+    app.add_option("--bounds", o.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
+        ->check(CLI::IsMember({"none", "sphere", "box"}));
+    app.add_option("--bound-estimator", o.boundEstimator, "auto, analytic or numerical")->check(CLI::IsMember({"auto", "analytic", "numerical"}));
+    app.add_option("--bound-threshold", o.boundThreshold, "Early-out threshold (default: the scene's)")->check(CLI::PositiveNumber);
+    app.add_option("--bvh", o.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
+    app.add_option("--bvh-traversal", o.bvhTraversal, "pruned, paper or nearest")->check(CLI::IsMember({"paper", "pruned", "nearest"}));
+    app.add_option("--bvh-build", o.bvhBuild, "binned or paper")->check(CLI::IsMember({"paper", "binned"}));
+    app.add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    app.add_option("--device", o.device, "Vulkan device: index or part of its name");
+    app.add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
+    app.add_option("--frames", o.frames, "Exit (status 0) after this many frames")->check(CLI::Range(1u, 100'000'000u));
+    app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")->check(CLI::PositiveNumber);
+    app.add_option("--screenshot", o.screenshot, "With --frames or --seconds: save the last frame's trace (no overlay) to this PNG");
+    app.add_flag("--hidden", o.hidden, "Do not show the window (with --frames or --seconds)");
+    app.footer(keyHelpText() +
+               "\nThe overlay shows the scene (objects, BVH nodes, build times), the GPU time of each trace\n"
+               "(timestamp queries) as a scrolling graph, and the controls: camera, shading, bounds, BVH,\n"
+               "traversal, resolution scale, hit epsilon, max steps. When the scene file changes it is\n"
+               "reloaded; a bad edit is shown in the overlay and the last good scene stays.");
+}
+
+DemoSettings demoSettings(const DemoOptions& o) {
+    DemoSettings s;
+    AccelerationOptions& a = s.acceleration;
+    a.estimator = parseBoundEstimator(o.boundEstimator, "--bound-estimator");
+    a.bvh = parseBvhKind(o.bvh, "--bvh");
+    a.traversal = parseTraversal(o.bvhTraversal, "--bvh-traversal");
+    a.bvhBuild = parseBvhBuild(o.bvhBuild, "--bvh-build");
+    a.bvhLeafSize = o.bvhLeafSize;
+    if (!o.bounds.empty()) a.bounds = parseBoundKind(o.bounds, "--bounds");
+    if (o.boundThreshold > 0.0f) a.boundThreshold = o.boundThreshold;
+    s.shading = parseDemoShading(o.shading, "--shading");
+    s.resolutionScale = o.scale;
+    return s;
+}
+
+WindowSize windowSize(const DemoOptions& o, const Scene& scene) {
+    if (o.size.empty()) return {scene.width, scene.height};
+    const std::size_t x = o.size.find('x');
+    const WindowSize size = x == std::string::npos
+                                ? WindowSize{}
+                                : WindowSize{parseSide(std::string_view(o.size).substr(0, x)), parseSide(std::string_view(o.size).substr(x + 1))};
+    if (size.width == 0 || size.height == 0) {
+        throw std::runtime_error("--size " + o.size + ": expected WxH, each side 1.." + std::to_string(kMaxImageSide) + " (e.g. 320x180)");
+    }
+    return size;
+}
+
+std::size_t startCameraIndex(const DemoOptions& o, const Scene& scene) {
+    if (o.camera.empty()) return 0;
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+        if (scene.cameras[i].name == o.camera) return i;
+    }
+    std::string names;
+    for (const Camera& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
+    throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
+}
+
+void checkRunFlags(const DemoOptions& o) {
+    const bool limited = o.frames > 0 || o.seconds > 0.0;
+    if (!o.screenshot.empty()) {
+        if (!limited) throw std::runtime_error("--screenshot " + o.screenshot + ": needs --frames or --seconds (the P key saves screenshots otherwise)");
+        const std::filesystem::path path(o.screenshot);
+        if (path.extension() != ".png") throw std::runtime_error("--screenshot " + o.screenshot + ": expected a .png file name");
+        const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+        if (!std::filesystem::is_directory(dir)) throw std::runtime_error("--screenshot " + o.screenshot + ": no such directory " + dir.string());
+    }
+    if (o.hidden && !limited) throw std::runtime_error("--hidden: needs --frames or --seconds, or nothing could close the window");
+}
+
+} // namespace hart

@@ -1,0 +1,50 @@
+// hart-demo's command line: the scene, window and headless-run flags, and the same acceleration
+// flags as hart render. Everything a user can get wrong is refused before a window opens.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "demo_settings.h"
+#include "scene.h"
+
+namespace hart {
+
+struct DemoOptions {
+    std::string scenePath;
+    std::string camera;           // empty: the scene's first
+    std::string size;             // WxH; empty: the scene's image size
+    float scale = 1.0f;           // resolution scale
+    std::string shading = "paper";
+    std::string bounds;           // empty: each object's own
+    std::string boundEstimator = "auto";
+    float boundThreshold = 0.0f;  // 0: the scene's
+    std::string bvh = "none";
+    std::string bvhTraversal = "pruned";
+    std::string bvhBuild = "binned";
+    unsigned bvhLeafSize = 0;
+    std::string device;
+    bool validation = false;
+    unsigned frames = 0;          // 0: until the window closes
+    double seconds = 0.0;         // 0: no time limit
+    std::string screenshot;       // with frames or seconds: the last frame's trace, as PNG
+    bool hidden = false;
+};
+
+void addDemoOptions(CLI::App& app, DemoOptions& options);
+
+struct WindowSize {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+
+// What the flags mean for this scene; each throws std::runtime_error naming the flag.
+DemoSettings demoSettings(const DemoOptions& options);
+WindowSize windowSize(const DemoOptions& options, const Scene& scene);
+std::size_t startCameraIndex(const DemoOptions& options, const Scene& scene);
+void checkRunFlags(const DemoOptions& options); // --screenshot, --hidden and the limits that make them sensible
+
+} // namespace hart

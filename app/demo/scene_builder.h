@@ -1,0 +1,69 @@
+// Loads and prepares scenes off the frame path: reading a big file, estimating numerical bounds
+// and building a BVH can take seconds. One worker thread with a Vulkan device of its own
+// (numerical bounds ask a device, and the frame's queue and command pool are not shared across
+// threads). Requests made while it works are merged: the newest settings win, a reload is kept.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "gpu_context.h"
+#include "scene.h"
+#include "scene_setup.h"
+
+namespace hart {
+
+struct SceneUpdate {
+    std::unique_ptr<PreparedScene> prepared; // null when nothing new was prepared
+    AccelerationOptions acceleration;        // what the newest good preparation used
+    std::string error;                       // one line, empty when all went well
+    bool reloaded = false;                   // the file was read again and is good
+    double ms = 0.0;                         // loading and preparing, wall time
+};
+
+class SceneBuilder {
+public:
+    // source, acceleration: the scene the frame shows now, as loaded and as prepared with.
+    // gpuOptions: for the worker's own device (no window), created on first need.
+    SceneBuilder(std::filesystem::path path, Scene source, const AccelerationOptions& acceleration, GpuContextOptions gpuOptions);
+    ~SceneBuilder(); // waits for the job in progress
+    SceneBuilder(const SceneBuilder&) = delete;
+    SceneBuilder& operator=(const SceneBuilder&) = delete;
+
+    void reload();                                    // read the file again and prepare it
+    void prepare(const AccelerationOptions& options); // prepare the last good scene with these options
+
+    std::optional<SceneUpdate> takeUpdate();          // the newest finished job's outcome, once
+    bool busy() const;
+    std::uint32_t validationMessages() const { return workerValidationMessages.load(); }
+
+private:
+    void run();
+    SceneUpdate work(bool reloadFile, std::optional<AccelerationOptions> options);
+
+    const std::filesystem::path path;
+    const GpuContextOptions gpuOptions;
+    // The worker's alone:
+    Scene source;
+    AccelerationOptions prepared;
+    std::unique_ptr<GpuContext> gpu;
+    // Shared, under mutex:
+    mutable std::mutex mutex;
+    std::condition_variable wake;
+    bool pendingReload = false;
+    std::optional<AccelerationOptions> pendingOptions;
+    bool working = false;
+    bool stopping = false;
+    std::optional<SceneUpdate> update;
+    std::atomic<std::uint32_t> workerValidationMessages{0};
+    std::thread worker; // last: starts after everything it uses
+};
+
+} // namespace hart
