@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -27,6 +28,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kReloadPoll = std::chrono::milliseconds(250);
+
+// SIGINT and SIGTERM close the window like Esc, so the device is torn down cleanly.
+volatile std::sig_atomic_t closeSignalled = 0;
+void onCloseSignal(int) { closeSignalled = 1; }
 
 // A prepared scene and its renderer, which keeps a reference to the scene: never moved.
 struct LiveScene {
@@ -224,14 +229,18 @@ void Demo::saveScreenshot(const Rgba8Image& image) {
 }
 
 int Demo::run() {
-    std::optional<Rgba8Image> lastImage;
+    std::optional<Rgba8Image> lastImage; // for --screenshot
     unsigned frames = 0;
     std::optional<Clock::time_point> firstFrameEnd;
     Clock::time_point previousFrameEnd = Clock::now();
     vk::Extent2D shownExtent = window.framebufferSize();
 
+    std::signal(SIGINT, onCloseSignal);
+    std::signal(SIGTERM, onCloseSignal);
+    bool reachedLastFrame = false;
     while (!window.shouldClose()) {
         GlfwLibrary::pollEvents();
+        if (closeSignalled) break;
         if (watch.changed(Clock::now())) builder.reload();
         takeSceneUpdate();
 
@@ -297,6 +306,7 @@ int Demo::run() {
         if (screenshotKey) saveScreenshot(frame.image);
         if (lastFrame) {
             if (!options.screenshot.empty()) lastImage = std::move(frame.image);
+            reachedLastFrame = true;
             break;
         }
     }
@@ -308,7 +318,10 @@ int Demo::run() {
     std::fflush(stdout);
     const std::uint32_t messages = gpu.validationMessages() + builder.validationMessages();
     if (messages > 0) throw std::runtime_error(std::to_string(messages) + " validation message(s), see above; nothing written");
-    if (lastImage) writePng(options.screenshot, *lastImage);
+    if (!options.screenshot.empty()) {
+        if (!reachedLastFrame) throw std::runtime_error("closed before the last frame; " + options.screenshot + " not written");
+        writePng(options.screenshot, *lastImage);
+    }
     return 0;
 }
 
