@@ -8,6 +8,7 @@ add_executable(hart_tests
   bvh_builder_test.cpp
   bvh_traversal_test.cpp
   camera_test.cpp
+  demo_controls_test.cpp
   distance_probe_test.cpp
   frame_statistics_test.cpp
   image_diff_test.cpp
@@ -16,7 +17,7 @@ add_executable(hart_tests
   scene_json_test.cpp
   scenegen_test.cpp
 )
-target_link_libraries(hart_tests PRIVATE hart_core hart_scenegen hart_image_diff GTest::gtest_main hart_warnings)
+target_link_libraries(hart_tests PRIVATE hart_core hart_demo_headless hart_scenegen hart_image_diff GTest::gtest_main hart_warnings)
 target_compile_definitions(hart_tests PRIVATE
   HART_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HART_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -33,6 +34,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 endif()
 include(golden_tests.cmake)
 include(bench_tests.cmake)
+include(demo_tests.cmake)
 
 # tools/bench_report.py: plots and report.md from a fixed results file (tests/data/bench_report/),
 # and a one-line failure that writes nothing on malformed ones. Both run on copies in the build tree.
