@@ -283,6 +283,7 @@ int Demo::run() {
             heatmap.upload(frame.image);
             source = heatmap.source();
         } else {
+            static_assert(Renderer::kRenderedLayout == vk::ImageLayout::eTransferSrcOptimal, "BlitSource's layout");
             source = BlitSource{*live->renderer.renderedTarget()->image, {width, height},
                                 vk::PipelineStageFlagBits2::eColorAttachmentOutput | vk::PipelineStageFlagBits2::eCopy,
                                 vk::AccessFlagBits2::eColorAttachmentWrite};
