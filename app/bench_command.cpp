@@ -64,6 +64,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
         // The paper's variant is its builder with its query; hart's are binned SAH with pruning.
         acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
     }
+    acceleration.relaxation = c.relaxation;
     const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu);
     const Scene& scene = prepared.scene;
     const Camera* camera = scene.findCamera(c.camera);
@@ -77,6 +78,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.bvh = c.bvh;
     r.traversal = c.traversal;
     r.path = c.path;
+    r.relaxation = c.relaxation;
     if (prepared.bvh) {
         r.bvhNodes = static_cast<std::uint32_t>(prepared.bvh->nodes.size());
         r.bvhBuildMs = prepared.bvh->buildMs;

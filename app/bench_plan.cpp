@@ -1,6 +1,8 @@
 #include "bench_plan.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,7 +79,13 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
     const std::string bvhPart = bvh == "none" ? (traversal == "ray" ? "-ray" : "") : "-bvh" + bvh + "-" + traversal;
     const std::string pathPart = path == "compute" ? "-compute" : "";
-    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + pathPart + "-" + std::to_string(width) + "x" + std::to_string(height);
+    std::string relaxPart;
+    if (relaxation > 0.0f) {
+        char text[32];
+        std::snprintf(text, sizeof text, "-relax%g", static_cast<double>(relaxation));
+        relaxPart = text;
+    }
+    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + relaxPart + pathPart + "-" + std::to_string(width) + "x" + std::to_string(height);
 }
 
 BenchConfigAxes parseConfigAxes(const std::string& text) {
@@ -97,11 +105,20 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
         } else if (key == "traversal") {
             checkValues(word, key, values, kKnownTraversals);
             axes.traversal = values;
+        } else if (key == "relaxation") {
+            for (const std::string& v : values) {
+                char* end = nullptr;
+                const float w = std::strtof(v.c_str(), &end);
+                if (end == v.c_str() || *end != '\0' || !(w >= 0.0f && w < 1.0f)) {
+                    throw std::runtime_error("--configs " + word + ": relaxation " + v + " is not a number in [0, 1)");
+                }
+                axes.relaxation.push_back(w);
+            }
         } else if (key == "path") {
             checkValues(word, key, values, {"fragment", "compute"});
             axes.path = values;
         } else {
-            throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal or path)");
+            throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
         }
     }
     return axes;
@@ -164,13 +181,18 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
     return plan;
 }
 
-// Each case once per trace path, the paths of one configuration side by side.
-void expandPaths(BenchPlan& plan, const std::vector<std::string>& paths) {
+// Each case once per relaxation and trace path, the variants of one configuration side by side.
+// Ray culling ignores the relaxation, so it runs once, unrelaxed.
+void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, const std::vector<std::string>& paths) {
     std::vector<BenchCase> cases;
     for (const BenchCase& c : plan.cases) {
-        for (const std::string& path : paths) {
-            cases.push_back(c);
-            cases.back().path = path;
+        for (float relaxation : relaxations) {
+            if (c.traversal == "ray" && relaxation != relaxations.front()) continue;
+            for (const std::string& path : paths) {
+                cases.push_back(c);
+                cases.back().relaxation = c.traversal == "ray" ? 0.0f : relaxation;
+                cases.back().path = path;
+            }
         }
     }
     plan.cases = std::move(cases);
@@ -180,7 +202,8 @@ void expandPaths(BenchPlan& plan, const std::vector<std::string>& paths) {
 
 BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     BenchPlan plan = makeSuitePlan(request);
-    expandPaths(plan, orDefault(request.axes.path, {"fragment"}));
+    expandVariants(plan, request.axes.relaxation.empty() ? std::vector<float>{0.0f} : request.axes.relaxation,
+                   orDefault(request.axes.path, {"fragment"}));
     return plan;
 }
 

@@ -19,9 +19,10 @@ struct BenchCase {
     std::uint32_t width = 600;
     std::uint32_t height = 600;
     std::string path = "fragment"; // fragment or compute (the trace pipeline)
+    float relaxation = 0.0f;       // over-relaxation of the march (0: the plain march)
 
     // A file-name-safe identifier, unique within a run:
-    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>][-compute]-<W>x<H>.
+    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>][-relax<w>][-compute]-<W>x<H>.
     std::string id(const std::vector<Scene>& scenes) const;
 };
 
@@ -31,13 +32,15 @@ struct BenchPlan {
     std::vector<BenchCase> cases;
 };
 
-// Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned path=fragment,compute".
+// Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned path=fragment,compute
+// relaxation=0,0.5".
 // An empty axis: the suite's own.
 struct BenchConfigAxes {
     std::vector<std::string> bounds;
     std::vector<std::string> bvh;
     std::vector<std::string> traversal;
     std::vector<std::string> path;
+    std::vector<float> relaxation;
 };
 
 // Parses --configs; throws std::runtime_error naming the offending word.

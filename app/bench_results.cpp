@@ -28,6 +28,7 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"bvh", r.bvh},
             {"traversal", r.traversal},
             {"path", r.path},
+            {"relaxation", r.relaxation},
             {"bvh_nodes", r.bvhNodes},
             {"bvh_build_ms", r.bvhBuildMs},
             {"width", r.width},
@@ -45,7 +46,7 @@ nlohmann::json toJson(const BenchRecord& r) {
 }
 
 std::string benchCsvHeader() {
-    return "id,scene,camera,bounds,bvh,traversal,path,width,height,objects,frames,median_ms,trimmed_mean_ms,p5_ms,p95_ms,"
+    return "id,scene,camera,bounds,bvh,traversal,path,relaxation,width,height,objects,frames,median_ms,trimmed_mean_ms,p5_ms,p95_ms,"
            "min_ms,max_ms,wall_median_ms,hit_pixels,miss_pixels,hit_ratio,mean_steps_hit,mean_steps_miss,steps_per_pixel,"
            "evals_per_pixel,bound_evals_per_pixel,nodes_per_pixel,step_limit_pixels,non_finite_pixels\n";
 }
@@ -53,7 +54,7 @@ std::string benchCsvHeader() {
 std::string benchCsvRow(const BenchRecord& r) {
     const CostSummary& c = r.cost;
     const double hitRatio = c.pixels ? static_cast<double>(c.hitPixels) / static_cast<double>(c.pixels) : 0.0;
-    std::string row = r.id + "," + r.scene + "," + r.camera + "," + r.bounds + "," + r.bvh + "," + r.traversal + "," + r.path + "," + std::to_string(r.width) + "," +
+    std::string row = r.id + "," + r.scene + "," + r.camera + "," + r.bounds + "," + r.bvh + "," + r.traversal + "," + r.path + "," + number(r.relaxation) + "," + std::to_string(r.width) + "," +
                       std::to_string(r.height) + "," + std::to_string(r.objects) + "," + std::to_string(r.gpu.frames);
     for (double v : {r.gpu.median, r.gpu.trimmedMean, r.gpu.p5, r.gpu.p95, r.gpu.min, r.gpu.max, r.wall.median}) row += "," + number(v);
     row += "," + std::to_string(c.hitPixels) + "," + std::to_string(c.missPixels);

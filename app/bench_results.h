@@ -21,6 +21,7 @@ struct BenchRecord {
     std::string bvh = "none";
     std::string traversal = "none";
     std::string path = "fragment";
+    float relaxation = 0.0f;
     std::uint32_t bvhNodes = 0;
     double bvhBuildMs = 0.0;
     std::uint32_t width = 0;

@@ -20,7 +20,7 @@ gpu::FrameParams makeFrameParams(const Scene& scene, const Camera& camera, std::
         .cameraUp = glm::vec4(basis.up, 0.0f),
         .cameraForward = glm::vec4(basis.forward, 0.0f),
         .background = glm::vec4(scene.background, 1.0f),
-        .march = glm::vec4(scene.march.hitEpsilon, scene.march.maxDistance, scene.march.boundThreshold, 0.0f),
+        .march = glm::vec4(scene.march.hitEpsilon, scene.march.maxDistance, scene.march.boundThreshold, scene.march.relaxation),
         .sizes = glm::uvec4(width, height, static_cast<std::uint32_t>(scene.objects.size()), scene.march.maxSteps),
     };
 }

@@ -67,6 +67,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
     render->add_option("--bvh-build", o.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
     render->add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    render->add_option("--relaxation", o.relaxation,
+                       "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
+        ->check(CLI::Range(0.0f, 0.999f));
     render->add_option("--path", o.path, "Trace pipeline: fragment (a full-screen triangle) or compute (8x8 tiles into a storage image)")
         ->check(CLI::IsMember({"fragment", "compute"}));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
@@ -84,6 +87,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     acceleration.bvhLeafSize = o.bvhLeafSize;
     if (!o.bounds.empty()) acceleration.bounds = parseBoundKind(o.bounds, "--bounds");
     if (o.boundThreshold > 0.0f) acceleration.boundThreshold = o.boundThreshold;
+    if (o.relaxation) acceleration.relaxation = *o.relaxation;
     const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
     if (!camera) {
         std::string names;
@@ -119,6 +123,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["bounds"] = o.bounds.empty() ? "scene" : o.bounds;
         stats["bound_estimator"] = o.boundEstimator;
         stats["bound_threshold"] = prepared.scene.march.boundThreshold;
+        stats["relaxation"] = prepared.scene.march.relaxation;
         stats["bounds_ms"] = prepared.boundsMs;
         stats["bvh"] = o.bvh;
         stats["bvh_traversal"] = traversalName(prepared.traversal);

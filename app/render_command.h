@@ -1,6 +1,7 @@
 // `hart render`: one scene, one camera, one PNG and optionally a stats file.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@ struct RenderCommandOptions {
     std::string bvh = "none";
     std::string bvhTraversal = "pruned";
     std::string path = "fragment";
+    std::optional<float> relaxation;
     std::string bvhBuild = "binned";
     unsigned bvhLeafSize = 0;         // 0: the build method's default
     std::string device;

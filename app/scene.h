@@ -45,6 +45,7 @@ struct MarchSettings {
     float maxDistance = 1000.0f;
     std::uint32_t maxSteps = 100000;
     float boundThreshold = 0.001f;          // the paper's early-out threshold, world units
+    float relaxation = 0.0f;                // over-relaxation w in [0, 1): steps of (1 + w) d (Keinert et al. 2014)
 };
 
 struct Scene {

@@ -38,7 +38,7 @@ constexpr double kMinUpForwardSine = 1e-4;
 
 constexpr std::string_view kSceneFields[] = {"name", "image", "march", "background", "cameras", "objects"};
 constexpr std::string_view kImageFields[] = {"width", "height"};
-constexpr std::string_view kMarchFields[] = {"hit_epsilon", "max_distance", "max_steps", "bound_threshold"};
+constexpr std::string_view kMarchFields[] = {"hit_epsilon", "max_distance", "max_steps", "bound_threshold", "relaxation"};
 constexpr std::string_view kCameraFields[] = {"name", "position", "forward", "look_at", "up", "fov_y"};
 constexpr std::string_view kObjectFields[] = {"type", "params", "position", "rotation", "scale", "color", "bound"};
 
@@ -126,6 +126,7 @@ constexpr NumberRange kAnyNumber{};
 constexpr NumberRange kPositive{0.0f, false};
 constexpr NumberRange kUnitInterval{0.0f, true, 1.0f, true};
 constexpr NumberRange kFieldOfView{0.0f, false, 180.0f, false};
+constexpr NumberRange kRelaxation{0.0f, true, 1.0f, false};
 
 // "1 number", "3 numbers".
 std::string countOf(std::size_t count, std::string_view noun) {
@@ -286,6 +287,9 @@ private:
         if (const Json* steps = optionalField(value, "max_steps")) march.maxSteps = readCount(*steps, path.field("max_steps"), 1, kMaxMarchSteps);
         if (const Json* threshold = optionalField(value, "bound_threshold")) {
             march.boundThreshold = readFloat(*threshold, path.field("bound_threshold"), kPositive);
+        }
+        if (const Json* relaxation = optionalField(value, "relaxation")) {
+            march.relaxation = readFloat(*relaxation, path.field("relaxation"), kRelaxation);
         }
         return march;
     }

@@ -98,6 +98,8 @@ std::string sceneToJson(const Scene& scene) {
     out += ", \"max_steps\": " + std::to_string(scene.march.maxSteps);
     out += ", \"bound_threshold\": ";
     appendNumber(out, scene.march.boundThreshold);
+    out += ", \"relaxation\": ";
+    appendNumber(out, scene.march.relaxation);
     out += '}';
     out += ",\n  \"background\": ";
     appendVec3(out, scene.background);

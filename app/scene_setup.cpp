@@ -84,6 +84,7 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
         for (SceneObject& object : scene.objects) object.bound = *options.bounds;
     }
     if (options.boundThreshold) scene.march.boundThreshold = *options.boundThreshold;
+    if (options.relaxation) scene.march.relaxation = *options.relaxation;
 
     const bool withBvh = options.bvh != BvhKind::None;
     const bool culled = options.traversal == Traversal::Ray;

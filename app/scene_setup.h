@@ -20,6 +20,7 @@ struct AccelerationOptions {
     std::optional<BoundKind> bounds;          // overrides every object's; nullopt keeps the scene's
     BoundEstimator estimator = BoundEstimator::Auto;
     std::optional<float> boundThreshold;      // overrides the scene's march.bound_threshold
+    std::optional<float> relaxation;          // overrides the scene's march.relaxation
     BvhKind bvh = BvhKind::None;
     Traversal traversal = Traversal::Pruned;  // with a BVH; without one, Ray still culls, others mean brute force
     BvhBuildMethod bvhBuild = BvhBuildMethod::BinnedSah;

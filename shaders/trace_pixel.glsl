@@ -23,7 +23,7 @@ vec4 tracePixel(uvec2 pixel) {
     float boundThreshold = frame.march.z;
     MarchResult result = kTraversal == kTraversalRay
         ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
-        : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold);
+        : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, frame.march.w);
     uint marchSdfEvals = g_sdfEvals;
     uint marchBoundEvals = g_boundEvals;
     uint marchNodesVisited = g_nodesVisited;

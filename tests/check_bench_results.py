@@ -127,7 +127,7 @@ def main():
     paths = args.paths.split(",")
     configurations = {}
     for case in cases:
-        key = tuple(case.get(k) for k in ("scene", "camera", "bounds", "bvh", "traversal", "width", "height"))
+        key = tuple(case.get(k) for k in ("scene", "camera", "bounds", "bvh", "traversal", "relaxation", "width", "height"))
         configurations.setdefault(key, []).append(case.get("path"))
     for key, found in configurations.items():
         if sorted(found) != sorted(paths):

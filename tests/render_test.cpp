@@ -113,6 +113,30 @@ TEST_F(RenderTest, ComputePathMatchesTheFragmentPath) {
     }
 }
 
+// Over-relaxed steps save steps and keep the hits: a thin torus in front of a sphere, where a
+// relaxed step could jump over the torus's tube unless the overlap test steps back.
+TEST_F(RenderTest, OverRelaxationSavesStepsAndKeepsTheHits) {
+    Scene scene = sphereScene(1.0f, 5.0f, 60.0f);
+    scene.objects.push_back({.type = PrimitiveType::Torus, .params = {1.3f, 0.02f}, .position = {0, 0, 1.5f},
+                             .rotationDegrees = {90, 0, 0}, .color = {0, 0, 1}});
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
+    const FrameResult plain = renderer.render(scene.cameras[0], 128, 128, {.recordCost = true});
+    scene.march.relaxation = 0.6f; // the renderer reads the scene's march settings every frame
+    const FrameResult relaxed = renderer.render(scene.cameras[0], 128, 128, {.recordCost = true});
+    std::size_t mismatches = 0, torusHits = 0;
+    for (std::size_t i = 0; i < plain.costs.size(); ++i) {
+        const bool a = plain.costs[i].flags & gpu::kCostHit, b = relaxed.costs[i].flags & gpu::kCostHit;
+        mismatches += a != b;
+        torusHits += a && plain.costs[i].objectIndex == 1u;
+        if (a && b) {
+            EXPECT_EQ(plain.costs[i].objectIndex, relaxed.costs[i].objectIndex) << "pixel " << i;
+        }
+    }
+    EXPECT_GT(torusHits, 100u);
+    EXPECT_LE(mismatches, 2u);
+    EXPECT_LT(summarizeCosts(relaxed.costs, 128).stepsPerPixel, 0.95 * summarizeCosts(plain.costs, 128).stepsPerPixel);
+}
+
 TEST_F(RenderTest, CameraInsideAnObjectHitsEveryPixel) {
     const Scene scene = sphereScene(10.0f, 1.0f, 60.0f);
     Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));

@@ -193,6 +193,10 @@ const ErrorCase kErrorCases[] = {
      "march.bound_threshold: expected a number > 0, got -0.001"},
     {"BoundThresholdString", [](Json& s) { s["march"] = {{"bound_threshold", "0.01"}}; },
      "march.bound_threshold: expected a number > 0, got \"0.01\""},
+    {"RelaxationOne", [](Json& s) { s["march"] = {{"relaxation", 1.0}}; },
+     "march.relaxation: expected a number in [0, 1), got 1.0"},
+    {"RelaxationNegative", [](Json& s) { s["march"] = {{"relaxation", -0.1}}; },
+     "march.relaxation: expected a number in [0, 1), got -0.1"},
     {"BoundThresholdUnderflowsToZero", [](Json& s) { s["march"] = {{"bound_threshold", 1e-50}}; },
      "march.bound_threshold: expected a number > 0, got 1e-50"},
     // bounds
@@ -552,7 +556,7 @@ TEST(SceneWriter, WritesEveryFieldAndForwardNotLookAt) {
     using Keys = std::vector<std::string>;
     EXPECT_EQ(keysOf(written), (Keys{"name", "image", "march", "background", "cameras", "objects"}));
     EXPECT_EQ(keysOf(written["image"]), (Keys{"width", "height"}));
-    EXPECT_EQ(keysOf(written["march"]), (Keys{"hit_epsilon", "max_distance", "max_steps", "bound_threshold"}));
+    EXPECT_EQ(keysOf(written["march"]), (Keys{"hit_epsilon", "max_distance", "max_steps", "bound_threshold", "relaxation"}));
     EXPECT_EQ(keysOf(written["cameras"][0]), (Keys{"name", "position", "forward", "up", "fov_y"}));
     EXPECT_EQ(written["cameras"][0]["forward"], Json::parse("[0, 0, -5]"));
     EXPECT_EQ(keysOf(written["objects"][0]), (Keys{"type", "params", "position", "rotation", "scale", "color", "bound"}));
@@ -573,7 +577,7 @@ TEST(SceneWriter, ShortFormsOneCameraAndOneObjectPerLine) {
               "{\n"
               "  \"name\": \"t\",\n"
               "  \"image\": {\"width\": 600, \"height\": 600},\n"
-              "  \"march\": {\"hit_epsilon\": 0.001, \"max_distance\": 1000, \"max_steps\": 100000, \"bound_threshold\": 0.05},\n"
+              "  \"march\": {\"hit_epsilon\": 0.001, \"max_distance\": 1000, \"max_steps\": 100000, \"bound_threshold\": 0.05, \"relaxation\": 0},\n"
               "  \"background\": [1, 1, 1],\n"
               "  \"cameras\": [\n"
               "    {\"name\": \"main\", \"position\": [0, 0, 3], \"forward\": [0, 0, -1], \"up\": [0, 1, 0], \"fov_y\": 60},\n"

@@ -19,9 +19,11 @@ import sys
 from pathlib import Path
 
 # What makes one case's configuration differ from another's on the same scene, camera and size.
-CONFIG_FIELDS = ("bounds", "bvh", "traversal", "path")
+CONFIG_FIELDS = ("bounds", "bvh", "traversal", "relaxation", "path")
 # Fields results files from before a field existed lack, with the value they meant.
-CONFIG_DEFAULTS = {"path": "fragment"}
+CONFIG_DEFAULTS = {"path": "fragment", "relaxation": "0"}
+# Configuration fields that are numbers in results.json (kept as their text here).
+NUMERIC_CONFIG_FIELDS = ("relaxation",)
 # Display order of known values; others follow alphabetically.
 VALUE_ORDER = {"bounds": ["none", "sphere", "box", "scene"], "bvh": ["none", "sphere", "box"],
                "traversal": ["none", "paper", "pruned", "nearest", "ray"], "path": ["fragment", "compute"]}
@@ -161,7 +163,10 @@ def check_relative_path(c, parent, key, field):
 def check_case(c, value, field):
     raw = c.obj(value, field)
     case = {k: c.string(raw, k, field) for k in ("id", "scene", "camera") + CONFIG_FIELDS
-            if k not in CONFIG_DEFAULTS or k in raw}
+            if k not in NUMERIC_CONFIG_FIELDS and (k not in CONFIG_DEFAULTS or k in raw)}
+    for k in NUMERIC_CONFIG_FIELDS:
+        if k in raw:
+            case[k] = f"{c.number(raw, k, field):g}"
     for k, default in CONFIG_DEFAULTS.items():
         case.setdefault(k, default)
     for k in ("width", "height", "objects"):
@@ -269,13 +274,15 @@ def config_label(case):
         label += f" bvh={case['bvh']}" + (f"/{case['traversal']}" if case["traversal"] != "none" else "")
     elif case["traversal"] != "none":
         label += f" traversal={case['traversal']}"
+    if case["relaxation"] != "0":
+        label += f" relaxation={case['relaxation']}"
     if case["path"] != "fragment":
         label += f" path={case['path']}"
     return label
 
 
 def is_baseline(case):
-    return case["bounds"] == "none" and case["bvh"] == "none" and case["traversal"] == "none" and case["path"] == "fragment"
+    return case["bounds"] == "none" and case["bvh"] == "none" and case["traversal"] == "none" and case["path"] == "fragment" and case["relaxation"] == "0"
 
 
 def baselines(cases):
