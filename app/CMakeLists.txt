@@ -11,6 +11,7 @@ add_library(hart_core STATIC
   frame_statistics.cpp
   gpu_buffer.cpp
   gpu_context.cpp
+  image_barrier.cpp
   image_io.cpp
   numerical_bounds.cpp
   object_bounds.cpp

@@ -6,22 +6,10 @@
 #include <string>
 
 #include "camera.h"
+#include "image_barrier.h"
 #include "scene_buffers.h"
 
 namespace hart {
-namespace {
-
-void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
-                  vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess, vk::PipelineStageFlags2 dstStage,
-                  vk::AccessFlags2 dstAccess) {
-    const vk::ImageMemoryBarrier2 barrier{.srcStageMask = srcStage, .srcAccessMask = srcAccess, .dstStageMask = dstStage,
-                                          .dstAccessMask = dstAccess, .oldLayout = from, .newLayout = to,
-                                          .image = image, .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}};
-    commands.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
-}
-
-} // namespace
-
 Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh)
     : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext) {
     buffers = createSceneBuffers(gpu, scene, bounds, bvh);
@@ -97,20 +85,20 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
     const vk::Extent2D extent{target->width, target->height};
     timestamps.recordStart(cmd);
     if (path == TracePath::Compute) {
-        imageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
+        recordImageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout.pipelineLayout, 0, *set, {});
         cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
         cmd.dispatch((extent.width + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize, (extent.height + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize, 1);
         timestamps.recordEnd(cmd);
-        imageBarrier(cmd, *target->image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+        recordImageBarrier(cmd, *target->image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
                      vk::AccessFlagBits2::eTransferRead);
         recordReadback(cmd, vk::PipelineStageFlagBits2::eComputeShader);
         return;
     }
-    imageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
+    recordImageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
                  vk::PipelineStageFlagBits2::eTopOfPipe, {}, vk::PipelineStageFlagBits2::eColorAttachmentOutput,
                  vk::AccessFlagBits2::eColorAttachmentWrite);
     const vk::RenderingAttachmentInfo color{.imageView = *target->view, .imageLayout = vk::ImageLayout::eColorAttachmentOptimal,
@@ -126,7 +114,7 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
     cmd.endRendering();
     timestamps.recordEnd(cmd);
 
-    imageBarrier(cmd, *target->image, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eTransferSrcOptimal,
+    recordImageBarrier(cmd, *target->image, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eTransferSrcOptimal,
                  vk::PipelineStageFlagBits2::eColorAttachmentOutput, vk::AccessFlagBits2::eColorAttachmentWrite,
                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead);
     recordReadback(cmd, vk::PipelineStageFlagBits2::eFragmentShader);

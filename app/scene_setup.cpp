@@ -56,6 +56,15 @@ const char* boundKindName(BoundKind kind) {
     return "?";
 }
 
+const char* boundEstimatorName(BoundEstimator estimator) {
+    switch (estimator) {
+    case BoundEstimator::Auto: return "auto";
+    case BoundEstimator::Analytic: return "analytic";
+    case BoundEstimator::Numerical: return "numerical";
+    }
+    return "?";
+}
+
 const char* bvhKindName(BvhKind kind) {
     switch (kind) {
     case BvhKind::None: return "none";

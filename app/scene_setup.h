@@ -45,6 +45,7 @@ Traversal parseTraversal(const std::string& name, const std::string& flag);
 BvhBuildMethod parseBvhBuild(const std::string& name, const std::string& flag);
 
 const char* boundKindName(BoundKind kind);
+const char* boundEstimatorName(BoundEstimator estimator);
 const char* bvhKindName(BvhKind kind);
 const char* traversalName(Traversal traversal);
 

@@ -60,15 +60,6 @@ std::vector<BoundEstimator> allBoundEstimators() {
     return {BoundEstimator::Auto, BoundEstimator::Analytic, BoundEstimator::Numerical};
 }
 
-const char* boundEstimatorName(BoundEstimator estimator) {
-    switch (estimator) {
-    case BoundEstimator::Auto: return "auto";
-    case BoundEstimator::Analytic: return "analytic";
-    case BoundEstimator::Numerical: return "numerical";
-    }
-    return "?";
-}
-
 TraceVariant traceVariant(DemoShading shading, Traversal traversal, bool hasBvh, TracePath path) {
     TraceVariant variant;
     variant.traversal = hasBvh || traversal == Traversal::Ray ? traversal : Traversal::Linear;

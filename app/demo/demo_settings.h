@@ -41,7 +41,6 @@ std::vector<BoundKind> allBoundKinds();
 std::vector<BvhKind> allBvhKinds();
 std::vector<Traversal> allBvhTraversals();
 std::vector<BoundEstimator> allBoundEstimators();
-const char* boundEstimatorName(BoundEstimator estimator);
 
 // The renderer's variant for the shading, on a prepared scene with or without a BVH: without one,
 // the distance-query traversals mean brute force; ray culling runs either way.

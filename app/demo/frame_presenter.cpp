@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "image_barrier.h"
 #include "window.h"
 
 namespace hart {
@@ -35,14 +36,6 @@ vk::raii::RenderPass createOverlayPass(const GpuContext& gpu, vk::Format format)
         .dependencyCount = static_cast<std::uint32_t>(dependencies.size()), .pDependencies = dependencies.data()});
 }
 
-void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
-                  vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess, vk::PipelineStageFlags2 dstStage,
-                  vk::AccessFlags2 dstAccess) {
-    const vk::ImageMemoryBarrier2 barrier{.srcStageMask = srcStage, .srcAccessMask = srcAccess, .dstStageMask = dstStage,
-                                          .dstAccessMask = dstAccess, .oldLayout = from, .newLayout = to,
-                                          .image = image, .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}};
-    commands.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
-}
 
 vk::Offset3D corner(vk::Extent2D e) { return {static_cast<std::int32_t>(e.width), static_cast<std::int32_t>(e.height), 1}; }
 
@@ -112,9 +105,9 @@ void FramePresenter::record(const BlitSource& source, const std::function<void(v
     const vk::Image target = swapchain->images[imageIndex];
     const vk::Extent2D extent = swapchain->extent;
     // The acquire semaphore is waited on at the transfer stage; this barrier's source scope chains with it.
-    imageBarrier(cmd, target, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
+    recordImageBarrier(cmd, target, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                  vk::PipelineStageFlagBits2::eAllTransfer, {}, vk::PipelineStageFlagBits2::eBlit, vk::AccessFlagBits2::eTransferWrite);
-    imageBarrier(cmd, source.image, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eTransferSrcOptimal,
+    recordImageBarrier(cmd, source.image, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eTransferSrcOptimal,
                  source.writeStages, source.writeAccess, vk::PipelineStageFlagBits2::eBlit, vk::AccessFlagBits2::eTransferRead);
     const vk::ImageSubresourceLayers layers{vk::ImageAspectFlagBits::eColor, 0, 0, 1};
     const vk::ImageBlit region{.srcSubresource = layers, .srcOffsets = {{vk::Offset3D{0, 0, 0}, corner(source.extent)}},

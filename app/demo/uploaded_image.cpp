@@ -2,21 +2,10 @@
 
 #include <cstring>
 
+#include "image_barrier.h"
 #include "render_target.h"
 
 namespace hart {
-namespace {
-
-void imageBarrier(vk::CommandBuffer commands, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
-                  vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess, vk::PipelineStageFlags2 dstStage,
-                  vk::AccessFlags2 dstAccess) {
-    const vk::ImageMemoryBarrier2 barrier{.srcStageMask = srcStage, .srcAccessMask = srcAccess, .dstStageMask = dstStage,
-                                          .dstAccessMask = dstAccess, .oldLayout = from, .newLayout = to,
-                                          .image = image, .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}};
-    commands.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
-}
-
-} // namespace
 
 UploadedImage::UploadedImage(const GpuContext& context) : gpu(context) {}
 
@@ -42,12 +31,12 @@ void UploadedImage::upload(const Rgba8Image& pixels) {
     }
     std::memcpy(staging.mapped, pixels.pixels.data(), pixels.pixels.size());
     gpu.submitAndWait([&](vk::CommandBuffer cmd) {
-        imageBarrier(cmd, *image, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eBlit,
+        recordImageBarrier(cmd, *image, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eBlit,
                      {}, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
         const vk::BufferImageCopy region{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
                                          .imageExtent = {extent.width, extent.height, 1}};
         cmd.copyBufferToImage(*staging.buffer, *image, vk::ImageLayout::eTransferDstOptimal, region);
-        imageBarrier(cmd, *image, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eTransferSrcOptimal,
+        recordImageBarrier(cmd, *image, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eTransferSrcOptimal,
                      vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite, vk::PipelineStageFlagBits2::eBlit,
                      vk::AccessFlagBits2::eTransferRead);
     });
