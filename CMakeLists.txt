@@ -10,6 +10,7 @@ endif()
 
 option(HART_WERROR "Treat compiler warnings as errors" OFF)
 option(HART_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HART_FUZZ "Build the libFuzzer scene-file fuzzer (clang; tools/run-fuzz.sh)" OFF)
 
 # Every target links hart_warnings (vk-bootstrap's pattern): one place for the warning policy.
 add_library(hart_warnings INTERFACE)
@@ -46,4 +47,7 @@ add_subdirectory(scenegen)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(HART_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

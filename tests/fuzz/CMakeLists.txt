@@ -1,0 +1,18 @@
+# The scene-file fuzzer (tools/run-fuzz.sh builds and runs it): libFuzzer needs clang, so it is
+# its own build tree, configured with -DHART_FUZZ=ON. The loader's sources are compiled into the
+# target itself so that libFuzzer's coverage instrumentation sees them.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "HART_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
+add_executable(hart_scene_fuzzer
+  scene_fuzzer.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene_json_read.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene_json_write.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene.cpp
+  ${PROJECT_SOURCE_DIR}/app/primitive_table.cpp
+  ${PROJECT_SOURCE_DIR}/app/text_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/atomic_file.cpp)
+target_include_directories(hart_scene_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/shaders)
+target_compile_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+target_link_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(hart_scene_fuzzer PRIVATE glm::glm nlohmann_json::nlohmann_json hart_warnings)
