@@ -1,7 +1,11 @@
 #include "bench_command.h"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
 #include <ctime>
 #include <thread>
 
@@ -16,11 +20,22 @@
 #include "object_bounds.h"
 #include "scene_setup.h"
 #include "renderer.h"
+#include "text_file.h"
 
 namespace hart {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Set by SIGINT and SIGTERM: the run stops after the frame in progress, keeping finished cases.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onInterrupt(int) { g_interrupted = 1; }
+
+struct Interrupted {};
+
+void stopIfInterrupted() {
+    if (g_interrupted) throw Interrupted{};
+}
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -96,6 +111,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
     const Clock::time_point start = Clock::now();
     while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
+        stopIfInterrupted();
         const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
         r.gpuMs.push_back(f.gpuMs);
         r.wallMs.push_back(f.wallMs);
@@ -111,6 +127,65 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     writePng(outDir / r.image, counted.image);
     writePng(outDir / r.heatmap, evaluationHeatmap(counted.costs, c.width, c.height));
     return r;
+}
+
+// What makes the plan and its cases, so that --resume can run the rest exactly as asked.
+nlohmann::json settingsJson(const BenchCommandOptions& o) {
+    return {{"suite", o.suite}, {"scenes", o.scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"frames", o.frames},
+            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"device", o.device}, {"validation", o.validation}};
+}
+
+[[noreturn]] void badResume(const std::filesystem::path& file, const std::string& what) {
+    throw std::runtime_error("--resume: " + file.string() + ": " + what);
+}
+
+// Reads an interrupted run: its settings into `settings` (output folder = the resumed one), its
+// finished cases into `finished`. Returns its "run" record.
+nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOptions& settings, FinishedCases& finished) {
+    const std::filesystem::path dir = o.resume;
+    const std::filesystem::path jsonPath = dir / "results.json", csvPath = dir / "results.csv";
+    nlohmann::json results;
+    try {
+        results = nlohmann::json::parse(readTextFile(jsonPath));
+    } catch (const nlohmann::json::exception& e) {
+        badResume(jsonPath, std::string("not JSON (") + e.what() + ")");
+    }
+    if (!results.is_object() || !results.contains("run") || !results["run"].contains("settings")) {
+        badResume(jsonPath, "run.settings: missing (not written by a hart bench that can resume)");
+    }
+    try {
+        const nlohmann::json& s = results["run"]["settings"];
+        settings.suite = s.at("suite").get<std::string>();
+        settings.scenes = s.at("scenes").get<std::vector<std::string>>();
+        settings.configs = s.at("configs").get<std::string>();
+        settings.seconds = s.at("seconds").get<double>();
+        settings.frames = s.at("frames").get<unsigned>();
+        settings.warmup = s.at("warmup").get<unsigned>();
+        settings.width = s.at("width").get<unsigned>();
+        settings.height = s.at("height").get<unsigned>();
+        settings.device = s.at("device").get<std::string>();
+        settings.validation = s.at("validation").get<bool>() || o.validation;
+        settings.out = dir.string();
+        for (const nlohmann::json& c : results.at("cases")) {
+            c.at("id").get<std::string>();
+            finished.cases.push_back(c);
+        }
+    } catch (const nlohmann::json::exception& e) {
+        badResume(jsonPath, std::string("run.settings or cases: ") + e.what());
+    }
+    // The CSV rows of the finished cases, in the same order.
+    std::istringstream csv(readTextFile(csvPath));
+    std::string header, line;
+    std::getline(csv, header);
+    if (header + "\n" != benchCsvHeader()) badResume(csvPath, "its columns are not this hart's");
+    std::map<std::string, std::string> rows;
+    while (std::getline(csv, line)) rows[line.substr(0, line.find(','))] = line + "\n";
+    for (const nlohmann::json& c : finished.cases) {
+        const auto row = rows.find(c["id"].get<std::string>());
+        if (row == rows.end()) badResume(csvPath, "no row for case " + c["id"].get<std::string>());
+        finished.csvRows.push_back(row->second);
+    }
+    return results["run"];
 }
 
 } // namespace
@@ -136,6 +211,12 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     CLI::Option* against = bench->add_option("--against", o.against, "With --compare: a results.json to compare, running nothing")
                                ->needs(compare);
     for (CLI::Option* option : runOptions) against->excludes(option);
+    CLI::Option* resume = bench->add_option("--resume", o.resume,
+        "An interrupted run's --out folder: run the cases it has not finished, with its settings, into it");
+    for (CLI::Option* option : runOptions) {
+        if (option->get_name() != "--validation") resume->excludes(option);
+    }
+    resume->excludes(against);
     bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
         ->check(CLI::Range(0.0, 100.0))->needs(compare);
     bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
@@ -148,13 +229,19 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     const BenchCompareTolerance tolerance{.relative = o.counterTolerance / 100.0, .pixels = o.hitTolerance};
     if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance);
 
-    const BenchPlan plan = makeBenchPlan({.suite = o.suite, .sceneFiles = o.scenes, .axes = parseConfigAxes(o.configs),
-                                          .width = o.width, .height = o.height});
-    GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
+    // A resumed run takes every setting from the interrupted run's results.json.
+    BenchCommandOptions settings = o;
+    FinishedCases finished;
+    nlohmann::json resumedRun;
+    if (!o.resume.empty()) resumedRun = readInterruptedRun(o, settings, finished);
+
+    const BenchPlan plan = makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
+                                          .width = settings.width, .height = settings.height});
+    GpuContext gpu({.deviceSelector = settings.device, .validation = settings.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    const std::filesystem::path outDir = o.out;
-    const nlohmann::json run{{"suite", plan.suite},
+    const std::filesystem::path outDir = settings.out;
+    nlohmann::json run{{"suite", plan.suite},
                              {"command", commandLine},
                              {"device", gpu.info.name},
                              {"driver", gpu.info.driver},
@@ -165,19 +252,38 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"date", utcNow()},
                              {"seconds_per_case", o.frames ? 0.0 : o.seconds},
                              {"frames_per_case", o.frames},
-                             {"warmup_frames", o.warmup}};
+                             {"warmup_frames", settings.warmup},
+                             {"settings", settingsJson(settings)}};
+    if (!resumedRun.is_null()) {
+        run = resumedRun; // the first run's record stands; each resumption is added to it
+        run["resumed"].push_back({{"date", utcNow()}, {"command", commandLine}, {"hart_commit", HART_GIT_COMMIT}});
+    }
+    std::set<std::string> done;
+    for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
     std::vector<BenchRecord> records;
     const Progress progress(plan.cases.size());
-    for (const BenchCase& c : plan.cases) {
-        records.push_back(runCase(gpu, plan, c, o, outDir));
-        if (gpu.validationMessages() > 0) {
-            throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    try {
+        for (const BenchCase& c : plan.cases) {
+            if (done.count(c.id(plan.scenes))) continue;
+            stopIfInterrupted();
+            records.push_back(runCase(gpu, plan, c, settings, outDir));
+            if (gpu.validationMessages() > 0) {
+                throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
+            }
+            writeBenchResults(outDir, run, finished, records);
+            progress.caseDone(finished.cases.size() + records.size(), records.back().id, records.back().gpu.median);
         }
-        writeBenchResults(outDir, run, records);
-        progress.caseDone(records.size(), records.back().id, records.back().gpu.median);
+    } catch (const Interrupted&) {
+        std::fprintf(stderr, "hart: interrupted: %zu of %zu cases are in %s; continue with: hart bench --resume %s\n",
+                     finished.cases.size() + records.size(), plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
+        return kBenchInterruptedStatus;
     }
+    if (records.empty() && finished.cases.empty()) writeBenchResults(outDir, run, finished, records);
     if (!oldRun) return 0;
     nlohmann::json cases = nlohmann::json::array();
+    for (const nlohmann::json& c : finished.cases) cases.push_back(c);
     for (const BenchRecord& r : records) cases.push_back(toJson(r));
     return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
 }

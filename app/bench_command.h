@@ -26,7 +26,11 @@ struct BenchCommandOptions {
     std::string against;           // a results.json to compare instead of running anything
     double counterTolerance = 0.1; // percent a per-pixel counter may change before it fails
     unsigned hitTolerance = 8;     // pixels a pixel count (hit_pixels, ...) may change before it fails
+    std::string resume;            // an interrupted run's folder: run its remaining cases with its settings
 };
+
+// Exit status of a run stopped by SIGINT or SIGTERM (its finished cases are on disk).
+inline constexpr int kBenchInterruptedStatus = 130;
 
 void addBenchCommand(CLI::App& app, BenchCommandOptions& options);
 

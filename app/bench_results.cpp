@@ -65,9 +65,12 @@ std::string benchCsvRow(const BenchRecord& r) {
     return row;
 }
 
-void writeBenchResults(const std::filesystem::path& dir, const nlohmann::json& run, const std::vector<BenchRecord>& records) {
+void writeBenchResults(const std::filesystem::path& dir, const nlohmann::json& run, const FinishedCases& finished,
+                       const std::vector<BenchRecord>& records) {
     nlohmann::json cases = nlohmann::json::array();
     std::string csv = benchCsvHeader();
+    for (const nlohmann::json& c : finished.cases) cases.push_back(c);
+    for (const std::string& row : finished.csvRows) csv += row;
     for (const BenchRecord& r : records) {
         cases.push_back(toJson(r));
         csv += benchCsvRow(r);

@@ -44,7 +44,14 @@ nlohmann::json toJson(const BenchRecord& record);
 std::string benchCsvHeader();
 std::string benchCsvRow(const BenchRecord& record);
 
-// results.json: {"run": run, "cases": [...]} and results.csv, both replaced atomically.
-void writeBenchResults(const std::filesystem::path& dir, const nlohmann::json& run, const std::vector<BenchRecord>& records);
+// Cases an earlier, interrupted run finished, as its files hold them (kept verbatim on resume).
+struct FinishedCases {
+    std::vector<nlohmann::json> cases;
+    std::vector<std::string> csvRows; // each with its newline
+};
+
+// results.json: {"run": run, "cases": [finished..., records...]} and results.csv, both replaced atomically.
+void writeBenchResults(const std::filesystem::path& dir, const nlohmann::json& run, const FinishedCases& finished,
+                       const std::vector<BenchRecord>& records);
 
 } // namespace hart

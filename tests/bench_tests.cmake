@@ -113,3 +113,10 @@ add_custom_target(update-pinned-counters
   DEPENDS hart
   COMMENT "Re-recording tests/pinned/paper_counters.json (commit it with a message saying why the work changed)"
   VERBATIM USES_TERMINAL)
+
+# Faults lose nothing: SIGINT stops a run after the frame in progress, keeping its finished cases,
+# and --resume completes it to the same cases and counters as an uninterrupted run.
+add_test(NAME bench.interrupted_run_resumes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
+                 --work ${bench_out}/bench-resume)
+set_tests_properties(bench.interrupted_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
