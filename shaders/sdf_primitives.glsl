@@ -127,7 +127,10 @@ float sdMandelbulb(vec3 p) {
         float y = w.y; float y2 = y * y; float y4 = y2 * y2;
         float z = w.z; float z2 = z * z; float z4 = z2 * z2;
 
-        float k3 = x2 + z2;
+        // On the y axis k3 = 0 and k2 is infinite: 0 * inf made NaN distances (rays straight down
+        // the axis ended as non-finite misses). Clamped, k2 stays finite and every term it scales
+        // has a factor x or z, so the axis maps as it should; the clamp reaches 0.003 from the axis.
+        float k3 = max(x2 + z2, 1e-5);
         float k2 = inversesqrt(k3 * k3 * k3 * k3 * k3 * k3 * k3);
         float k1 = x4 + y4 + z4 - 6.0 * y2 * z2 - 6.0 * x2 * y2 + 2.0 * z2 * x2;
         float k4 = x2 - y2 + z2;

@@ -119,6 +119,21 @@ TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
     }
 }
 
+// Rays straight down the Mandelbulb's y axis, where its trigonometry-free formula divides by
+// x^2 + z^2 = 0, must still hit (they once met NaN distances and ended as flagged misses).
+TEST_F(RayCullTest, MandelbulbDownItsAxisHasNoNonFiniteDistance) {
+    Scene scene;
+    scene.name = "mandelbulb-axis";
+    scene.objects.push_back({.type = PrimitiveType::Mandelbulb, .params = {}, .color = {0, 0, 1}});
+    scene.cameras.push_back({.name = "axis", .position = {0, 3, 0}, .forward = {0, -1, 0}, .up = {0, 0, 1}, .fovYDegrees = 60.0f});
+    for (const Traversal traversal : {Traversal::Linear, Traversal::Ray}) {
+        const auto costs = render(scene, BvhKind::None, traversal, 61); // odd: a pixel column on the axis
+        const CostSummary cost = summarizeCosts(costs, 61);
+        EXPECT_EQ(cost.nonFinitePixels, 0u) << traversalName(traversal);
+        EXPECT_TRUE(hit(costs[30 * 61 + 30])) << traversalName(traversal) << ": the centre ray runs down the axis";
+    }
+}
+
 TEST_F(RayCullTest, CameraInsideAnObjectHitsEveryPixel) {
     const Scene scene = sphereScene(10.0f, 1.0f);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {

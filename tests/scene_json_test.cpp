@@ -114,7 +114,7 @@ const ErrorCase kErrorCases[] = {
      "cameras[0].fov: unknown field (expected one of: name, position, forward, look_at, up, fov_y)"},
     {"UnknownImageField", [](Json& s) { s["image"] = {{"w", 1}}; }, "image.w: unknown field (expected one of: width, height)"},
     {"UnknownMarchField", [](Json& s) { s["march"] = {{"epsilon", 1}}; },
-     "march.epsilon: unknown field (expected one of: hit_epsilon, max_distance, max_steps, bound_threshold)"},
+     "march.epsilon: unknown field (expected one of: hit_epsilon, max_distance, max_steps, bound_threshold, relaxation)"},
     {"UnknownFieldBeforeMissingOne", [](Json& s) { s["objects"][0] = {{"tpye", "sphere"}, {"params", {1}}}; },
      "objects[0].tpye: unknown field " + kObjectFieldList},
     {"UnknownFieldNameIsSanitized", [](Json& s) { s["objects"][0]["a\nb"] = 1; }, "objects[0].a?b: unknown field " + kObjectFieldList},
