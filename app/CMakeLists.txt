@@ -8,6 +8,7 @@ add_library(hart_core STATIC
   cost_summary.cpp
   device_selection.cpp
   distance_probe.cpp
+  fault_injection.cpp
   frame_statistics.cpp
   gpu_buffer.cpp
   gpu_context.cpp

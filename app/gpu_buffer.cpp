@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "fault_injection.h"
+
 namespace hart {
 
 void checkStorageBufferRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what) {
@@ -23,6 +25,7 @@ GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::Buffe
     try {
         b.buffer = vk::raii::Buffer(gpu.device, vk::BufferCreateInfo{.size = size, .usage = usage});
         const vk::MemoryRequirements req = b.buffer.getMemoryRequirements();
+        simulateAllocationFault();
         b.memory = vk::raii::DeviceMemory(gpu.device, vk::MemoryAllocateInfo{
             .allocationSize = req.size,
             .memoryTypeIndex = gpu.memoryType(req.memoryTypeBits,

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fault_injection.h"
+
 namespace hart {
 
 RenderTarget::RenderTarget(const GpuContext& gpu, std::uint32_t w, std::uint32_t h) : width(w), height(h) {
@@ -24,6 +26,7 @@ RenderTarget::RenderTarget(const GpuContext& gpu, std::uint32_t w, std::uint32_t
         .initialLayout = vk::ImageLayout::eUndefined});
     const vk::MemoryRequirements req = image.getMemoryRequirements();
     try {
+        simulateAllocationFault();
         memory = vk::raii::DeviceMemory(gpu.device, vk::MemoryAllocateInfo{
             .allocationSize = req.size,
             .memoryTypeIndex = gpu.memoryType(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)});

@@ -54,6 +54,12 @@ hart_add_cli_error_test(unknown_flag ${good_scene} "--colour" EXTRA_ARGS "--colo
 hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: " EXTRA_ARGS "--camera|nosuch")
 hart_add_cli_error_test(device_index_out_of_range ${good_scene} "--device 99: no device with that index" EXTRA_ARGS "--device|99")
 hart_add_cli_error_test(device_name_unknown ${good_scene} "--device no-such-gpu: no device name contains it" EXTRA_ARGS "--device|no-such-gpu")
+# Out of device memory at each allocation a render makes (objects, BVH nodes, cost buffers, colour
+# target, readback): one line naming what was being allocated, exit 1, no output file.
+foreach(n RANGE 1 6)
+  hart_add_cli_error_test(out_of_device_memory_at_allocation_${n} ${good_scene} "out of device memory allocating ")
+  set_property(TEST cli.out_of_device_memory_at_allocation_${n} APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_ALLOCATION=${n}")
+endforeach()
 # No Vulkan driver at all: one line saying what to install, not a crash.
 hart_add_cli_error_test(no_vulkan_driver ${good_scene} "no Vulkan" )
 set_property(TEST cli.no_vulkan_driver APPEND PROPERTY ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json" "VK_ICD_FILENAMES=/nonexistent/icd.json")
