@@ -280,7 +280,6 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                      finished.cases.size() + records.size(), plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return kBenchInterruptedStatus;
     }
-    if (records.empty() && finished.cases.empty()) writeBenchResults(outDir, run, finished, records);
     if (!oldRun) return 0;
     nlohmann::json cases = nlohmann::json::array();
     for (const nlohmann::json& c : finished.cases) cases.push_back(c);

@@ -53,20 +53,20 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)");
     render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device");
-    render->add_option("--bounds", o.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
+    render->add_option("--bounds", o.acceleration.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
         ->check(CLI::IsMember({"none", "sphere", "box"}));
-    render->add_option("--bound-estimator", o.boundEstimator,
+    render->add_option("--bound-estimator", o.acceleration.boundEstimator,
                        "auto (analytic where known, else numerical), analytic or numerical (the paper's sampling, made conservative)")
         ->check(CLI::IsMember({"auto", "analytic", "numerical"}));
-    render->add_option("--bound-threshold", o.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
+    render->add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
         ->check(CLI::PositiveNumber);
-    render->add_option("--bvh", o.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
-    render->add_option("--bvh-traversal", o.bvhTraversal,
+    render->add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
+    render->add_option("--bvh-traversal", o.acceleration.bvhTraversal,
                        "pruned (the paper's query, nearest first, branch and bound), paper, nearest (down to the leaves' bounds), "
                        "or ray (ray-versus-bound culling: each ray marches only through the bounds it crosses; also without --bvh)")
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
-    render->add_option("--bvh-build", o.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
-    render->add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    render->add_option("--bvh-build", o.acceleration.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
+    render->add_option("--bvh-leaf-size", o.acceleration.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(CLI::Range(0.0f, 0.999f));
@@ -79,14 +79,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
 
 int runRenderCommand(const RenderCommandOptions& o) {
     const Scene scene = loadScene(o.scenePath);
-    AccelerationOptions acceleration;
-    acceleration.estimator = parseBoundEstimator(o.boundEstimator, "--bound-estimator");
-    acceleration.bvh = parseBvhKind(o.bvh, "--bvh");
-    acceleration.traversal = parseTraversal(o.bvhTraversal, "--bvh-traversal");
-    acceleration.bvhBuild = parseBvhBuild(o.bvhBuild, "--bvh-build");
-    acceleration.bvhLeafSize = o.bvhLeafSize;
-    if (!o.bounds.empty()) acceleration.bounds = parseBoundKind(o.bounds, "--bounds");
-    if (o.boundThreshold > 0.0f) acceleration.boundThreshold = o.boundThreshold;
+    AccelerationOptions acceleration = parseAccelerationFlags(o.acceleration);
     if (o.relaxation) acceleration.relaxation = *o.relaxation;
     const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
     if (!camera) {
@@ -120,16 +113,16 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["height"] = height;
         stats["shading"] = o.shading;
         stats["objects"] = scene.objects.size();
-        stats["bounds"] = o.bounds.empty() ? "scene" : o.bounds;
-        stats["bound_estimator"] = o.boundEstimator;
+        stats["bounds"] = o.acceleration.bounds.empty() ? "scene" : o.acceleration.bounds;
+        stats["bound_estimator"] = o.acceleration.boundEstimator;
         stats["bound_threshold"] = prepared.scene.march.boundThreshold;
         stats["relaxation"] = prepared.scene.march.relaxation;
         stats["bounds_ms"] = prepared.boundsMs;
-        stats["bvh"] = o.bvh;
+        stats["bvh"] = o.acceleration.bvh;
         stats["bvh_traversal"] = traversalName(prepared.traversal);
         stats["path"] = o.path;
         if (prepared.bvh) {
-            stats["bvh_build"] = o.bvhBuild;
+            stats["bvh_build"] = o.acceleration.bvhBuild;
             stats["bvh_build_ms"] = prepared.bvh->buildMs;
             stats["bvh_nodes"] = prepared.bvh->nodes.size();
             stats["bvh_leaves"] = prepared.bvh->leafCount;

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "scene_setup.h"
+
 namespace hart {
 
 struct RenderCommandOptions {
@@ -16,15 +18,9 @@ struct RenderCommandOptions {
     std::string shading = "paper";
     std::string out;        // empty: <scene>_<camera>.png
     std::string stats;      // empty: no stats file
-    std::string bounds;               // empty: each object's own; else none, sphere or box for all
-    std::string boundEstimator = "auto";
-    float boundThreshold = 0.0f;      // 0: the scene's
-    std::string bvh = "none";
-    std::string bvhTraversal = "pruned";
+    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
     std::string path = "fragment";
     std::optional<float> relaxation;
-    std::string bvhBuild = "binned";
-    unsigned bvhLeafSize = 0;         // 0: the build method's default
     std::string device;
     bool validation = false;
     unsigned warmup = 1;    // untimed frames first: the first draw pays for the shader JIT

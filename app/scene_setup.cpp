@@ -85,6 +85,18 @@ const char* traversalName(Traversal traversal) {
     return "?";
 }
 
+AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
+    AccelerationOptions a;
+    a.estimator = parseBoundEstimator(flags.boundEstimator, "--bound-estimator");
+    a.bvh = parseBvhKind(flags.bvh, "--bvh");
+    a.traversal = parseTraversal(flags.bvhTraversal, "--bvh-traversal");
+    a.bvhBuild = parseBvhBuild(flags.bvhBuild, "--bvh-build");
+    a.bvhLeafSize = flags.bvhLeafSize;
+    if (!flags.bounds.empty()) a.bounds = parseBoundKind(flags.bounds, "--bounds");
+    if (flags.boundThreshold > 0.0f) a.boundThreshold = flags.boundThreshold;
+    return a;
+}
+
 PreparedScene prepareScene(const Scene& source, const AccelerationOptions& options, const GpuContext& gpu) {
     PreparedScene prepared;
     prepared.scene = source;

@@ -37,6 +37,20 @@ struct PreparedScene {
 
 PreparedScene prepareScene(const Scene& scene, const AccelerationOptions& options, const GpuContext& gpu);
 
+// The acceleration flags as typed, shared by hart render and hart-demo.
+struct AccelerationFlags {
+    std::string bounds;               // --bounds; empty: each object's own
+    std::string boundEstimator = "auto";
+    float boundThreshold = 0.0f;      // --bound-threshold; 0: the scene's
+    std::string bvh = "none";
+    std::string bvhTraversal = "pruned";
+    std::string bvhBuild = "binned";
+    unsigned bvhLeafSize = 0;         // --bvh-leaf-size; 0: the build method's default
+};
+
+// Throws std::runtime_error naming the flag and what it expects.
+AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags);
+
 // Flag values to settings; each throws std::runtime_error naming the flag and what it expects.
 BoundKind parseBoundKind(const std::string& name, const std::string& flag);
 BoundEstimator parseBoundEstimator(const std::string& name, const std::string& flag);

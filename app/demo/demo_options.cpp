@@ -25,16 +25,16 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
         ->check(CLI::Range(kMinResolutionScale, kMaxResolutionScale));
     app.add_option("--shading", o.shading, "paper, lit, steps or evaluations (heatmap of SDF evaluations per pixel)")
         ->check(CLI::IsMember({"paper", "lit", "steps", "evaluations"}));
-    app.add_option("--bounds", o.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
+    app.add_option("--bounds", o.acceleration.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
         ->check(CLI::IsMember({"none", "sphere", "box"}));
-    app.add_option("--bound-estimator", o.boundEstimator, "auto, analytic or numerical")->check(CLI::IsMember({"auto", "analytic", "numerical"}));
-    app.add_option("--bound-threshold", o.boundThreshold, "Early-out threshold (default: the scene's)")->check(CLI::PositiveNumber);
-    app.add_option("--bvh", o.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
-    app.add_option("--bvh-traversal", o.bvhTraversal, "pruned, paper, nearest or ray (ray-versus-bound culling, also without --bvh)")
+    app.add_option("--bound-estimator", o.acceleration.boundEstimator, "auto, analytic or numerical")->check(CLI::IsMember({"auto", "analytic", "numerical"}));
+    app.add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's)")->check(CLI::PositiveNumber);
+    app.add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
+    app.add_option("--bvh-traversal", o.acceleration.bvhTraversal, "pruned, paper, nearest or ray (ray-versus-bound culling, also without --bvh)")
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
     app.add_option("--path", o.path, "Trace pipeline: fragment or compute")->check(CLI::IsMember({"fragment", "compute"}));
-    app.add_option("--bvh-build", o.bvhBuild, "binned or paper")->check(CLI::IsMember({"paper", "binned"}));
-    app.add_option("--bvh-leaf-size", o.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    app.add_option("--bvh-build", o.acceleration.bvhBuild, "binned or paper")->check(CLI::IsMember({"paper", "binned"}));
+    app.add_option("--bvh-leaf-size", o.acceleration.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     app.add_option("--device", o.device, "Vulkan device: index or part of its name");
     app.add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
     app.add_option("--frames", o.frames, "Exit (status 0) after this many frames")->check(CLI::Range(1u, 100'000'000u));
@@ -50,14 +50,7 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
 
 DemoSettings demoSettings(const DemoOptions& o) {
     DemoSettings s;
-    AccelerationOptions& a = s.acceleration;
-    a.estimator = parseBoundEstimator(o.boundEstimator, "--bound-estimator");
-    a.bvh = parseBvhKind(o.bvh, "--bvh");
-    a.traversal = parseTraversal(o.bvhTraversal, "--bvh-traversal");
-    a.bvhBuild = parseBvhBuild(o.bvhBuild, "--bvh-build");
-    a.bvhLeafSize = o.bvhLeafSize;
-    if (!o.bounds.empty()) a.bounds = parseBoundKind(o.bounds, "--bounds");
-    if (o.boundThreshold > 0.0f) a.boundThreshold = o.boundThreshold;
+    s.acceleration = parseAccelerationFlags(o.acceleration);
     s.shading = parseDemoShading(o.shading, "--shading");
     s.path = parseTracePath(o.path, "--path");
     s.resolutionScale = o.scale;

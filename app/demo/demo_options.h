@@ -10,6 +10,7 @@
 
 #include "demo_settings.h"
 #include "scene.h"
+#include "scene_setup.h"
 
 namespace hart {
 
@@ -19,14 +20,8 @@ struct DemoOptions {
     std::string size;             // WxH; empty: the scene's image size
     float scale = 1.0f;           // resolution scale
     std::string shading = "paper";
-    std::string bounds;           // empty: each object's own
-    std::string boundEstimator = "auto";
-    float boundThreshold = 0.0f;  // 0: the scene's
-    std::string bvh = "none";
-    std::string bvhTraversal = "pruned";
+    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
     std::string path = "fragment";
-    std::string bvhBuild = "binned";
-    unsigned bvhLeafSize = 0;
     std::string device;
     bool validation = false;
     unsigned frames = 0;          // 0: until the window closes
