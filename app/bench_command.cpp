@@ -108,6 +108,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
 
     const TracePath path = parseTracePath(c.path, "--configs path");
     const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
+    renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
     const Clock::time_point start = Clock::now();
     while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
@@ -279,6 +280,12 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         std::fprintf(stderr, "hart: interrupted: %zu of %zu cases are in %s; continue with: hart bench --resume %s\n",
                      finished.cases.size() + records.size(), plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return kBenchInterruptedStatus;
+    } catch (const std::exception& e) {
+        // A case failed (a lost device, a validation message, ...): the finished ones are on disk.
+        if (finished.cases.empty() && records.empty()) throw; // nothing to resume: the plain error
+        std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(),
+                     finished.cases.size() + records.size(), plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
+        return 1;
     }
     if (!oldRun) return 0;
     nlohmann::json cases = nlohmann::json::array();

@@ -64,7 +64,7 @@ std::vector<float> DistanceProbe::primitiveDistances(PrimitiveType type, std::sp
     const gpu::ProbeParams push{.params0 = packed.a, .params1 = packed.b,
                                 .count = glm::uvec4(static_cast<std::uint32_t>(query.size()), static_cast<std::uint32_t>(type), 0, 0)};
     const auto groups = static_cast<std::uint32_t>((query.size() + kProbeGroupSize - 1) / kProbeGroupSize);
-    gpu.submitAndWait([&](vk::CommandBuffer cmd) {
+    gpu.submitAndWait("a distance probe", [&](vk::CommandBuffer cmd) {
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipelineLayout, 0, *set, {});
         cmd.pushConstants<gpu::ProbeParams>(*pipelineLayout, vk::ShaderStageFlagBits::eCompute, 0, push);

@@ -8,17 +8,23 @@
 namespace hart {
 namespace {
 
-long failingAllocation() {
-    const char* value = std::getenv("HART_FAIL_DEVICE_ALLOCATION");
+long countFromEnvironment(const char* name) {
+    const char* value = std::getenv(name);
     return value ? std::strtol(value, nullptr, 10) : 0;
 }
 
 } // namespace
 
 void simulateAllocationFault() {
-    static const long failing = failingAllocation();
+    static const long failing = countFromEnvironment("HART_FAIL_DEVICE_ALLOCATION");
     static std::atomic<long> count{0};
     if (failing > 0 && ++count == failing) throw vk::OutOfDeviceMemoryError("HART_FAIL_DEVICE_ALLOCATION");
+}
+
+void simulateDeviceLoss() {
+    static const long failing = countFromEnvironment("HART_FAIL_DEVICE_LOST");
+    static std::atomic<long> count{0};
+    if (failing > 0 && ++count == failing) throw vk::DeviceLostError("HART_FAIL_DEVICE_LOST");
 }
 
 } // namespace hart

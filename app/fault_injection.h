@@ -1,11 +1,15 @@
-// A test hook for the fault paths (issue 8): with HART_FAIL_DEVICE_ALLOCATION=N in the
-// environment, the N-th device memory allocation of the process fails as if the device were out
-// of memory, so tests can check that every allocation site gives one clear line and no output.
+// Test hooks for the fault paths (issue 8), so tests can check that each site gives one clear line
+// and no output: with HART_FAIL_DEVICE_ALLOCATION=N in the environment, the N-th device memory
+// allocation of the process fails as if the device were out of memory; with
+// HART_FAIL_DEVICE_LOST=N, the N-th queue submission reports the device lost.
 #pragma once
 
 namespace hart {
 
 // Called just before each device memory allocation; throws vk::OutOfDeviceMemoryError when due.
 void simulateAllocationFault();
+
+// Called just before each queue submission; throws vk::DeviceLostError when due.
+void simulateDeviceLoss();
 
 } // namespace hart

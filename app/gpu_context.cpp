@@ -1,5 +1,7 @@
 #include "gpu_context.h"
 
+#include "fault_injection.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -171,13 +173,18 @@ vk::raii::CommandBuffer GpuContext::beginOneTime() const {
     return commands;
 }
 
-void GpuContext::submitAndWaitImpl(const vk::raii::CommandBuffer& commands) const {
-    commands.end();
-    const vk::raii::Fence fence(device, vk::FenceCreateInfo{});
-    const vk::CommandBufferSubmitInfo commandInfo{.commandBuffer = *commands};
-    queue.submit2(vk::SubmitInfo2{.commandBufferInfoCount = 1, .pCommandBufferInfos = &commandInfo}, *fence);
-    if (device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess) {
-        throw std::runtime_error("timed out waiting for the GPU");
+void GpuContext::submitAndWait(const vk::raii::CommandBuffer& commands, const vk::raii::Fence& fence, const char* what) const {
+    try {
+        simulateDeviceLoss();
+        const vk::CommandBufferSubmitInfo commandInfo{.commandBuffer = *commands};
+        queue.submit2(vk::SubmitInfo2{.commandBufferInfoCount = 1, .pCommandBufferInfos = &commandInfo}, *fence);
+        if (device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess) {
+            throw std::runtime_error(std::string("timed out waiting for the GPU during ") + what);
+        }
+    } catch (const vk::DeviceLostError&) {
+        // Nothing on this device can be used again; the caller's error path writes nothing.
+        throw std::runtime_error(std::string("the Vulkan device was lost during ") + what +
+                                 " (a driver crash, GPU reset or timeout); nothing from it was kept");
     }
 }
 

@@ -63,20 +63,25 @@ public:
     std::uint32_t memoryType(std::uint32_t typeBits, vk::MemoryPropertyFlags required,
                              vk::MemoryPropertyFlags preferred = {}) const;
 
-    // Records with `record`, submits, and waits: for one-off uploads and readbacks.
+    // Records with `record`, submits, and waits: for one-off jobs (probes); `what` names the job.
     template <class Record>
-    void submitAndWait(Record&& record) const;
+    void submitAndWait(const char* what, Record&& record) const;
+
+    // Submits recorded `commands`, signalling the unsignalled `fence`, and waits for it. Every
+    // submission goes through here, so a lost device (a driver crash, a GPU reset) always gives
+    // the same one-line std::runtime_error naming `what` was running.
+    void submitAndWait(const vk::raii::CommandBuffer& commands, const vk::raii::Fence& fence, const char* what) const;
 
 private:
-    void submitAndWaitImpl(const vk::raii::CommandBuffer& commands) const;
     vk::raii::CommandBuffer beginOneTime() const;
 };
 
 template <class Record>
-void GpuContext::submitAndWait(Record&& record) const {
+void GpuContext::submitAndWait(const char* what, Record&& record) const {
     vk::raii::CommandBuffer commands = beginOneTime();
     record(*commands);
-    submitAndWaitImpl(commands);
+    commands.end();
+    submitAndWait(commands, vk::raii::Fence(device, vk::FenceCreateInfo{}), what);
 }
 
 // A one-line warning when the device is an old lavapipe (Mesa < 25), else empty.

@@ -99,6 +99,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
     const TracePath path = parseTracePath(o.path, "--path");
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
+    renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
     const FrameResult frame = renderer.render(*camera, width, height, timed);
 

@@ -48,7 +48,7 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
     gpu.device.updateDescriptorSets(writes, {});
 }
 
-void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool recordCost) {
+void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool withCosts) {
     const std::uint64_t pixels = std::uint64_t{width} * height;
     if (!target || target->width != width || target->height != height) {
         target = std::make_unique<RenderTarget>(gpu, width, height);
@@ -61,7 +61,7 @@ void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool recor
                                                                    .descriptorType = vk::DescriptorType::eStorageImage, .pImageInfo = &imageInfo}, {});
         }
     }
-    if (recordCost && costs.size != pixels * sizeof(gpu::PixelCost)) {
+    if (withCosts && costs.size != pixels * sizeof(gpu::PixelCost)) {
         checkStorageBufferRange(gpu, pixels * sizeof(gpu::PixelCost),
                           "the per-pixel cost buffer at " + std::to_string(width) + "x" + std::to_string(height));
         costs = createHostBuffer(gpu, pixels * sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "the per-pixel cost buffer");
@@ -142,11 +142,7 @@ FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uin
 
     gpu.device.resetFences(*fence);
     const auto start = std::chrono::steady_clock::now();
-    const vk::CommandBufferSubmitInfo commandInfo{.commandBuffer = *commands};
-    gpu.queue.submit2(vk::SubmitInfo2{.commandBufferInfoCount = 1, .pCommandBufferInfos = &commandInfo}, *fence);
-    if (gpu.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess) {
-        throw std::runtime_error("timed out waiting for the frame");
-    }
+    gpu.submitAndWait(commands, fence, "a frame");
     const auto end = std::chrono::steady_clock::now();
 
     FrameResult result;

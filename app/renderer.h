@@ -38,6 +38,11 @@ public:
     // render(), so changing them needs no new renderer.
     Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh = nullptr);
 
+    // Creates the targets and buffers for frames of this size (render() does it too), so that a size
+    // beyond a device limit is refused before any frame is drawn. Throws std::runtime_error naming
+    // the limit; withCosts includes the per-pixel cost buffer of a counting pass.
+    void prepareSize(std::uint32_t width, std::uint32_t height, bool withCosts);
+
     // readImage = false skips copying the image to the host (timed benchmark frames).
     FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
                        bool readImage = true);
@@ -50,7 +55,6 @@ public:
     const RenderTarget* renderedTarget() const { return target.get(); }
 
 private:
-    void prepareSize(std::uint32_t width, std::uint32_t height, bool recordCost);
     const vk::raii::Pipeline& pipeline(const TraceVariant& variant);
     void writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costs) const;
     void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,

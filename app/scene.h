@@ -14,6 +14,9 @@ namespace hart {
 
 // Largest object count a scene may claim; beyond it loading is refused before allocating.
 inline constexpr std::size_t kMaxSceneObjects = 2'000'000;
+// Largest scene file read: hart-scenegen writes ~200 bytes per object, so kMaxSceneObjects fit
+// in ~400 MiB; a file claiming far more objects is refused by its size, before it is read.
+inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{1} << 30;
 // Largest image side a scene or flag may ask for (lavapipe's maxImageDimension2D; the device's own
 // limit is checked again when the target is created).
 inline constexpr std::uint32_t kMaxImageSide = 16384;

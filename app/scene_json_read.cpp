@@ -431,7 +431,7 @@ Scene parseScene(std::string_view jsonText, const std::string& sourceName) {
 Scene loadScene(const std::filesystem::path& path) {
     std::string text;
     try {
-        text = readTextFile(path);
+        text = readTextFile(path, kMaxSceneFileBytes, "limit for a scene file (kMaxSceneFileBytes)");
     } catch (const FileReadError& e) {
         throw SceneError(oneLine(e.what()));
     }

@@ -78,7 +78,7 @@ std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Trave
     const gpu::SceneProbeParams push{.counts = glm::uvec4(static_cast<std::uint32_t>(query.size()), buffers.objectCount, 0, 0),
                                      .march = glm::vec4(0.0f, 0.0f, boundThreshold, 0.0f)};
     const vk::raii::Pipeline& pipe = pipeline(traversal);
-    gpu.submitAndWait([&](vk::CommandBuffer cmd) {
+    gpu.submitAndWait("a scene-distance probe", [&](vk::CommandBuffer cmd) {
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipelineLayout, 0, *set, {});
         cmd.pushConstants<gpu::SceneProbeParams>(*pipelineLayout, vk::ShaderStageFlagBits::eCompute, 0, push);

@@ -60,7 +60,8 @@ int run(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
-        return app.exit(error);
+        const int status = app.exit(error); // prints the help, or the one-line error
+        return status == 0 ? 0 : 2;         // flag errors exit 2, as in hart (CLI11's own codes vary)
     }
 
     if (paper->parsed()) {

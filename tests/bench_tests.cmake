@@ -11,7 +11,7 @@ set(quick_results ${bench_out}/bench-quick/results.json)
 set(edited_dir ${bench_out}/bench-compare)
 set(HART_PINNED_COUNTERS ${CMAKE_CURRENT_SOURCE_DIR}/pinned/paper_counters.json)
 
-# Adds test bench.NAME: run_bench_cli.cmake with hart ARGS ('|'-separated) and its other options.
+# Adds test bench.NAME: run_cli.cmake with hart ARGS ('|'-separated) and its other options.
 function(hart_add_bench_test name)
   set(options ARGS STATUS STDERR ONE_LINE STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "${options};EDIT;FIXTURE;TIMEOUT" "")
@@ -23,7 +23,7 @@ function(hart_add_bench_test name)
     list(APPEND defines -DEDIT_FROM=${quick_results} -DEDIT_TO=${edited_dir}/${arg_EDIT})
   endif()
   add_test(NAME bench.${name}
-           COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bench_cli.cmake)
+           COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   if(NOT arg_TIMEOUT)
     set(arg_TIMEOUT 60)
   endif()
@@ -120,3 +120,8 @@ add_test(NAME bench.interrupted_run_resumes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
                  --work ${bench_out}/bench-resume)
 set_tests_properties(bench.interrupted_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
+# The same when the device is lost mid-run: the error, how to resume, and the finished cases kept.
+add_test(NAME bench.device_lost_run_resumes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
+                 --work ${bench_out}/bench-device-lost --fault device-lost)
+set_tests_properties(bench.device_lost_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)

@@ -16,6 +16,8 @@
 #include <vector>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -666,6 +668,23 @@ TEST(SceneFile, DirectoryCannotBeRead) {
     } catch (const SceneError& error) {
         EXPECT_EQ(std::string(error.what()), kScenesDir.string() + ": cannot read file: Is a directory");
     }
+}
+
+// A file big enough to claim ~10^7 objects is refused by its size before a byte is read (the
+// file is sparse: it takes no disk).
+TEST(SceneFile, FileLargerThanTheLimitIsRefusedBeforeReading) {
+    const fs::path dir = fs::temp_directory_path() / ("hart_huge_scene_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path huge = dir / "huge.json";
+    std::ofstream(huge).put('{');
+    fs::resize_file(huge, kMaxSceneFileBytes + (std::uint64_t{512} << 20));
+    try {
+        loadScene(huge);
+        ADD_FAILURE() << "loaded a file over kMaxSceneFileBytes";
+    } catch (const SceneError& error) {
+        EXPECT_EQ(std::string(error.what()), huge.string() + ": file is 1536 MiB, more than the 1024 MiB limit for a scene file (kMaxSceneFileBytes)");
+    }
+    fs::remove_all(dir);
 }
 
 TEST(SceneFile, NameDefaultsToFileStem) {

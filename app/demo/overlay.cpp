@@ -41,7 +41,7 @@ Overlay::Overlay(const GpuContext& gpu, const Window& window, vk::RenderPass pas
     info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
     info.CheckVkResultFn = checkImGuiVulkan;
     ImGui_ImplVulkan_Init(&info, pass);
-    gpu.submitAndWait([](vk::CommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    gpu.submitAndWait("the overlay font upload", [](vk::CommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
     ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
 

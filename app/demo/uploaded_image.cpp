@@ -30,7 +30,7 @@ void UploadedImage::upload(const Rgba8Image& pixels) {
         staging = createHostBuffer(gpu, pixels.pixels.size(), vk::BufferUsageFlagBits::eTransferSrc, "the heatmap upload buffer");
     }
     std::memcpy(staging.mapped, pixels.pixels.data(), pixels.pixels.size());
-    gpu.submitAndWait([&](vk::CommandBuffer cmd) {
+    gpu.submitAndWait("an image upload", [&](vk::CommandBuffer cmd) {
         recordImageBarrier(cmd, *image, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eBlit,
                      {}, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
         const vk::BufferImageCopy region{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},

@@ -1,9 +1,11 @@
-# cmake -P driver for one `hart bench` test: optionally writes an edited copy of a results file,
+# cmake -P driver for one command-line test (hart bench, hart-scenegen): optionally writes an edited copy of a results file,
 # runs hart, and checks its exit status and output.
-#   cmake -DHART=<exe> -DARGS=bench|--suite|quick|... -P run_bench_cli.cmake
+#   cmake -DHART=<exe> -DARGS=bench|--suite|quick|... -P run_cli.cmake
 # Optional:
 #   -DSTATUS=N             expected exit status (default 0)
-#   -DSTDERR=text          stderr's last line starts with "hart: " and holds this text
+#   -DSTDERR=text          stderr's last line starts with "hart: " (or PREFIX) and holds this text
+#   -DPREFIX=text          the program's prefix on stderr (default "hart: ")
+#   -DABSENT=path          must not exist after the run (a refused run writes nothing)
 #   -DONE_LINE=ON          ... and it is the only line on stderr (nothing was run)
 #   -DSTDOUT=regex         stdout must match
 #   -DCLEAN_DIR=dir        removed before the run
@@ -11,9 +13,12 @@
 #   -DEDIT_ADD=N (an integer field plus N), -DEDIT_VALUE=json (replace), -DEDIT_REMOVE=ON (delete)
 foreach(var HART ARGS)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
-    message(FATAL_ERROR "run_bench_cli.cmake: -D${var}=... is required")
+    message(FATAL_ERROR "run_cli.cmake: -D${var}=... is required")
   endif()
 endforeach()
+if(NOT DEFINED PREFIX OR PREFIX STREQUAL "")
+  set(PREFIX "hart: ")
+endif()
 if(NOT DEFINED STATUS OR STATUS STREQUAL "")
   set(STATUS 0)
 endif()
@@ -48,8 +53,9 @@ endif()
 if(NOT "${STDERR}" STREQUAL "")
   string(REGEX REPLACE "\n$" "" trimmed "${stderr}")
   string(REGEX REPLACE ".*\n" "" last_line "${trimmed}")
-  if(NOT last_line MATCHES "^hart: ")
-    string(APPEND failures "\n  stderr's last line does not start with 'hart: '")
+  string(FIND "${last_line}" "${PREFIX}" prefix_at)
+  if(NOT prefix_at EQUAL 0)
+    string(APPEND failures "\n  stderr's last line does not start with '${PREFIX}'")
   endif()
   string(FIND "${last_line}" "${STDERR}" at)
   if(at EQUAL -1)
@@ -58,6 +64,9 @@ if(NOT "${STDERR}" STREQUAL "")
   if(ONE_LINE AND NOT stderr STREQUAL "${last_line}\n")
     string(APPEND failures "\n  stderr is not exactly one newline-terminated line")
   endif()
+endif()
+if(ABSENT AND EXISTS "${ABSENT}")
+  string(APPEND failures "\n  ${ABSENT} was written")
 endif()
 if(NOT "${STDOUT}" STREQUAL "" AND NOT stdout MATCHES "${STDOUT}")
   string(APPEND failures "\n  stdout does not match: ${STDOUT}")
