@@ -60,6 +60,41 @@ foreach(n RANGE 1 6)
   hart_add_cli_error_test(out_of_device_memory_at_allocation_${n} ${good_scene} "out of device memory allocating ")
   set_property(TEST cli.out_of_device_memory_at_allocation_${n} APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_ALLOCATION=${n}")
 endforeach()
+# A device lost at each queue submission of a render (warm-up frame, frame, counting pass), and in
+# the bound estimator's probe: one line saying the device was lost and during what, exit 1, no output.
+foreach(n RANGE 1 3)
+  hart_add_cli_error_test(device_lost_at_submission_${n} ${good_scene} "the Vulkan device was lost during a frame")
+  set_property(TEST cli.device_lost_at_submission_${n} APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_LOST=${n}")
+endforeach()
+hart_add_cli_error_test(device_lost_in_bound_probe ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json
+  "the Vulkan device was lost during a distance probe" EXTRA_ARGS "--width|64|--height|64|--bounds|sphere")
+set_property(TEST cli.device_lost_in_bound_probe APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_LOST=1")
 # No Vulkan driver at all: one line saying what to install, not a crash.
 hart_add_cli_error_test(no_vulkan_driver ${good_scene} "no Vulkan" )
 set_property(TEST cli.no_vulkan_driver APPEND PROPERTY ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json" "VK_ICD_FILENAMES=/nonexistent/icd.json")
+
+# Limits (issue 8): a statistics pass whose per-pixel cost buffer would exceed the device's
+# maxStorageBufferRange is refused, naming the limit, before anything renders or is written.
+hart_add_cli_error_test(stats_buffer_beyond_device_limit ${good_scene} "more than this device's maxStorageBufferRange"
+  EXTRA_ARGS "--width|8192|--height|8192")
+# hart-scenegen asked for a billion objects refuses the count (exit 2, as for every bad flag)
+# instead of being killed for memory, and writes no file.
+add_test(NAME cli.scenegen_billion_objects_refused
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart-scenegen>
+    "-DARGS=random|--count|1000000000|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/billion.json"
+    -DSTATUS=2 -DPREFIX=hart-scenegen: -DONE_LINE=ON "-DSTDERR=--count: expected an object count in 1 .. 2000000"
+    -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/cli_out/billion.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+set_tests_properties(cli.scenegen_billion_objects_refused PROPERTIES TIMEOUT 60)
+
+# Determinism: the same scene and settings give the same image bytes and counters whatever the
+# driver's thread count; the Mandelbulb's numerically estimated bound and the BVH included.
+function(hart_add_determinism_test name scene extra_args)
+  add_test(NAME determinism.${name}
+    COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${scene} "-DEXTRA_ARGS=${extra_args}"
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism_check.cmake)
+  set_tests_properties(determinism.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+endfunction()
+set(every_primitive ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json)
+hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--height|96|--bounds|sphere|--bvh|box")
+hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--height|96|--bounds|box|--bvh|sphere|--bvh-traversal|ray|--path|compute")
