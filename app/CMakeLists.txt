@@ -27,6 +27,7 @@ add_library(hart_core STATIC
   scene_json_read.cpp
   scene_json_write.cpp
   scene_probe.cpp
+  auto_bounds.cpp
   scene_setup.cpp
   text_file.cpp
   timestamp_pool.cpp

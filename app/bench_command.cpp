@@ -72,7 +72,8 @@ private:
 BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
                     const std::filesystem::path& outDir) {
     AccelerationOptions acceleration;
-    if (c.bounds != "scene") acceleration.bounds = parseBoundKind(c.bounds, "--configs bounds");
+    if (c.bounds == "auto") acceleration.autoBounds = true;
+    else if (c.bounds != "scene") acceleration.bounds = parseBoundKind(c.bounds, "--configs bounds");
     acceleration.bvh = parseBvhKind(c.bvh, "--configs bvh");
     if (acceleration.bvh != BvhKind::None || c.traversal == "ray") {
         acceleration.traversal = parseTraversal(c.traversal, "--configs traversal");
@@ -80,10 +81,11 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
         acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
     }
     acceleration.relaxation = c.relaxation;
-    const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu);
+    const Camera* planCamera = plan.scenes[c.scene].findCamera(c.camera);
+    if (!planCamera) throw std::runtime_error(plan.scenes[c.scene].name + ": no camera named " + c.camera);
+    const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu, {.camera = planCamera, .width = c.width, .height = c.height});
     const Scene& scene = prepared.scene;
     const Camera* camera = scene.findCamera(c.camera);
-    if (!camera) throw std::runtime_error(scene.name + ": no camera named " + c.camera);
 
     BenchRecord r;
     r.id = c.id(plan.scenes);
@@ -104,6 +106,10 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.warmupFrames = o.warmup;
 
     r.boundsMs = prepared.boundsMs;
+    if (prepared.autoBounds) {
+        r.autoBounds = toJson(*prepared.autoBounds);
+        r.autoBoundsMs = prepared.autoBoundsMs;
+    }
     Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
 
     const TracePath path = parseTracePath(c.path, "--configs path");

@@ -97,7 +97,7 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
         const std::vector<std::string> values = splitList(word.substr(eq + 1), ',');
         if (values.empty()) throw std::runtime_error("--configs " + word + ": no values after '='");
         if (key == "bounds") {
-            checkValues(word, key, values, {"none", "sphere", "box", "scene"});
+            checkValues(word, key, values, {"none", "sphere", "box", "auto", "scene"});
             axes.bounds = values;
         } else if (key == "bvh") {
             checkValues(word, key, values, kAllBvh);

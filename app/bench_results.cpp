@@ -41,6 +41,8 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"wall_frame_ms", r.wallMs},
             {"counters", toJson(r.cost)},
             {"bounds_ms", r.boundsMs},
+            {"auto_bounds", r.autoBounds},
+            {"auto_bounds_ms", r.autoBoundsMs},
             {"image", r.image},
             {"heatmap", r.heatmap}};
 }

@@ -34,6 +34,8 @@ struct BenchRecord {
     FrameStatistics wall;
     CostSummary cost;
     double boundsMs = 0.0;
+    nlohmann::json autoBounds;  // bounds=auto: what was chosen and the model's costs (null otherwise)
+    double autoBoundsMs = 0.0;  // its counting renders
     std::string image;         // relative to the output folder
     std::string heatmap;
 };

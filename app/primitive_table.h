@@ -41,6 +41,9 @@ struct PrimitiveInfo {
     std::string_view name;               // the scene-file spelling, e.g. "box_frame"
     std::span<const ParamSpec> params;   // in the order the scene file lists them
     std::string_view description;        // one line for the scene-format docs
+    // Time of one evaluation of this SDF (with the object transform) relative to a typical analytic
+    // primitive's, fitted on lavapipe by tools/fit-eval-costs.py. Only `--bounds auto` reads it.
+    float evaluationCost;
 };
 
 std::span<const PrimitiveInfo> allPrimitives();

@@ -53,8 +53,10 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)");
     render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device");
-    render->add_option("--bounds", o.acceleration.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
-        ->check(CLI::IsMember({"none", "sphere", "box"}));
+    render->add_option("--bounds", o.acceleration.bounds,
+                       "Early-out bound for every object: none, sphere, box, or auto (per primitive type, by a cost model on small counting "
+                       "renders of this view) (default: each object's)")
+        ->check(CLI::IsMember({"none", "sphere", "box", "auto"}));
     render->add_option("--bound-estimator", o.acceleration.boundEstimator,
                        "auto (analytic where known, else numerical), analytic or numerical (the paper's sampling, made conservative)")
         ->check(CLI::IsMember({"auto", "analytic", "numerical"}));
@@ -95,7 +97,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    const PreparedScene prepared = prepareScene(scene, acceleration, gpu);
+    const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = camera, .width = width, .height = height});
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
     const TracePath path = parseTracePath(o.path, "--path");
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
@@ -119,6 +121,10 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["bound_threshold"] = prepared.scene.march.boundThreshold;
         stats["relaxation"] = prepared.scene.march.relaxation;
         stats["bounds_ms"] = prepared.boundsMs;
+        if (prepared.autoBounds) {
+            stats["auto_bounds"] = toJson(*prepared.autoBounds);
+            stats["auto_bounds_ms"] = prepared.autoBoundsMs;
+        }
         stats["bvh"] = o.acceleration.bvh;
         stats["bvh_traversal"] = traversalName(prepared.traversal);
         stats["path"] = o.path;

@@ -43,6 +43,10 @@ public:
     // the limit; withCosts includes the per-pixel cost buffer of a counting pass.
     void prepareSize(std::uint32_t width, std::uint32_t height, bool withCosts);
 
+    // Re-reads the scene's objects (bound kinds, colours, ...; same count, same BVH) into the
+    // object buffer, keeping the pipelines: `--bounds auto` renders each candidate this way.
+    void updateObjects(std::span<const ObjectBound> bounds, const FlatBvh* bvh) { updateObjectBuffer(buffers, scene, bounds, bvh); }
+
     // readImage = false skips copying the image to the host (timed benchmark frames).
     FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
                        bool readImage = true);

@@ -23,4 +23,8 @@ struct SceneBuffers {
 // BVH is deeper than the traversal stack.
 SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
 
+// Rewrites the object buffer in place from the scene's current objects (same count, same BVH):
+// for `--bounds auto`, which tries bound kinds without rebuilding anything. No frame may be in flight.
+void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
+
 } // namespace hart

@@ -36,7 +36,8 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound) {
     g.boundSphere = glm::vec4(bound.sphereCentre, bound.sphereRadius);
     g.boundBoxCentre = glm::vec4(0.5f * (bound.boxMin + bound.boxMax), 0.0f);
     g.boundBoxHalf = glm::vec4(0.5f * (bound.boxMax - bound.boxMin), 0.0f);
-    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), 0u, 0u);
+    const auto evaluationCost = static_cast<std::uint32_t>(std::lround(primitiveInfo(object.type).evaluationCost * gpu::kEvaluationCostScale));
+    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), evaluationCost, 0u);
     return g;
 }
 

@@ -92,12 +92,13 @@ AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
     a.traversal = parseTraversal(flags.bvhTraversal, "--bvh-traversal");
     a.bvhBuild = parseBvhBuild(flags.bvhBuild, "--bvh-build");
     a.bvhLeafSize = flags.bvhLeafSize;
-    if (!flags.bounds.empty()) a.bounds = parseBoundKind(flags.bounds, "--bounds");
+    if (flags.bounds == "auto") a.autoBounds = true;
+    else if (!flags.bounds.empty()) a.bounds = parseBoundKind(flags.bounds, "--bounds");
     if (flags.boundThreshold > 0.0f) a.boundThreshold = flags.boundThreshold;
     return a;
 }
 
-PreparedScene prepareScene(const Scene& source, const AccelerationOptions& options, const GpuContext& gpu) {
+PreparedScene prepareScene(const Scene& source, const AccelerationOptions& options, const GpuContext& gpu, const CalibrationView& view) {
     PreparedScene prepared;
     prepared.scene = source;
     Scene& scene = prepared.scene;
@@ -110,7 +111,7 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
     const bool withBvh = options.bvh != BvhKind::None;
     const bool culled = options.traversal == Traversal::Ray;
     const auto start = std::chrono::steady_clock::now();
-    prepared.bounds = computeObjectBounds(scene, options.estimator, gpu, withBvh || culled);
+    prepared.bounds = computeObjectBounds(scene, options.estimator, gpu, withBvh || culled || options.autoBounds);
     prepared.boundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (withBvh) {
         BvhBuildOptions build{.method = options.bvhBuild,
@@ -121,6 +122,11 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
         prepared.traversal = options.traversal;
     } else if (culled) {
         prepared.traversal = Traversal::Ray; // culling needs no BVH: every object's bound is tested
+    }
+    if (options.autoBounds) {
+        const auto autoStart = std::chrono::steady_clock::now();
+        prepared.autoBounds = chooseAutoBounds(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, prepared.traversal, view);
+        prepared.autoBoundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - autoStart).count();
     }
     return prepared;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "auto_bounds.h"
 #include "bvh_builder.h"
 #include "gpu_context.h"
 #include "object_bounds.h"
@@ -18,6 +19,7 @@ enum class BvhKind { None, Sphere, Box };
 
 struct AccelerationOptions {
     std::optional<BoundKind> bounds;          // overrides every object's; nullopt keeps the scene's
+    bool autoBounds = false;                  // --bounds auto: chosen per type for the view (auto_bounds.h)
     BoundEstimator estimator = BoundEstimator::Auto;
     std::optional<float> boundThreshold;      // overrides the scene's march.bound_threshold
     std::optional<float> relaxation;          // overrides the scene's march.relaxation
@@ -33,13 +35,17 @@ struct PreparedScene {
     std::optional<FlatBvh> bvh;
     Traversal traversal = Traversal::Linear;
     double boundsMs = 0.0;            // estimating the bounds (analytic ones take microseconds)
+    std::optional<AutoBoundsChoice> autoBounds; // what --bounds auto chose, and why
+    double autoBoundsMs = 0.0;        // its counting renders
 };
 
-PreparedScene prepareScene(const Scene& scene, const AccelerationOptions& options, const GpuContext& gpu);
+// `view` is what --bounds auto chooses for; it is needed only then.
+PreparedScene prepareScene(const Scene& scene, const AccelerationOptions& options, const GpuContext& gpu,
+                           const CalibrationView& view = {});
 
 // The acceleration flags as typed, shared by hart render and hart-demo.
 struct AccelerationFlags {
-    std::string bounds;               // --bounds; empty: each object's own
+    std::string bounds;               // --bounds (none, sphere, box or auto); empty: each object's own
     std::string boundEstimator = "auto";
     float boundThreshold = 0.0f;      // --bound-threshold; 0: the scene's
     std::string bvh = "none";

@@ -40,6 +40,8 @@ HART_CONST(float, kMandelbulbSetRadius, 1.1040895f);
 HART_CONST(uint, kBoundNone, 0u);
 HART_CONST(uint, kBoundSphere, 1u);
 HART_CONST(uint, kBoundBox, 2u);
+// GpuObject.info.z and PixelCost.sdfWork count evaluation costs in steps / kEvaluationCostScale.
+HART_CONST(uint, kEvaluationCostScale, 16u);
 
 // Shading modes (specialization constant 0 of the trace fragment shader).
 HART_CONST(uint, kShadingPaper, 0u);
@@ -82,7 +84,9 @@ struct GpuObject {
     vec4 boundSphere;    // centre xyz, radius w
     vec4 boundBoxCentre; // centre xyz
     vec4 boundBoxHalf;   // half extents xyz
-    uvec4 info;          // x = primitive type, y = bound kind (kBound*), zw unused
+    // x = primitive type, y = bound kind (kBound*), z = the cost of one evaluation of its SDF in
+    // 1/kEvaluationCostScale march steps (the counting pass's sdfWork; see app/auto_bounds.h), w unused
+    uvec4 info;
 };
 
 // BVH node bound kinds.
@@ -130,8 +134,8 @@ struct PixelCost {
     uint nodesVisited; // BVH nodes visited during the march
     uint flags;        // kCost* bits
     uint objectIndex;  // object hit, or 0xffffffff
-    uint reserved0;    // pads to 32 bytes
-    uint reserved1;
+    uint sdfWork;      // sum of the evaluated objects' info.z: SDF cost in steps / kEvaluationCostScale
+    uint reserved;     // pads to 32 bytes
 };
 
 // Push constants of the distance probe: which primitive, with which packed parameters.

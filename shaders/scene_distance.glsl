@@ -10,6 +10,7 @@ layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer 
 // Evaluations since the start of the invocation, for the cost counters (dead code, and
 // removed by the compiler, in pipeline variants that do not record costs).
 uint g_sdfEvals = 0u;
+uint g_sdfWork = 0u; // the same evaluations weighted by their cost (GpuObject.info.z)
 uint g_boundEvals = 0u;
 
 vec3 toObjectSpace(uint i, vec3 p) {
@@ -42,6 +43,7 @@ float objectDistance(uint i, vec3 p, float boundThreshold) {
         if (b >= boundThreshold) return b;
     }
     g_sdfEvals += 1u;
+    g_sdfWork += objects[i].info.z;
     return primitiveDistance(objects[i].info.x, q, objects[i].params0, objects[i].params1) * scale;
 }
 

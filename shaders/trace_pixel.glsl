@@ -25,6 +25,7 @@ vec4 tracePixel(uvec2 pixel) {
         ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
         : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, frame.march.w);
     uint marchSdfEvals = g_sdfEvals;
+    uint marchSdfWork = g_sdfWork;
     uint marchBoundEvals = g_boundEvals;
     uint marchNodesVisited = g_nodesVisited;
 
@@ -47,7 +48,7 @@ vec4 tracePixel(uvec2 pixel) {
 
     if (kRecordCost) {
         uint index = pixel.y * frame.sizes.x + pixel.x;
-        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, marchNodesVisited, result.flags, object, 0u, 0u);
+        pixelCosts[index] = PixelCost(result.steps, marchSdfEvals, marchBoundEvals, marchNodesVisited, result.flags, object, marchSdfWork, 0u);
     }
     return vec4(color, 1.0);
 }

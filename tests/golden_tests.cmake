@@ -25,7 +25,8 @@ set(HART_GOLDEN_CONFIGS
   "ray" "--bvh-traversal|ray"
   "compute" "--path|compute"
   "ray_compute" "--bvh-traversal|ray|--path|compute"
-  "relaxed" "--relaxation|0.5")
+  "relaxed" "--relaxation|0.5"
+  "auto" "--bounds|auto")
 # The scene-wide BVH, for the paper's BVH scenes: binned SAH with the pruned traversal (hart's
 # default), and the paper's own builder and traversal.
 set(HART_BVH_SCENES low medium high)
@@ -38,7 +39,8 @@ set(HART_BVH_CONFIGS
   "bvh_box_paper" "--bvh|box|--bvh-build|paper|--bvh-traversal|paper"
   "bvh_box_ray" "--bvh|box|--bvh-traversal|ray"
   "bvh_sphere_ray" "--bvh|sphere|--bvh-traversal|ray"
-  "bvh_box_relaxed" "--bvh|box|--relaxation|0.5")
+  "bvh_box_relaxed" "--bvh|box|--relaxation|0.5"
+  "bvh_box_auto" "--bvh|box|--bounds|auto")
 set(HART_MAX_HIT_DELTA 8)
 # The Mandelbulb's distance is an estimate, not a 1-Lipschitz SDF: when an acceleration changes
 # a grazing ray's step sequence, it can settle in a neighbouring crevice and shade differently,
