@@ -166,11 +166,12 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
         addCases(plan, 1, {"normal"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, {"none", "box"}),
                  orDefault(request.axes.traversal, {"pruned"}), w, h);
     } else if (plan.suite == "scaling") {
-        // Random non-overlapping scenes of growing size at constant density; brute force only
-        // while it finishes in seconds per frame.
+        // Random walls of growing size that fill the view, so every count covers the same part of
+        // the screen (about a quarter hit), as issues 4 and 7 ask; 10^5 for issue 7's target. Brute
+        // force only while it finishes in seconds per frame.
         const auto [w, h] = sized(600, 600);
-        for (std::size_t count : {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u}) {
-            plan.scenes.push_back(randomScene({.count = count, .seed = 1, .layout = RandomSceneOptions::Layout::Uniform, .nonOverlapping = true}));
+        for (std::size_t count : {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u, 100000u}) {
+            plan.scenes.push_back(randomScene({.count = count, .seed = 1, .layout = RandomSceneOptions::Layout::Wall}));
             const std::vector<std::string> bvhs = count <= 256 ? std::vector<std::string>{"none", "box"} : std::vector<std::string>{"box"};
             addCases(plan, plan.scenes.size() - 1, {"main"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, bvhs),
                      orDefault(request.axes.traversal, {"pruned", "nearest", "ray"}), w, h);

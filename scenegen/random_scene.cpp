@@ -30,6 +30,8 @@ constexpr float kQuantum = 1.0f / kStepsPerUnit;
 constexpr float kCameraFovY = 60.0f;
 constexpr float kSinHalfFov = 0.5f;        // sin(kCameraFovY / 2): a sphere of radius R fits at distance R / this
 constexpr float kCameraMargin = 1.05f;
+constexpr float kWallHalfDepth = 2.5f;         // wall scenes: z in +-this
+constexpr float kWallObjectsPerArea = 0.22f;   // per unit of wall face: about a quarter of it covered
 
 // std::uniform_real_distribution differs between standard libraries; this mapping does not.
 float unitFloat(Rng& rng) { return static_cast<float>(rng() >> 40) * 0x1p-24f; }   // [0, 1), 24 bits
@@ -195,6 +197,7 @@ glm::vec3 uniformInBall(Rng& rng, float radius) {
 // (grid scenes need none).
 struct Region {
     float halfExtent = 0.0f;               // every sampled position lies within +-halfExtent
+    float halfDepth = 0.0f;                // wall scenes: z within +-halfDepth
     float clusterRadius = 0.0f;
     std::vector<glm::vec3> clusterCentres;
     std::size_t objectsPerCluster = 1;     // object i belongs to cluster i / objectsPerCluster
@@ -206,6 +209,10 @@ Region makeRegion(Rng& rng, const RandomSceneOptions& options) {
     Region region;
     if (options.layout == Layout::Uniform) {
         region.halfExtent = 0.5f * uniformSide;
+    } else if (options.layout == Layout::Wall) {
+        // count objects on a (2 halfExtent)^2 face at kWallObjectsPerArea.
+        region.halfExtent = 0.5f * static_cast<float>(std::sqrt(count / kWallObjectsPerArea));
+        region.halfDepth = kWallHalfDepth;
     } else {
         const std::size_t clusters = (options.count + kObjectsPerCluster - 1) / kObjectsPerCluster;
         const double perCluster = count / static_cast<double>(clusters);
@@ -228,6 +235,10 @@ glm::vec3 gridPoint(std::size_t index, std::size_t count) {
 
 glm::vec3 samplePosition(Rng& rng, const Region& region, Layout layout, std::size_t index) {
     if (layout == Layout::Uniform) return quantize(uniformInCube(rng, region.halfExtent));
+    if (layout == Layout::Wall) {
+        const float x = uniform(rng, -region.halfExtent, region.halfExtent), y = uniform(rng, -region.halfExtent, region.halfExtent);
+        return quantize(glm::vec3(x, y, uniform(rng, -region.halfDepth, region.halfDepth)));
+    }
     // Consecutive objects share a cluster: placing them touches one part of memory at a time.
     const glm::vec3& centre = region.clusterCentres[index / region.objectsPerCluster];
     return quantize(centre + uniformInBall(rng, region.clusterRadius));
@@ -302,12 +313,13 @@ std::string_view layoutName(Layout layout) {
     case Layout::Grid: return "grid";
     case Layout::Uniform: return "uniform";
     case Layout::Clustered: return "clustered";
+    case Layout::Wall: return "wall";
     }
     return "unknown";
 }
 
 std::optional<Layout> findLayout(std::string_view name) {
-    for (Layout layout : {Layout::Grid, Layout::Uniform, Layout::Clustered}) {
+    for (Layout layout : {Layout::Grid, Layout::Uniform, Layout::Clustered, Layout::Wall}) {
         if (layoutName(layout) == name) return layout;
     }
     return std::nullopt;
@@ -329,7 +341,17 @@ Scene randomScene(const RandomSceneOptions& options) {
     for (const SceneObject& object : scene.objects) {
         boundingRadius = std::max(boundingRadius, glm::length(object.position) + rotationFreeHalfExtent(object));
     }
-    scene.cameras = {framingCamera("main", {0.6f, 0.5f, 1.0f}, boundingRadius),
+    // A wall is seen face on, framed by its square face rather than its bounding sphere, so that
+    // it fills the view: tan(30 degrees) = sqrt(3) / 3, no libm.
+    float faceHalfExtent = 0.0f;
+    for (const SceneObject& object : scene.objects) {
+        const float reach = rotationFreeHalfExtent(object);
+        faceHalfExtent = std::max({faceHalfExtent, std::abs(object.position.x) + reach, std::abs(object.position.y) + reach});
+    }
+    const float wallDistance = std::ceil((kWallHalfDepth + faceHalfExtent * kCameraMargin * std::sqrt(3.0f)) * 100.0f) / 100.0f;
+    const Camera wallCamera{.name = "main", .position = {0.0f, 0.0f, wallDistance}, .forward = {0.0f, 0.0f, -1.0f}, .up = {0, 1, 0},
+                            .fovYDegrees = kCameraFovY};
+    scene.cameras = {options.layout == Layout::Wall ? wallCamera : framingCamera("main", {0.6f, 0.5f, 1.0f}, boundingRadius),
                      // Not straight down: the paper's camera basis takes world up (0, 1, 0).
                      framingCamera("top", {0.0f, 1.0f, 0.2f}, boundingRadius)};
     const float farthest = glm::length(scene.cameras[0].position) + boundingRadius;

@@ -15,6 +15,8 @@ struct RandomSceneOptions {
         Grid,       // one object per point of a cubic lattice
         Uniform,    // positions uniform in a cube
         Clustered,  // dense balls of objects scattered through a larger, mostly empty cube
+        Wall,       // a square slab a few objects deep facing the main camera, which it fills: the
+                    // same part of the screen (about a quarter hit) whatever the count
     };
     std::size_t count = 1000;      // 1 .. kMaxSceneObjects
     std::uint64_t seed = 1;

@@ -52,7 +52,7 @@ int run(int argc, char** argv) {
     random->add_option("--count", options.count, "number of objects")->required()->check(countCheck);
     random->add_option("--seed", options.seed, "random seed; the same seed gives the same file")->capture_default_str();
     random->add_option("--layout", layout, "where objects go")
-        ->check(CLI::IsMember({"grid", "uniform", "clustered"}))
+        ->check(CLI::IsMember({"grid", "uniform", "clustered", "wall"}))
         ->capture_default_str();
     random->add_flag("--non-overlapping", options.nonOverlapping, "no two objects' bounding boxes intersect");
     random->add_option("--out", randomOut, "scene file to write")->required();

@@ -21,7 +21,7 @@ namespace hart {
 namespace {
 
 using Layout = RandomSceneOptions::Layout;
-constexpr Layout kLayouts[] = {Layout::Grid, Layout::Uniform, Layout::Clustered};
+constexpr Layout kLayouts[] = {Layout::Grid, Layout::Uniform, Layout::Clustered, Layout::Wall};
 constexpr float kTolerance = 1e-5f;
 
 void expectVec3Near(const glm::vec3& actual, const glm::vec3& expected, float tolerance = kTolerance) {
@@ -435,6 +435,28 @@ TEST(RandomScene, DensityStaysRoughlyConstantAsCountGrows) {
     const double small = meanDistanceFromCentre(randomScene(options(1000, 4, Layout::Uniform)));
     const double large = meanDistanceFromCentre(randomScene(options(8000, 4, Layout::Uniform)));
     EXPECT_NEAR(large / small, 2.0, 0.1);   // eight times the objects in twice the width
+}
+
+// A wall keeps its depth and grows only in width (as the square root of the count), and its main
+// camera looks at it face on: so every count fills the same part of the screen.
+TEST(RandomScene, WallGrowsInWidthOnlyAndFacesItsCamera) {
+    const auto extent = [](const Scene& scene) {
+        glm::vec3 most(0.0f);
+        for (const SceneObject& object : scene.objects) most = glm::max(most, glm::abs(object.position));
+        return most;
+    };
+    const Scene small = randomScene(options(1000, 4, Layout::Wall));
+    const Scene large = randomScene(options(16000, 4, Layout::Wall));
+    EXPECT_LE(extent(small).z, 2.5f);
+    EXPECT_LE(extent(large).z, 2.5f);
+    EXPECT_NEAR(extent(large).x / extent(small).x, 4.0, 0.1);   // 16 times the objects, 4 times the width
+    EXPECT_NEAR(extent(large).y / extent(small).y, 4.0, 0.1);
+    const Camera& main = *large.findCamera("main");
+    EXPECT_EQ(main.forward, glm::vec3(0.0f, 0.0f, -1.0f));
+    EXPECT_EQ(main.position.x, 0.0f);
+    EXPECT_EQ(main.position.y, 0.0f);
+    // Framed by its face: the nearest wall point is about 1.05 sqrt(3) half-widths away.
+    EXPECT_NEAR(main.position.z / extent(large).x, 1.05 * std::sqrt(3.0), 0.1);
 }
 
 TEST(RandomScene, AMillionNonOverlappingObjectsGenerateQuickly) {
