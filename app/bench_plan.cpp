@@ -78,7 +78,7 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
     const std::string bvhPart = bvh == "none" ? (traversal == "ray" ? "-ray" : "") : "-bvh" + bvh + "-" + traversal;
-    const std::string pathPart = path == "compute" ? "-compute" : "";
+    const std::string pathPart = path == "fragment" ? "" : "-" + path;
     std::string relaxPart;
     if (relaxation > 0.0f) {
         char text[32];
@@ -115,7 +115,7 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
                 axes.relaxation.push_back(w);
             }
         } else if (key == "path") {
-            checkValues(word, key, values, {"fragment", "compute"});
+            checkValues(word, key, values, {"fragment", "compute", "tiled"});
             axes.path = values;
         } else {
             throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
@@ -190,6 +190,7 @@ void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, cons
         for (float relaxation : relaxations) {
             if (c.traversal == "ray" && relaxation != relaxations.front()) continue;
             for (const std::string& path : paths) {
+                if (path == "tiled" && c.traversal != "ray") continue; // tile lists serve ray culling only
                 cases.push_back(c);
                 cases.back().relaxation = c.traversal == "ray" ? 0.0f : relaxation;
                 cases.back().path = path;

@@ -72,8 +72,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(CLI::Range(0.0f, 0.999f));
-    render->add_option("--path", o.path, "Trace pipeline: fragment (a full-screen triangle) or compute (8x8 tiles into a storage image)")
-        ->check(CLI::IsMember({"fragment", "compute"}));
+    render->add_option("--path", o.path, "Trace pipeline: fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
+                       "(compute, each tile first listing the objects its frustum touches; needs --bvh-traversal ray)")
+        ->check(CLI::IsMember({"fragment", "compute", "tiled"}));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
     render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
@@ -100,6 +101,9 @@ int runRenderCommand(const RenderCommandOptions& o) {
     const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = camera, .width = width, .height = height});
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
     const TracePath path = parseTracePath(o.path, "--path");
+    if (path == TracePath::Tiled && prepared.traversal != Traversal::Ray) {
+        throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
+    }
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);

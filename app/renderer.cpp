@@ -84,7 +84,7 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
                       const gpu::FrameParams& frame, TracePath path) const {
     const vk::Extent2D extent{target->width, target->height};
     timestamps.recordStart(cmd);
-    if (path == TracePath::Compute) {
+    if (isComputePath(path)) {
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);

@@ -38,23 +38,26 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
 
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant) {
-    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl.
+    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl; 4 in trace.comp.
     struct SpecData {
         std::uint32_t shading;
         vk::Bool32 recordCost;
         std::uint32_t traversal;
         std::uint32_t bvhNodeBound;
+        vk::Bool32 tileCull;
     } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
-                     static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound};
+                     static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound,
+                     variant.path == TracePath::Tiled ? VK_TRUE : VK_FALSE};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
         vk::SpecializationMapEntry{.constantID = 2, .offset = offsetof(SpecData, traversal), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 3, .offset = offsetof(SpecData, bvhNodeBound), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = 4, .offset = offsetof(SpecData, tileCull), .size = sizeof(vk::Bool32)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
-    if (variant.path == TracePath::Compute) {
+    if (isComputePath(variant.path)) {
         const vk::raii::ShaderModule compute = shaderModule(gpu, trace_comp_spv);
         return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
             .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
@@ -97,12 +100,20 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         .layout = *layout.pipelineLayout});
 }
 
-const char* tracePathName(TracePath path) { return path == TracePath::Compute ? "compute" : "fragment"; }
+const char* tracePathName(TracePath path) {
+    switch (path) {
+    case TracePath::Fragment: return "fragment";
+    case TracePath::Compute: return "compute";
+    case TracePath::Tiled: return "tiled";
+    }
+    return "?";
+}
 
 TracePath parseTracePath(const std::string& name, const std::string& flag) {
     if (name == "fragment") return TracePath::Fragment;
     if (name == "compute") return TracePath::Compute;
-    throw std::runtime_error(flag + " " + name + ": expected fragment or compute");
+    if (name == "tiled") return TracePath::Tiled;
+    throw std::runtime_error(flag + " " + name + ": expected fragment, compute or tiled");
 }
 
 } // namespace hart

@@ -20,9 +20,13 @@ enum class Traversal : std::uint32_t {
     Ray = gpu::kTraversalRay,         // ray-versus-bound culling, through the BVH when there is one
 };
 
-// Which pipeline traces: the full-screen fragment shader or the compute shader (8x8 tiles into a
-// storage image). The same pixel code either way.
-enum class TracePath : std::uint32_t { Fragment, Compute };
+// Which pipeline traces: the full-screen fragment shader, the compute shader (8x8 tiles into a
+// storage image), or the compute shader whose tiles first list the objects their frustum touches
+// in shared memory (Tiled: with ray culling; other traversals run it as Compute). The same pixel
+// code every way.
+enum class TracePath : std::uint32_t { Fragment, Compute, Tiled };
+
+constexpr bool isComputePath(TracePath path) { return path != TracePath::Fragment; }
 
 struct TraceVariant {
     Shading shading = Shading::Paper;

@@ -23,6 +23,13 @@ float g_cullClear[kRayCullListSize];
 float g_cullExit[kRayCullListSize];
 uint g_cullCount = 0u;
 
+// The tiled compute path (trace.comp) lists, once per tile, every object whose bounds the tile's
+// frustum touches; its rays then gather from that list instead of the BVH or the whole scene.
+// tileListObject(k) is the list's k-th object; the fragment shader defines it but never calls it.
+uint tileListObject(uint k);
+bool g_useTileList = false;
+uint g_tileListCount = 0u;
+
 // The BVH nodes not yet opened, each with the t at which the ray enters it. Every object not yet
 // in the list lies in one of them, so the list holds every object entered before the smallest
 // of those t (the horizon).
@@ -71,7 +78,8 @@ void removeDoneCandidates() {
 float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint objectCount, float pad) {
     g_cullCount = 0u;
     float horizon = kNoEntry;
-    for (uint i = 0u; i < objectCount; ++i) {
+    for (uint k = 0u; k < objectCount; ++k) {
+        uint i = g_useTileList ? tileListObject(k) : k;
         vec2 span = objectInterval(i, origin, direction, pad);
         float enter = max(span.x, t);
         if (enter > min(span.y, tMax)) continue;
@@ -175,18 +183,22 @@ MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float max
     float t = 0.0;
     float horizon;
     g_cullCount = 0u;
-    if (throughBvh) {
+    // A tile list replaces the BVH and the scene as the place objects are gathered from; the
+    // overflow fallback below still takes the full scene distance, through the BVH if there is one.
+    bool gatherThroughBvh = throughBvh && !g_useTileList;
+    uint gatherCount = g_useTileList ? g_tileListCount : objectCount;
+    if (gatherThroughBvh) {
         g_cullTop = 0u;
         pushNodeIfReached(0u, origin, direction, safeInverse(direction), t, maxDistance, hitEpsilon);
         horizon = stackHorizon();
     } else {
-        horizon = gatherAllObjects(origin, direction, t, maxDistance, objectCount, hitEpsilon);
+        horizon = gatherAllObjects(origin, direction, t, maxDistance, gatherCount, hitEpsilon);
     }
     uint steps = 0u;
     while (steps < maxSteps) {
         if (horizon <= t) {
-            horizon = throughBvh ? openNodesUpTo(t, origin, direction, maxDistance, hitEpsilon)
-                                 : gatherAllObjects(origin, direction, t, maxDistance, objectCount, hitEpsilon);
+            horizon = gatherThroughBvh ? openNodesUpTo(t, origin, direction, maxDistance, hitEpsilon)
+                                       : gatherAllObjects(origin, direction, t, maxDistance, gatherCount, hitEpsilon);
         }
         if (t > maxDistance || (g_cullCount == 0u && horizon >= kNoEntry)) return MarchResult(t, steps, 0u, kNoObject);
         ++steps;

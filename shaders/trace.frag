@@ -7,6 +7,8 @@
 
 layout(location = 0) out vec4 outColor;
 
+uint tileListObject(uint k) { return k; } // no tile lists in the fragment path
+
 void main() {
     outColor = tracePixel(uvec2(gl_FragCoord.xy));
 }

@@ -25,6 +25,7 @@ set(HART_GOLDEN_CONFIGS
   "ray" "--bvh-traversal|ray"
   "compute" "--path|compute"
   "ray_compute" "--bvh-traversal|ray|--path|compute"
+  "ray_tiled" "--bvh-traversal|ray|--path|tiled"
   "relaxed" "--relaxation|0.5"
   "auto" "--bounds|auto")
 # The scene-wide BVH, for the paper's BVH scenes: binned SAH with the pruned traversal (hart's
@@ -39,6 +40,7 @@ set(HART_BVH_CONFIGS
   "bvh_box_paper" "--bvh|box|--bvh-build|paper|--bvh-traversal|paper"
   "bvh_box_ray" "--bvh|box|--bvh-traversal|ray"
   "bvh_sphere_ray" "--bvh|sphere|--bvh-traversal|ray"
+  "bvh_box_ray_tiled" "--bvh|box|--bvh-traversal|ray|--path|tiled"
   "bvh_box_relaxed" "--bvh|box|--relaxation|0.5"
   "bvh_box_auto" "--bvh|box|--bounds|auto")
 set(HART_MAX_HIT_DELTA 8)

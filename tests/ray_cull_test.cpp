@@ -24,13 +24,14 @@ protected:
     void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u) << "validation messages were printed above"; }
 
     // Renders with brute force, the given traversal and BVH kind; returns the costs.
-    std::vector<gpu::PixelCost> render(const Scene& scene, BvhKind bvh, Traversal traversal, std::uint32_t size) {
+    std::vector<gpu::PixelCost> render(const Scene& scene, BvhKind bvh, Traversal traversal, std::uint32_t size,
+                                       TracePath path = TracePath::Fragment) {
         AccelerationOptions options;
         options.bvh = bvh;
         options.traversal = traversal;
         const PreparedScene prepared = prepareScene(scene, options, gpu);
         Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
-        return renderer.render(scene.cameras.front(), size, size, {.recordCost = true, .traversal = prepared.traversal}).costs;
+        return renderer.render(scene.cameras.front(), size, size, {.recordCost = true, .traversal = prepared.traversal, .path = path}).costs;
     }
 
     GpuContext gpu{GpuContextOptions{}};
@@ -90,6 +91,53 @@ TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
         for (const BvhKind bvh : {BvhKind::None, BvhKind::Box, BvhKind::Sphere}) {
             const auto culled = render(scene, bvh, Traversal::Ray, kSize);
             EXPECT_LE(hitMismatches(brute, culled), 8u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+        }
+    }
+}
+
+// The tiled compute path: rays gather from their tile's frustum list, not the BVH. Same hits and
+// hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles (the
+// size is not a multiple of 8), and no BVH nodes visited by the rays themselves.
+TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
+    const std::uint32_t size = kSize + 5;
+    for (const auto layout : {RandomSceneOptions::Layout::Uniform, RandomSceneOptions::Layout::Wall}) {
+        Scene scene = randomScene({.count = 300, .seed = 7, .layout = layout});
+        for (const BvhKind bvh : {BvhKind::None, layout == RandomSceneOptions::Layout::Wall ? BvhKind::Sphere : BvhKind::Box}) {
+            const auto own = render(scene, bvh, Traversal::Ray, size);
+            const auto tiled = render(scene, bvh, Traversal::Ray, size, TracePath::Tiled);
+            ASSERT_EQ(own.size(), tiled.size());
+            std::size_t objectMismatches = 0, nodes = 0;
+            for (std::size_t i = 0; i < own.size(); ++i) {
+                objectMismatches += own[i].objectIndex != tiled[i].objectIndex;
+                nodes += tiled[i].nodesVisited;
+            }
+            EXPECT_GT(summarizeCosts(own, size).hitPixels, 500u) << layoutName(layout);
+            EXPECT_LE(hitMismatches(own, tiled), 2u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+            EXPECT_LE(objectMismatches, 4u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+            EXPECT_EQ(nodes, 0u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+        }
+    }
+}
+
+// A tile whose frustum touches more objects than kTileListSize falls back to each ray's own
+// traversal, and still hits the same: 400 small spheres crowded in front of the camera.
+TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
+    Scene scene = sphereScene(1.0f, 8.0f);
+    scene.objects.clear();
+    for (std::uint32_t i = 0; i < 400; ++i) {
+        const float x = 0.01f * float(i % 20), y = 0.01f * float(i / 20);
+        scene.objects.push_back({.type = PrimitiveType::Sphere, .params = {0.004f}, .position = {x, y, -0.5f * float(i % 7)},
+                                 .color = {1, 1, 0}});
+    }
+    for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
+        const auto own = render(scene, bvh, Traversal::Ray, kSize);
+        const auto tiled = render(scene, bvh, Traversal::Ray, kSize, TracePath::Tiled);
+        ASSERT_GT(summarizeCosts(own, kSize).hitPixels, 0u);
+        EXPECT_LE(hitMismatches(own, tiled), 2u) << "bvh " << bvhKindName(bvh);
+        if (bvh == BvhKind::Box) { // the fallback ran: only a ray's own traversal visits nodes
+            std::uint32_t nodes = 0;
+            for (const gpu::PixelCost& c : tiled) nodes += c.nodesVisited;
+            EXPECT_GT(nodes, 0u);
         }
     }
 }

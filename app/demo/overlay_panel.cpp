@@ -81,7 +81,7 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     combo("BVH", a.bvh, allBvhKinds(), bvhKindName);
     // Without a BVH only ray culling differs from brute force.
     combo("traversal", a.traversal, allBvhTraversals(), traversalName);
-    combo("path", s.path, std::vector<TracePath>{TracePath::Fragment, TracePath::Compute}, tracePathName);
+    combo("path", s.path, std::vector<TracePath>{TracePath::Fragment, TracePath::Compute, TracePath::Tiled}, tracePathName);
 
     ImGui::SliderFloat("resolution scale", &s.resolutionScale, kMinResolutionScale, kMaxResolutionScale, "%.2f",
                        ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
