@@ -5,8 +5,11 @@
 // units that run fragment shaders (data-centre parts) this path can use the whole chip.
 //
 // The tiled variant (kTileCull, with ray culling) first lists, in shared memory, every object
-// whose bounds touch the tile's frustum, so that the tile's rays gather from one short list all
-// of them agree on instead of each walking the BVH on its own.
+// whose bounds touch the frustum of each 4x4 quarter of the tile (four invocations build the four
+// lists at once), so that neighbouring rays gather from one short list they agree on instead of
+// each walking the BVH on its own. Quarters, not the whole tile: every ray intersects every object
+// of its list, and a quarter's frustum touches about half as many objects as the tile's once
+// objects are a few pixels wide.
 
 #include "gpu_types.h"
 #include "trace_pixel.glsl"
@@ -17,25 +20,30 @@ layout(constant_id = 4) const bool kTileCull = false;
 
 layout(set = 0, binding = kBindingTraceImage, rgba8) uniform writeonly image2D traceImage;
 
-shared uint s_tileObjects[kTileListSize];
-shared uint s_tileCount; // kTileListSize + 1: the frustum touches more than the list holds
+const uint kQuarterSize = 4u;                              // pixels per side of a list's patch
+const uint kQuartersPerSide = kTraceTileSize / kQuarterSize;
+const uint kQuarters = kQuartersPerSide * kQuartersPerSide;
+shared uint s_tileObjects[kQuarters][kTileListSize];
+shared uint s_tileCount[kQuarters]; // kTileListSize + 1: the frustum touches more than the list holds
 
-uint tileListObject(uint k) { return s_tileObjects[k]; }
+uint g_quarter = 0u; // this invocation's quarter of the tile
+uint tileListObject(uint k) { return s_tileObjects[g_quarter][k]; }
 
-// The tile's frustum: four planes through the camera, inward normals, through the rays of its
-// corner pixels (the same directions its rays take, so every ray of the tile lies inside).
+// The frustum of pixels first..last: four planes through the camera, inward normals, through
+// the rays of its outer pixel corners. Its rays go through pixel centres, half a pixel inside, so
+// rounding cannot put one outside, and even a one-pixel column has a proper frustum.
 struct TileFrustum {
     vec3 normal[4];
 };
 
 TileFrustum tileFrustum(uvec2 first, uvec2 last) {
-    vec3 corner[4] = vec3[4](cameraRayDirection(frame, vec2(first) + 0.5), cameraRayDirection(frame, vec2(last.x, first.y) + 0.5),
-                             cameraRayDirection(frame, vec2(last) + 0.5), cameraRayDirection(frame, vec2(first.x, last.y) + 0.5));
+    vec2 lo = vec2(first), hi = vec2(last + 1u);
+    vec3 corner[4] = vec3[4](cameraRayDirection(frame, lo), cameraRayDirection(frame, vec2(hi.x, lo.y)),
+                             cameraRayDirection(frame, hi), cameraRayDirection(frame, vec2(lo.x, hi.y)));
     vec3 inside = corner[0] + corner[2];
     TileFrustum f;
     for (uint k = 0u; k < 4u; ++k) {
         vec3 n = cross(corner[k], corner[(k + 1u) % 4u]);
-        // A one-pixel-wide tile has parallel corners: n = 0, a plane that rejects nothing.
         f.normal[k] = dot(n, inside) < 0.0 ? -n : n;
     }
     return f;
@@ -71,10 +79,15 @@ vec4 worldBoundSphere(uint i) {
     return vec4(scale * scale * p, objects[i].boundSphere.w * scale);
 }
 
-// Run by one invocation of the workgroup: BVH leaves (or, without a BVH, objects) whose bounds,
-// grown as the ray traversal grows them, touch the frustum.
-void buildTileList(uvec2 first) {
-    uvec2 last = min(first + uvec2(kTraceTileSize - 1u), frame.sizes.xy - 1u);
+// Run by one invocation per quarter: BVH leaves (or, without a BVH, objects) whose bounds, grown
+// as the ray traversal grows them, touch the quarter's frustum. A quarter wholly past the image's
+// edge lists nothing (none of its invocations trace).
+void buildTileList(uint quarter, uvec2 first) {
+    if (first.x >= frame.sizes.x || first.y >= frame.sizes.y) {
+        s_tileCount[quarter] = 0u;
+        return;
+    }
+    uvec2 last = min(first + uvec2(kQuarterSize - 1u), frame.sizes.xy - 1u);
     TileFrustum f = tileFrustum(first, last);
     vec3 origin = frame.cameraOrigin.xyz;
     float pad = 2.0 * frame.march.x; // as pushNodeIfReached grows nodes
@@ -101,27 +114,32 @@ void buildTileList(uvec2 first) {
                 overflow = true;
                 break;
             }
-            for (uint i = 0u; i < leafObjects; ++i) s_tileObjects[count++] = nodes[n].link.x + i;
+            for (uint i = 0u; i < leafObjects; ++i) s_tileObjects[quarter][count++] = nodes[n].link.x + i;
         }
     } else {
         for (uint i = 0u; i < frame.sizes.z && !overflow; ++i) {
             vec4 sphere = worldBoundSphere(i);
             if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) continue;
             if (count == kTileListSize) overflow = true;
-            else s_tileObjects[count++] = i;
+            else s_tileObjects[quarter][count++] = i;
         }
     }
-    s_tileCount = overflow ? kTileListSize + 1u : count;
+    s_tileCount[quarter] = overflow ? kTileListSize + 1u : count;
 }
 
 void main() {
     if (kTileCull && kTraversal == kTraversalRay) {
         // Every invocation reaches the barrier, those past the image's edge too.
-        if (gl_LocalInvocationIndex == 0u) buildTileList(gl_WorkGroupID.xy * kTraceTileSize);
+        uint builder = gl_LocalInvocationIndex;
+        if (builder < kQuarters) {
+            uvec2 quarterOrigin = gl_WorkGroupID.xy * kTraceTileSize + kQuarterSize * uvec2(builder % kQuartersPerSide, builder / kQuartersPerSide);
+            buildTileList(builder, quarterOrigin);
+        }
         memoryBarrierShared();
         barrier();
-        g_useTileList = s_tileCount <= kTileListSize;
-        g_tileListCount = s_tileCount;
+        g_quarter = gl_LocalInvocationID.x / kQuarterSize + kQuartersPerSide * (gl_LocalInvocationID.y / kQuarterSize);
+        g_useTileList = s_tileCount[g_quarter] <= kTileListSize;
+        g_tileListCount = s_tileCount[g_quarter];
     }
     uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x >= frame.sizes.x || pixel.y >= frame.sizes.y) return;
