@@ -60,8 +60,9 @@ AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span
     const double objectsPerStep = traversal == Traversal::Linear ? static_cast<double>(scene.objects.size())
                                                                  : std::min<double>(kObjectsPerBvhQuery, static_cast<double>(scene.objects.size()));
     const double longSide = std::max(view.width, view.height);
-    const double side = std::clamp(std::min<double>(kCalibrationMaxSide, std::sqrt(kCalibrationWork / objectsPerStep)),
-                                   static_cast<double>(kCalibrationMinSide), longSide);
+    // At most the view's own size, so a view smaller than kCalibrationMinSide renders at its size.
+    const double side = std::min(longSide, std::max<double>(kCalibrationMinSide,
+                                                            std::min<double>(kCalibrationMaxSide, std::sqrt(kCalibrationWork / objectsPerStep))));
     const double scale = side / longSide;
     choice.calibrationWidth = scaledSide(view.width, scale);
     choice.calibrationHeight = scaledSide(view.height, scale);

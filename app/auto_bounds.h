@@ -58,8 +58,8 @@ double modelledFrameCost(std::span<const gpu::PixelCost> costs);
 // Chooses each object's early-out bound (written into scene.objects[i].bound) by coordinate
 // descent over primitive types: all start without a bound; then, type by type in order of SDF
 // work, sphere and box are tried and the cheapest of the three is kept. `bounds` must hold both
-// bounds of every object. Ray culling never uses the early out, so for Traversal::Ray every object
-// gets none without rendering.
+// bounds of every object. Ray culling evaluates objects without their early out (only its rare
+// full-list fallback step uses it), so for Traversal::Ray every object gets none without rendering.
 AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                                   Traversal traversal, const CalibrationView& view);
 

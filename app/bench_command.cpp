@@ -268,6 +268,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     std::set<std::string> done;
     for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
     std::vector<BenchRecord> records;
+    std::size_t onDisk = finished.cases.size(); // cases results.json holds: what a resume keeps
     const Progress progress(plan.cases.size());
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
@@ -280,6 +281,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                 throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
             }
             writeBenchResults(outDir, run, finished, records);
+            onDisk = finished.cases.size() + records.size();
             progress.caseDone(finished.cases.size() + records.size(), records.back().id, records.back().gpu.median);
         }
     } catch (const Interrupted&) {
@@ -288,9 +290,9 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         return kBenchInterruptedStatus;
     } catch (const std::exception& e) {
         // A case failed (a lost device, a validation message, ...): the finished ones are on disk.
-        if (finished.cases.empty() && records.empty()) throw; // nothing to resume: the plain error
-        std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(),
-                     finished.cases.size() + records.size(), plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
+        if (onDisk == 0) throw; // nothing to resume: the plain error
+        std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(), onDisk,
+                     plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return 1;
     }
     if (!oldRun) return 0;

@@ -68,8 +68,9 @@ public:
     void submitAndWait(const char* what, Record&& record) const;
 
     // Submits recorded `commands`, signalling the unsignalled `fence`, and waits for it. Every
-    // submission goes through here, so a lost device (a driver crash, a GPU reset) always gives
-    // the same one-line std::runtime_error naming `what` was running.
+    // submission of hart_core goes through here (the demo's presenter submits its own, with
+    // semaphores), so a lost device (a driver crash, a GPU reset) always gives the same one-line
+    // std::runtime_error naming `what` was running.
     void submitAndWait(const vk::raii::CommandBuffer& commands, const vk::raii::Fence& fence, const char* what) const;
 
 private:

@@ -128,11 +128,10 @@ void shrink(SceneObject& object) { object.scale = std::max(kQuantum, quantize(ob
 // outside the grid clamp to its border cells, which keeps that true.
 class PlacedCubes {
 public:
-    PlacedCubes(float regionHalfExtent, std::size_t capacity)
-        : origin_(-regionHalfExtent),
-          cellsPerAxis_(std::max(1, static_cast<int>(std::ceil(2.0f * regionHalfExtent / kSpacing)))) {
-        const auto n = static_cast<std::size_t>(cellsPerAxis_);
-        head_.assign(n * n * n, -1);
+    // The region is +-regionHalfExtent per axis (a wall's z is much thinner than its x and y).
+    PlacedCubes(glm::vec3 regionHalfExtent, std::size_t capacity)
+        : origin_(-regionHalfExtent), cells_(glm::max(glm::ivec3(1), glm::ivec3(glm::ceil(2.0f * regionHalfExtent / kSpacing)))) {
+        head_.assign(static_cast<std::size_t>(cells_.x) * static_cast<std::size_t>(cells_.y) * static_cast<std::size_t>(cells_.z), -1);
         next_.reserve(capacity);
         cubes_.reserve(capacity);
     }
@@ -166,16 +165,16 @@ public:
 private:
     glm::ivec3 cellOf(const glm::vec3& p) const {
         const glm::vec3 cell = glm::floor((p - origin_) / kSpacing);
-        return glm::ivec3(glm::clamp(cell, glm::vec3(0.0f), glm::vec3(static_cast<float>(cellsPerAxis_ - 1))));
+        return glm::ivec3(glm::clamp(cell, glm::vec3(0.0f), glm::vec3(cells_ - 1)));
     }
 
     std::size_t cellIndex(const glm::ivec3& cell) const {
-        const auto n = static_cast<std::size_t>(cellsPerAxis_);
-        return (static_cast<std::size_t>(cell.z) * n + static_cast<std::size_t>(cell.y)) * n + static_cast<std::size_t>(cell.x);
+        const auto nx = static_cast<std::size_t>(cells_.x), ny = static_cast<std::size_t>(cells_.y);
+        return (static_cast<std::size_t>(cell.z) * ny + static_cast<std::size_t>(cell.y)) * nx + static_cast<std::size_t>(cell.x);
     }
 
-    float origin_;
-    int cellsPerAxis_;
+    glm::vec3 origin_;
+    glm::ivec3 cells_;
     float largestHalfExtent_ = 0.0f;
     std::vector<std::int32_t> head_;   // per cell: last cube inserted there, or -1
     std::vector<std::int32_t> next_;   // per cube: the cube inserted before it in its cell
@@ -272,7 +271,8 @@ std::vector<SceneObject> placeFreely(Rng& rng, const RandomSceneOptions& options
 std::vector<SceneObject> placeApart(Rng& rng, const RandomSceneOptions& options, const Region& region) {
     std::vector<SceneObject> objects;
     objects.reserve(options.count);
-    PlacedCubes placed(region.halfExtent + kSpacing, options.count);
+    const float halfDepth = options.layout == Layout::Wall ? region.halfDepth : region.halfExtent;
+    PlacedCubes placed(glm::vec3(region.halfExtent, region.halfExtent, halfDepth) + kSpacing, options.count);
     for (std::size_t i = 0; i < options.count; ++i) {
         SceneObject object = sampleShape(rng);
         bool isPlaced = false;

@@ -102,8 +102,8 @@ HART_CONST(uint, kTraversalNearest, 3u); // branch and bound down to the leaves'
 HART_CONST(uint, kTraversalRay, 4u);     // ray-versus-bound intervals; only objects whose interval holds t
 // Object intervals one ray keeps at once (ray culling); more are gathered again further along the ray.
 HART_CONST(uint, kRayCullListSize, 16u);
-// Objects the tiled compute path's pre-pass can list for one kTraceTileSize^2 tile; a tile whose
-// frustum touches more falls back to each ray's own BVH traversal.
+// Objects the tiled compute path's pre-pass can list for one quarter of a kTraceTileSize^2 tile;
+// a quarter whose frustum touches more falls back to each ray's own traversal.
 HART_CONST(uint, kTileListSize, 128u);
 // Deepest BVH the traversal stack holds (the builder's trees are far shallower).
 HART_CONST(uint, kBvhMaxDepth, 64u);

@@ -81,7 +81,10 @@ vec4 worldBoundSphere(uint i) {
 
 // Run by one invocation per quarter: BVH leaves (or, without a BVH, objects) whose bounds, grown
 // as the ray traversal grows them, touch the quarter's frustum. A quarter wholly past the image's
-// edge lists nothing (none of its invocations trace).
+// edge lists nothing (none of its invocations trace). Its node and bound tests are counted on the
+// builder's own pixel (builders are the first four pixels of the tile's top row), so per-frame sums
+// hold them, except where the image ends within those four pixels.
+// Without a BVH each builder tests every object: tiled pays off there only for small scenes.
 void buildTileList(uint quarter, uvec2 first) {
     if (first.x >= frame.sizes.x || first.y >= frame.sizes.y) {
         s_tileCount[quarter] = 0u;
@@ -99,6 +102,7 @@ void buildTileList(uint quarter, uvec2 first) {
         stack[0] = 0u;
         while (top > 0u) {
             uint n = stack[--top];
+            g_nodesVisited += 1u; // the pre-pass's work lands on the builder's pixel: sums stay true
             bool outside = kBvhNodeBound == kBvhSphere
                 ? sphereOutside(f, origin, nodes[n].boundA.xyz, nodes[n].boundA.w + pad)
                 : boxOutside(f, origin, 0.5 * (nodes[n].boundA.xyz + nodes[n].boundB.xyz),
@@ -119,6 +123,7 @@ void buildTileList(uint quarter, uvec2 first) {
     } else {
         for (uint i = 0u; i < frame.sizes.z && !overflow; ++i) {
             vec4 sphere = worldBoundSphere(i);
+            g_boundEvals += 1u;
             if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) continue;
             if (count == kTileListSize) overflow = true;
             else s_tileObjects[quarter][count++] = i;

@@ -1,6 +1,7 @@
 // `--bounds auto`: the cost model on hand-made counters, and on the device that the choice is the
 // modelled optimum over the fixed kinds, per type, made without renders where bounds cannot matter.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -119,6 +120,23 @@ TEST_F(AutoBoundsTest, MixedSceneDecidesPerTypeAndNeverModelsWorseThanNoBounds) 
     PreparedScene again = prepared(*findPaperScene(paper, "high"), BvhKind::Box);
     const AutoBoundsChoice second = chooseAutoBounds(gpu, again.scene, again.bounds, &*again.bvh, Traversal::Pruned, view);
     EXPECT_EQ(toJson(second), toJson(choice));
+}
+
+// The device weights each evaluation by its object's cost: over a frame of the Mandelbulb, the SDF
+// work is its evaluations times the Mandelbulb's cost, in 1/kEvaluationCostScale units.
+TEST_F(AutoBoundsTest, CountingPassWeighsEachEvaluationByItsType) {
+    PreparedScene p = prepared(*findPaperScene(paper, "mandelbulb"));
+    Renderer renderer(gpu, p.scene, p.bounds);
+    const FrameResult frame = renderer.render(*p.scene.findCamera("normal"), 64, 64, {.recordCost = true}, false);
+    std::uint64_t evals = 0, work = 0;
+    for (const gpu::PixelCost& c : frame.costs) {
+        evals += c.sdfEvals;
+        work += c.sdfWork;
+    }
+    const auto weight = static_cast<std::uint64_t>(std::lround(primitiveInfo(PrimitiveType::Mandelbulb).evaluationCost * gpu::kEvaluationCostScale));
+    ASSERT_GT(evals, 0u);
+    EXPECT_EQ(weight, 28u);
+    EXPECT_EQ(work, evals * weight);
 }
 
 TEST_F(AutoBoundsTest, RayCullingNeedsNoCalibration) {

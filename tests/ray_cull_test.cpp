@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -95,49 +96,69 @@ TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
     }
 }
 
-// The tiled compute path: rays gather from their tile's frustum list, not the BVH. Same hits and
-// hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles (the
-// size is not a multiple of 8), and no BVH nodes visited by the rays themselves.
+// The tiled path's pre-pass runs on the first four pixels of each 8x8 tile's top row and counts
+// its work there; every other pixel's counters are its ray's own.
+bool isTileListBuilder(std::size_t pixel, std::uint32_t width) {
+    return pixel % width % gpu::kTraceTileSize < 4u && pixel / width % gpu::kTraceTileSize == 0u;
+}
+
+// The tiled compute path: rays gather from their quarter tile's frustum list, not the BVH. Same
+// hits and hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles
+// (the size is not a multiple of 8); the rays open no BVH node and test fewer bounds.
 TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
     const std::uint32_t size = kSize + 5;
     for (const auto layout : {RandomSceneOptions::Layout::Uniform, RandomSceneOptions::Layout::Wall}) {
         Scene scene = randomScene({.count = 300, .seed = 7, .layout = layout});
         for (const BvhKind bvh : {BvhKind::None, layout == RandomSceneOptions::Layout::Wall ? BvhKind::Sphere : BvhKind::Box}) {
+            SCOPED_TRACE(std::string(layoutName(layout)) + " bvh " + bvhKindName(bvh));
             const auto own = render(scene, bvh, Traversal::Ray, size);
             const auto tiled = render(scene, bvh, Traversal::Ray, size, TracePath::Tiled);
             ASSERT_EQ(own.size(), tiled.size());
-            std::size_t objectMismatches = 0, nodes = 0;
+            std::size_t objectMismatches = 0, rayNodes = 0, ownBounds = 0, tiledBounds = 0;
             for (std::size_t i = 0; i < own.size(); ++i) {
                 objectMismatches += own[i].objectIndex != tiled[i].objectIndex;
-                nodes += tiled[i].nodesVisited;
+                if (isTileListBuilder(i, size)) continue;
+                rayNodes += tiled[i].nodesVisited;
+                ownBounds += own[i].boundEvals;
+                tiledBounds += tiled[i].boundEvals;
             }
-            EXPECT_GT(summarizeCosts(own, size).hitPixels, 500u) << layoutName(layout);
-            EXPECT_LE(hitMismatches(own, tiled), 2u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
-            EXPECT_LE(objectMismatches, 4u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
-            EXPECT_EQ(nodes, 0u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+            EXPECT_GT(summarizeCosts(own, size).hitPixels, 500u);
+            EXPECT_LE(hitMismatches(own, tiled), 2u);
+            EXPECT_LE(objectMismatches, 4u);
+            EXPECT_EQ(rayNodes, 0u);
+            if (bvh == BvhKind::None) {
+                EXPECT_LT(tiledBounds * 4, ownBounds); // a short list, not all 300
+            }
         }
     }
 }
 
-// A tile whose frustum touches more objects than kTileListSize falls back to each ray's own
-// traversal, and still hits the same: 400 small spheres crowded in front of the camera.
+// A quarter whose frustum touches more objects than kTileListSize falls back to each ray's own
+// traversal, and still hits the same: 400 spheres in a column of 16 layers straight ahead.
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
     Scene scene = sphereScene(1.0f, 8.0f);
     scene.objects.clear();
     for (std::uint32_t i = 0; i < 400; ++i) {
-        const float x = 0.01f * float(i % 20), y = 0.01f * float(i / 20);
-        scene.objects.push_back({.type = PrimitiveType::Sphere, .params = {0.004f}, .position = {x, y, -0.5f * float(i % 7)},
-                                 .color = {1, 1, 0}});
+        const float x = 0.1f * float(i % 5) - 0.2f, y = 0.1f * float(i / 5 % 5) - 0.2f, z = -0.3f * float(i / 25);
+        scene.objects.push_back({.type = PrimitiveType::Sphere, .params = {0.04f}, .position = {x, y, z}, .color = {1, 1, 0}});
     }
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
+        SCOPED_TRACE(std::string("bvh ") + bvhKindName(bvh));
         const auto own = render(scene, bvh, Traversal::Ray, kSize);
         const auto tiled = render(scene, bvh, Traversal::Ray, kSize, TracePath::Tiled);
-        ASSERT_GT(summarizeCosts(own, kSize).hitPixels, 0u);
-        EXPECT_LE(hitMismatches(own, tiled), 2u) << "bvh " << bvhKindName(bvh);
-        if (bvh == BvhKind::Box) { // the fallback ran: only a ray's own traversal visits nodes
-            std::uint32_t nodes = 0;
-            for (const gpu::PixelCost& c : tiled) nodes += c.nodesVisited;
-            EXPECT_GT(nodes, 0u);
+        ASSERT_GE(summarizeCosts(own, kSize).hitPixels, 10u);
+        EXPECT_EQ(hitMismatches(own, tiled), 0u);
+        // The fallback ran: a ray's own traversal opens nodes (BVH) or tests all 400 objects.
+        std::uint32_t mostNodes = 0, mostBounds = 0;
+        for (std::size_t i = 0; i < tiled.size(); ++i) {
+            if (isTileListBuilder(i, kSize)) continue;
+            mostNodes = std::max(mostNodes, tiled[i].nodesVisited);
+            mostBounds = std::max(mostBounds, tiled[i].boundEvals);
+        }
+        if (bvh == BvhKind::Box) {
+            EXPECT_GT(mostNodes, 0u);
+        } else {
+            EXPECT_GE(mostBounds, 400u);
         }
     }
 }
