@@ -95,15 +95,17 @@ int runRenderCommand(const RenderCommandOptions& o) {
     const std::uint32_t height = o.height ? o.height : scene.height;
     const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
 
+    // A flag combination that cannot run is refused before the device, bounds or BVH cost anything.
+    const TracePath path = parseTracePath(o.path, "--path");
+    if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
+        throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
+    }
+
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
     const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = camera, .width = width, .height = height});
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
-    const TracePath path = parseTracePath(o.path, "--path");
-    if (path == TracePath::Tiled && prepared.traversal != Traversal::Ray) {
-        throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
-    }
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);

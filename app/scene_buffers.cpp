@@ -15,7 +15,7 @@ namespace {
 std::vector<gpu::GpuObject> objectsInBufferOrder(const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
     std::vector<gpu::GpuObject> packed = packObjects(scene, bounds);
     if (!bvh) return packed;
-    if (bvh->objectOrder.size() != packed.size()) throw std::invalid_argument("createSceneBuffers: the BVH does not cover the scene");
+    if (bvh->objectOrder.size() != packed.size()) throw std::invalid_argument("scene buffers: the BVH does not cover the scene");
     std::vector<gpu::GpuObject> ordered;
     ordered.reserve(packed.size());
     for (std::uint32_t index : bvh->objectOrder) ordered.push_back(packed[index]);

@@ -3,11 +3,8 @@
 # find them equal within its default tolerance. Validation is on (HART_VALIDATION=1), and any
 # validation message fails the demo itself; it is checked here too.
 #   -DDEMO -DHART -DIMGDIFF -DSCENE -DCAMERA -DOUT_DIR, -DDEMO_ARGS=a|b -DRENDER_ARGS=a|b
-foreach(var DEMO HART IMGDIFF SCENE CAMERA OUT_DIR DEMO_ARGS RENDER_ARGS)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "demo_screenshot.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(DEMO HART IMGDIFF SCENE CAMERA OUT_DIR DEMO_ARGS RENDER_ARGS)
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
 string(REPLACE "|" ";" demo_args "${DEMO_ARGS}")

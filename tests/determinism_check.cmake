@@ -2,11 +2,8 @@
 # (LP_NUM_THREADS; the bound estimator's probes run on the same device), and requires byte-identical
 # images and identical statistics apart from the timings.
 #   cmake -DHART=<exe> -DSCENE=<scene.json> -DOUT_DIR=<dir> [-DTHREADS=4] [-DEXTRA_ARGS=a|b|c] -P determinism_check.cmake
-foreach(var HART SCENE OUT_DIR)
-  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
-    message(FATAL_ERROR "determinism_check.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(NON_EMPTY HART SCENE OUT_DIR)
 if(NOT DEFINED THREADS)
   set(THREADS 4)
 endif()

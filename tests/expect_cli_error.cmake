@@ -4,11 +4,8 @@
 #   cmake -DHART=<exe> -DSCENE=<scene.json> -DEXPECTED=<fragment> -DOUT_DIR=<dir> -P expect_cli_error.cmake
 # Optional: -DEXTRA_ARGS=a|b|c (more arguments for hart render, '|'-separated) and
 # -DEXPECTED_STATUS=N (default 1; flag errors exit 2).
-foreach(var HART SCENE OUT_DIR)
-  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
-    message(FATAL_ERROR "expect_cli_error.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(NON_EMPTY HART SCENE OUT_DIR)
 if("${EXPECTED}" STREQUAL "")
   message(FATAL_ERROR "no expected message for ${SCENE}: add a line to tests/scenes/bad/expected_errors.txt")
 endif()

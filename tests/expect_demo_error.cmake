@@ -1,11 +1,8 @@
 # Runs hart-demo with ARGS and checks that it refuses them the way the CLI contract says: exit
 # status EXPECTED_STATUS, exactly one line on stderr, "hart-demo: " then a message holding EXPECTED.
 #   cmake -DDEMO=<exe> -DARGS=a|b|c -DEXPECTED=<fragment> -DEXPECTED_STATUS=N -P expect_demo_error.cmake
-foreach(var DEMO ARGS EXPECTED EXPECTED_STATUS)
-  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
-    message(FATAL_ERROR "expect_demo_error.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(NON_EMPTY DEMO ARGS EXPECTED EXPECTED_STATUS)
 string(REPLACE "|" ";" args "${ARGS}")
 execute_process(COMMAND "${DEMO}" ${args} RESULT_VARIABLE status OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr TIMEOUT 50)
 

@@ -3,11 +3,8 @@
 # Optional: -DEXTRA_ARGS=a|b (more hart render flags), -DREFERENCE_STATS=stats.json with
 # -DMAX_HIT_DELTA=N (hit_pixels must be within N of the reference's), -DTOLERANCE=T (hart-imgdiff
 # --tolerance for its default bad_pixels metric, instead of its default).
-foreach(var HART IMGDIFF SCENE CAMERA SIZE GOLDEN OUT_DIR)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "render_and_compare.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(HART IMGDIFF SCENE CAMERA SIZE GOLDEN OUT_DIR)
 get_filename_component(stem ${SCENE} NAME_WE)
 file(MAKE_DIRECTORY ${OUT_DIR})
 set(image ${OUT_DIR}/${stem}_${CAMERA}.png)

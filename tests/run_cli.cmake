@@ -11,11 +11,8 @@
 #   -DCLEAN_DIR=dir        removed before the run
 #   -DEDIT_FROM=a.json -DEDIT_TO=b.json -DEDIT_FIELD=cases|0|counters|hit_pixels with one of
 #   -DEDIT_ADD=N (an integer field plus N), -DEDIT_VALUE=json (replace), -DEDIT_REMOVE=ON (delete)
-foreach(var HART ARGS)
-  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
-    message(FATAL_ERROR "run_cli.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(NON_EMPTY HART ARGS)
 if(NOT DEFINED PREFIX OR PREFIX STREQUAL "")
   set(PREFIX "hart: ")
 endif()
