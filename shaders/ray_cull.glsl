@@ -25,8 +25,11 @@ uint g_cullCount = 0u;
 
 // The tiled compute path (trace.comp) lists, once per tile, every object whose bounds the tile's
 // frustum touches; its rays then gather from that list instead of the BVH or the whole scene.
-// tileListObject(k) is the list's k-th object; the fragment shader defines it but never calls it.
+// tileListObject(k) is the list's k-th object, tileListSphere(k) its world bounding sphere grown
+// by at least the pad objectInterval grows bounds by; the fragment shader defines both but never
+// calls them.
 uint tileListObject(uint k);
+vec4 tileListSphere(uint k);
 bool g_useTileList = false;
 uint g_tileListCount = 0u;
 
@@ -79,7 +82,15 @@ float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint ob
     g_cullCount = 0u;
     float horizon = kNoEntry;
     for (uint k = 0u; k < objectCount; ++k) {
-        uint i = g_useTileList ? tileListObject(k) : k;
+        uint i = k;
+        if (g_useTileList) {
+            // Most of a tile's list misses any one ray: rejected here from shared memory.
+            vec4 sphere = tileListSphere(k);
+            g_boundEvals += 1u;
+            vec2 reach = raySphereInterval(origin, direction, sphere.xyz, sphere.w);
+            if (max(reach.x, t) > min(reach.y, tMax)) continue;
+            i = tileListObject(k);
+        }
         vec2 span = objectInterval(i, origin, direction, pad);
         float enter = max(span.x, t);
         if (enter > min(span.y, tMax)) continue;

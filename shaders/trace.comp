@@ -7,9 +7,10 @@
 // The tiled variant (kTileCull, with ray culling) first lists, in shared memory, every object
 // whose bounds touch the frustum of each 4x4 quarter of the tile (four invocations build the four
 // lists at once), so that neighbouring rays gather from one short list they agree on instead of
-// each walking the BVH on its own. Quarters, not the whole tile: every ray intersects every object
-// of its list, and a quarter's frustum touches about half as many objects as the tile's once
-// objects are a few pixels wide.
+// each walking the BVH on its own. Quarters, not the whole tile: every ray tests every object of
+// its list, and a quarter's frustum touches about half as many objects as the tile's once objects
+// are a few pixels wide. The list keeps each object's world bounding sphere beside it, so a ray
+// rejects most entries from shared memory and reads an object's own bounds only where that hits.
 
 #include "gpu_types.h"
 #include "trace_pixel.glsl"
@@ -25,9 +26,14 @@ const uint kQuartersPerSide = kTraceTileSize / kQuarterSize;
 const uint kQuarters = kQuartersPerSide * kQuartersPerSide;
 shared uint s_tileObjects[kQuarters][kTileListSize];
 shared uint s_tileCount[kQuarters]; // kTileListSize + 1: the frustum touches more than the list holds
+// Each listed object's bounding sphere in world space, grown by the ray's pad and by rounding
+// slack: a ray that misses it misses the object's own bounds, so the ray's gather rejects most of
+// the list from shared memory without the object-space interval (objectInterval).
+shared vec4 s_tileSpheres[kQuarters][kTileListSize];
 
 uint g_quarter = 0u; // this invocation's quarter of the tile
 uint tileListObject(uint k) { return s_tileObjects[g_quarter][k]; }
+vec4 tileListSphere(uint k) { return s_tileSpheres[g_quarter][k]; }
 
 // The frustum of pixels first..last: four planes through the camera, inward normals, through
 // the rays of its outer pixel corners. Its rays go through pixel centres, half a pixel inside, so
@@ -43,7 +49,7 @@ TileFrustum tileFrustum(uvec2 first, uvec2 last) {
     vec3 inside = corner[0] + corner[2];
     TileFrustum f;
     for (uint k = 0u; k < 4u; ++k) {
-        vec3 n = cross(corner[k], corner[(k + 1u) % 4u]);
+        vec3 n = normalize(cross(corner[k], corner[(k + 1u) % 4u]));
         f.normal[k] = dot(n, inside) < 0.0 ? -n : n;
     }
     return f;
@@ -53,20 +59,19 @@ TileFrustum tileFrustum(uvec2 first, uvec2 last) {
 // keeps rays on a plane (rounding in the corner directions) inside.
 bool boxOutside(TileFrustum f, vec3 origin, vec3 centre, vec3 halfExtent) {
     vec3 offset = centre - origin;
-    float slack = 1e-5 * length(offset);
+    float slack = 1e-5 * (abs(offset.x) + abs(offset.y) + abs(offset.z));
     for (uint k = 0u; k < 4u; ++k) {
         vec3 n = f.normal[k];
-        if (dot(n, offset) + dot(abs(n), halfExtent) < -slack * length(n)) return true;
+        if (dot(n, offset) + dot(abs(n), halfExtent) < -slack) return true;
     }
     return false;
 }
 
 bool sphereOutside(TileFrustum f, vec3 origin, vec3 centre, float radius) {
     vec3 offset = centre - origin;
-    float slack = 1e-5 * length(offset);
+    float slack = 1e-5 * (abs(offset.x) + abs(offset.y) + abs(offset.z));
     for (uint k = 0u; k < 4u; ++k) {
-        vec3 n = f.normal[k];
-        if (dot(n, offset) < -(radius + slack) * length(n)) return true;
+        if (dot(f.normal[k], offset) < -(radius + slack)) return true;
     }
     return false;
 }
@@ -77,6 +82,19 @@ vec4 worldBoundSphere(uint i) {
     float scale = objects[i].color.w;
     vec3 p = q.x * objects[i].worldToObject0.xyz + q.y * objects[i].worldToObject1.xyz + q.z * objects[i].worldToObject2.xyz;
     return vec4(scale * scale * p, objects[i].boundSphere.w * scale);
+}
+
+// Lists object i for the quarter unless its bounding sphere, grown by pad, lies outside the
+// frustum; the sphere is kept grown by pad and by slack for float rounding, so that the rays'
+// test against it (ray_cull.glsl) rejects only objects that objectInterval rejects too.
+void listObjectIfReached(uint quarter, inout uint count, uint i, TileFrustum f, vec3 origin, float pad) {
+    g_boundEvals += 1u;
+    vec4 sphere = worldBoundSphere(i);
+    if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) return;
+    float slack = 1e-4 * (sphere.w + distance(sphere.xyz, origin));
+    s_tileObjects[quarter][count] = i;
+    s_tileSpheres[quarter][count] = vec4(sphere.xyz, sphere.w + pad + slack);
+    ++count;
 }
 
 // Run by one invocation per quarter: BVH leaves (or, without a BVH, objects) whose bounds, grown
@@ -97,36 +115,38 @@ void buildTileList(uint quarter, uvec2 first) {
     uint count = 0u;
     bool overflow = false;
     if (kBvhNodeBound != kBvhNone) {
-        uint stack[kBvhMaxDepth + 1u];
-        uint top = 1u;
-        stack[0] = 0u;
-        while (top > 0u) {
-            uint n = stack[--top];
+        // Stackless, in depth-first order: a culled node or a finished leaf continues at its skip
+        // index (the node after its subtree), an entered interior node at its left child.
+        uint end = nodes[0].link.z;
+        for (uint n = 0u; n < end;) {
             g_nodesVisited += 1u; // the pre-pass's work lands on the builder's pixel: sums stay true
             bool outside = kBvhNodeBound == kBvhSphere
                 ? sphereOutside(f, origin, nodes[n].boundA.xyz, nodes[n].boundA.w + pad)
                 : boxOutside(f, origin, 0.5 * (nodes[n].boundA.xyz + nodes[n].boundB.xyz),
                              0.5 * (nodes[n].boundB.xyz - nodes[n].boundA.xyz) + pad);
-            if (outside) continue;
-            uint leafObjects = nodes[n].link.y;
-            if (leafObjects == 0u) {
-                stack[top++] = nodes[n].link.x;
-                stack[top++] = n + 1u;
+            uvec4 link = nodes[n].link;
+            if (!outside && link.y == 0u) {
+                ++n;
                 continue;
             }
-            if (count + leafObjects > kTileListSize) {
+            n = link.z;
+            if (outside) continue;
+            if (count + link.y > kTileListSize) {
                 overflow = true;
                 break;
             }
-            for (uint i = 0u; i < leafObjects; ++i) s_tileObjects[quarter][count++] = nodes[n].link.x + i;
+            for (uint i = link.x; i < link.x + link.y; ++i) listObjectIfReached(quarter, count, i, f, origin, pad);
         }
     } else {
-        for (uint i = 0u; i < frame.sizes.z && !overflow; ++i) {
-            vec4 sphere = worldBoundSphere(i);
-            g_boundEvals += 1u;
-            if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) continue;
-            if (count == kTileListSize) overflow = true;
-            else s_tileObjects[quarter][count++] = i;
+        for (uint i = 0u; i < frame.sizes.z; ++i) {
+            if (count == kTileListSize) {
+                // Full: one more object that reaches the frustum would overflow it.
+                vec4 sphere = worldBoundSphere(i);
+                if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) continue;
+                overflow = true;
+                break;
+            }
+            listObjectIfReached(quarter, count, i, f, origin, pad);
         }
     }
     s_tileCount[quarter] = overflow ? kTileListSize + 1u : count;

@@ -8,6 +8,7 @@
 layout(location = 0) out vec4 outColor;
 
 uint tileListObject(uint k) { return k; } // no tile lists in the fragment path
+vec4 tileListSphere(uint k) { return vec4(0.0); }
 
 void main() {
     outColor = tracePixel(uvec2(gl_FragCoord.xy));
