@@ -9,6 +9,7 @@
 #include "paper_scenes.h"
 #include "random_scene.h"
 #include "scene_json.h"
+#include "trace_pipeline.h"
 
 namespace hart {
 namespace {
@@ -115,7 +116,7 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
                 axes.relaxation.push_back(w);
             }
         } else if (key == "path") {
-            checkValues(word, key, values, {"fragment", "compute", "tiled"});
+            checkValues(word, key, values, {"fragment", "compute", "tiled", "auto"});
             axes.path = values;
         } else {
             throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
@@ -183,16 +184,24 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
 }
 
 // Each case once per relaxation and trace path, the variants of one configuration side by side.
-// Ray culling ignores the relaxation, so it runs once, unrelaxed.
+// Ray culling ignores the relaxation, so it runs once, unrelaxed. path=auto becomes the path
+// hart render's --path auto would take for the case (once, where that path is listed too).
 void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, const std::vector<std::string>& paths) {
     std::vector<BenchCase> cases;
     for (const BenchCase& c : plan.cases) {
+        const bool ray = c.traversal == "ray";
+        std::vector<std::string> casePaths;
+        for (const std::string& path : paths) {
+            const std::string resolved = path != "auto" ? path
+                : tracePathName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, plan.scenes[c.scene].objects.size()));
+            if (resolved == "tiled" && !ray) continue; // tile lists serve ray culling only
+            if (std::find(casePaths.begin(), casePaths.end(), resolved) == casePaths.end()) casePaths.push_back(resolved);
+        }
         for (float relaxation : relaxations) {
-            if (c.traversal == "ray" && relaxation != relaxations.front()) continue;
-            for (const std::string& path : paths) {
-                if (path == "tiled" && c.traversal != "ray") continue; // tile lists serve ray culling only
+            if (ray && relaxation != relaxations.front()) continue;
+            for (const std::string& path : casePaths) {
                 cases.push_back(c);
-                cases.back().relaxation = c.traversal == "ray" ? 0.0f : relaxation;
+                cases.back().relaxation = ray ? 0.0f : relaxation;
                 cases.back().path = path;
             }
         }

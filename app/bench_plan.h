@@ -18,7 +18,7 @@ struct BenchCase {
                                     // branch and bound); ray (ray-versus-bound culling) with or without one
     std::uint32_t width = 600;
     std::uint32_t height = 600;
-    std::string path = "fragment"; // fragment or compute (the trace pipeline)
+    std::string path = "fragment"; // fragment, compute or tiled (the trace pipeline; path=auto is resolved to one)
     float relaxation = 0.0f;       // over-relaxation of the march (0: the plain march)
 
     // A file-name-safe identifier, unique within a run:

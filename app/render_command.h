@@ -19,7 +19,7 @@ struct RenderCommandOptions {
     std::string out;        // empty: <scene>_<camera>.png
     std::string stats;      // empty: no stats file
     AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
-    std::string path = "fragment";
+    std::string path = "auto";
     std::optional<float> relaxation;
     std::string device;
     bool validation = false;

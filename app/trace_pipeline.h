@@ -2,6 +2,7 @@
 // one pipeline per variant (specialization constants, so unused code never runs).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -54,7 +55,16 @@ inline constexpr vk::ShaderStageFlags kTraceStages = vk::ShaderStageFlagBits::eF
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant);
 
+// --path auto: the tiled path for ray culling in scenes of kTiledPathMinObjects or more, else the
+// fragment path. Measured on lavapipe (README, "Tiled compute path"): on the random walls tiled
+// takes 0.6-0.9 of the fragment path's time from 64 objects on and 1.3x at 16; on the paper's
+// scenes (at most 12 objects) it is 1.07-1.94x slower; untiled compute is never faster there.
+inline constexpr std::size_t kTiledPathMinObjects = 64;
+TracePath chooseTracePath(Traversal traversal, std::size_t objectCount);
+
 const char* tracePathName(TracePath path);
 TracePath parseTracePath(const std::string& name, const std::string& flag);
+// As parseTracePath, and "auto" by chooseTracePath.
+TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag);
 
 } // namespace hart

@@ -6,6 +6,7 @@ add_executable(hart_tests
   auto_bounds_test.cpp
   bench_compare_test.cpp
   ${PROJECT_SOURCE_DIR}/app/bench_compare.cpp   # part of the hart CLI, not hart_core
+  ${PROJECT_SOURCE_DIR}/app/bench_plan.cpp      # likewise
   bvh_builder_test.cpp
   bvh_traversal_test.cpp
   camera_test.cpp
@@ -19,6 +20,7 @@ add_executable(hart_tests
   render_test.cpp
   scene_json_test.cpp
   scenegen_test.cpp
+  trace_path_test.cpp
 )
 target_link_libraries(hart_tests PRIVATE hart_core hart_demo_headless hart_scenegen hart_image_diff GTest::gtest_main hart_warnings)
 target_compile_definitions(hart_tests PRIVATE
