@@ -129,7 +129,7 @@ private:
 };
 
 Demo::Demo(const DemoOptions& o, Scene scene)
-    : options(o), settings(demoSettings(o)), gpu(windowGpuOptions(o)),
+    : options(o), settings(demoSettings(o, scene)), gpu(windowGpuOptions(o)),
       window(glfw, "hart-demo: " + scene.name, windowSize(o, scene).width, windowSize(o, scene).height, !o.hidden),
       presenter(gpu, window, window.createSurface(gpu.instance)),
       overlay(gpu, window, presenter.renderPass(), presenter.imageCount()),
@@ -331,7 +331,7 @@ int Demo::run() {
 int runDemo(const DemoOptions& options) {
     // Everything the flags and the file can get wrong fails here, before a window opens.
     Scene scene = loadScene(options.scenePath);
-    demoSettings(options);
+    demoSettings(options, scene);
     windowSize(options, scene);
     startCameraIndex(options, scene);
     checkRunFlags(options);

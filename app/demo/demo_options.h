@@ -21,7 +21,7 @@ struct DemoOptions {
     float scale = 1.0f;           // resolution scale
     std::string shading = "paper";
     AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
-    std::string path = "fragment";
+    std::string path = "auto";
     std::string device;
     bool validation = false;
     unsigned frames = 0;          // 0: until the window closes
@@ -38,7 +38,7 @@ struct WindowSize {
 };
 
 // What the flags mean for this scene; each throws std::runtime_error naming the flag.
-DemoSettings demoSettings(const DemoOptions& options);
+DemoSettings demoSettings(const DemoOptions& options, const Scene& scene);
 WindowSize windowSize(const DemoOptions& options, const Scene& scene);
 std::size_t startCameraIndex(const DemoOptions& options, const Scene& scene);
 void checkRunFlags(const DemoOptions& options); // --screenshot, --hidden and the limits that make them sensible
