@@ -125,3 +125,18 @@ add_test(NAME bench.device_lost_run_resumes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
                  --work ${bench_out}/bench-device-lost --fault device-lost)
 set_tests_properties(bench.device_lost_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
+
+# tools/interleaved_bench.py: one build against itself, alternately, agrees on every counter
+# (exit 0; it exits 3 where counters differ); a missing binary is one line and exit 2.
+set(interleaved ${CMAKE_CURRENT_SOURCE_DIR}/../tools/interleaved_bench.py)
+add_test(NAME bench.interleaved_same_build
+         COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}
+                 "-DARGS=${interleaved}|--a|$<TARGET_FILE:hart>|--b|$<TARGET_FILE:hart>|--rounds|2|--out|${bench_out}/interleaved|--|--suite|quick|--frames|1|--warmup|0"
+                 -DCLEAN_DIR=${bench_out}/interleaved "-DSTDOUT=[1-9][0-9]* case.s.; B/A median [0-9.]+, range [0-9.]+-[0-9.]+; 0 with different counters"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+add_test(NAME bench.interleaved_missing_binary
+         COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}
+                 "-DARGS=${interleaved}|--a|${bench_out}/no-such-hart|--b|$<TARGET_FILE:hart>|--out|${bench_out}/interleaved-refused|--|--suite|quick"
+                 -DSTATUS=2 "-DPREFIX=interleaved_bench.py: " "-DSTDERR=not an executable file" -DONE_LINE=ON
+                 -DABSENT=${bench_out}/interleaved-refused -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+set_tests_properties(bench.interleaved_same_build bench.interleaved_missing_binary PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)

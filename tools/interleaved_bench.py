@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Times two hart builds against each other on a noisy machine: runs `hart bench` with the same
+arguments alternately with each binary (A B, then B A, ... so slow drifts of the machine's load
+fall on both), then prints per case the median over rounds of each side's median GPU ms, the
+ratio B / A, and whether the counters agree (they do not depend on the machine, so a difference
+means the two builds do different work).
+
+    interleaved_bench.py --a OLD/hart --b NEW/hart --rounds 3 --out DIR -- --suite quick --frames 5
+
+Everything after `--` goes to `hart bench` (not --out: each run writes DIR/a-1, DIR/b-1, ...).
+Writes DIR/summary.txt (the printed table). Exit 0; 3 when the counters of a case differ; 1 when
+a run fails; 2 on bad arguments.
+Only the standard library: runs wherever the tests run.
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+COUNTERS = ["hit_pixels", "steps_per_pixel", "sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"]
+
+
+def fail(message, status):
+    print(f"interleaved_bench.py: {message}", file=sys.stderr)
+    sys.exit(status)
+
+
+def parse_args(argv):
+    if "--" not in argv:
+        fail("expected `-- HART_BENCH_ARGS...` after the options", 2)
+    split = argv.index("--")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.error = lambda message: fail(message, 2)  # one line, not argparse's usage block
+    parser.add_argument("--a", required=True, help="hart executable A (the baseline)")
+    parser.add_argument("--b", required=True, help="hart executable B (the change)")
+    parser.add_argument("--rounds", type=int, default=3, help="runs of each binary (default 3)")
+    parser.add_argument("--out", required=True, help="folder for every run's results and summary.txt")
+    args = parser.parse_args(argv[:split])
+    args.bench = argv[split + 1:]
+    for side in ("a", "b"):
+        path = getattr(args, side)
+        if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+            fail(f"--{side} {path}: not an executable file", 2)
+    if args.rounds < 1:
+        fail(f"--rounds {args.rounds}: expected 1 or more", 2)
+    if "--out" in args.bench or "--resume" in args.bench:
+        fail("hart bench arguments: leave out --out and --resume (each run gets its own folder)", 2)
+    return args
+
+
+def run(binary, bench_args, out_dir):
+    command = [binary, "bench", *bench_args, "--out", str(out_dir)]
+    done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        last = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}"
+        fail(f"{' '.join(command)}: {last}", 1)
+    with open(out_dir / "results.json", encoding="utf-8") as f:
+        return {case["id"]: case for case in json.load(f)["cases"]}
+
+
+def summarize(runs_a, runs_b):
+    lines = [f"{'case':<64} {'A ms':>8} {'B ms':>8} {'B/A':>6}  counters",]
+    ratios, differing = [], 0
+    for case_id in runs_a[0]:
+        if not all(case_id in r for r in runs_a + runs_b):
+            continue
+        a = statistics.median(r[case_id]["gpu"]["median_ms"] for r in runs_a)
+        b = statistics.median(r[case_id]["gpu"]["median_ms"] for r in runs_b)
+        ca, cb = runs_a[0][case_id]["counters"], runs_b[0][case_id]["counters"]
+        changed = [name for name in COUNTERS if ca.get(name) != cb.get(name)]
+        ratios.append(b / a)
+        differing += bool(changed)
+        lines.append(f"{case_id:<64} {a:8.2f} {b:8.2f} {b / a:6.3f}  {'differ: ' + ', '.join(changed) if changed else 'same'}")
+    if not ratios:
+        fail("the two builds ran no case in common", 1)
+    lines.append(f"{len(ratios)} case(s); B/A median {statistics.median(ratios):.3f}, range {min(ratios):.3f}-{max(ratios):.3f}; "
+                 f"{differing} with different counters")
+    return "\n".join(lines) + "\n", differing
+
+
+def main():
+    args = parse_args(sys.argv[1:])
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    runs_a, runs_b = [], []
+    for r in range(1, args.rounds + 1):
+        order = [("a", args.a, runs_a), ("b", args.b, runs_b)]
+        if r % 2 == 0:
+            order.reverse()
+        for side, binary, runs in order:
+            runs.append(run(binary, args.bench, out / f"{side}-{r}"))
+    text, differing = summarize(runs_a, runs_b)
+    sys.stdout.write(text)
+    temporary = out / "summary.txt.tmp"
+    temporary.write_text(text, encoding="utf-8")
+    temporary.replace(out / "summary.txt")
+    if differing:
+        sys.exit(3)
+
+
+if __name__ == "__main__":
+    main()
