@@ -72,7 +72,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(CLI::Range(0.0f, 0.999f));
-    render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 64 or more objects, else fragment), "
+    render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 64 or more objects, 4 without --bvh; else fragment), "
                        "fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
                        "(compute, each tile first listing the objects its frustum touches; needs --bvh-traversal ray)")
         ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
@@ -97,7 +97,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
 
     // A flag combination that cannot run is refused before the device, bounds or BVH cost anything.
-    const TracePath path = resolveTracePath(o.path, acceleration.traversal, scene.objects.size(), "--path");
+    const TracePath path = resolveTracePath(o.path, acceleration.traversal, acceleration.bvh != BvhKind::None, scene.objects.size(), "--path");
     if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
         throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
     }

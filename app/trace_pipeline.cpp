@@ -116,12 +116,13 @@ TracePath parseTracePath(const std::string& name, const std::string& flag) {
     throw std::runtime_error(flag + " " + name + ": expected fragment, compute or tiled");
 }
 
-TracePath chooseTracePath(Traversal traversal, std::size_t objectCount) {
-    return traversal == Traversal::Ray && objectCount >= kTiledPathMinObjects ? TracePath::Tiled : TracePath::Fragment;
+TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount) {
+    const std::size_t threshold = hasBvh ? kTiledPathMinObjects : kTiledPathMinObjectsWithoutBvh;
+    return traversal == Traversal::Ray && objectCount >= threshold ? TracePath::Tiled : TracePath::Fragment;
 }
 
-TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag) {
-    if (name == "auto") return chooseTracePath(traversal, objectCount);
+TracePath resolveTracePath(const std::string& name, Traversal traversal, bool hasBvh, std::size_t objectCount, const std::string& flag) {
+    if (name == "auto") return chooseTracePath(traversal, hasBvh, objectCount);
     return parseTracePath(name, flag);
 }
 

@@ -55,16 +55,19 @@ inline constexpr vk::ShaderStageFlags kTraceStages = vk::ShaderStageFlagBits::eF
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant);
 
-// --path auto: the tiled path for ray culling in scenes of kTiledPathMinObjects or more, else the
-// fragment path. Measured on lavapipe (README, "Tiled compute path"): on the random walls tiled
-// takes 0.6-0.9 of the fragment path's time from 64 objects on and 1.3x at 16; on the paper's
-// scenes (at most 12 objects) it is 1.07-1.94x slower; untiled compute is never faster there.
+// --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more under a BVH
+// (kTiledPathMinObjectsWithoutBvh without one), else the fragment path; untiled compute never
+// wins on lavapipe. Measured there (README, "Scaling"), tiled / fragment time with a box BVH:
+// 1.03-1.38 at 16 wall objects, 0.87-1.07 at 64, 0.40-0.97 beyond, and 1.07-1.94 on the paper's
+// scenes; without a BVH, where each ray would otherwise test every object: 1.5-1.9 for one
+// object, 0.85-1.01 on the paper's scenes of 4-12 objects, 0.14-0.43 at 16-256 wall objects.
 inline constexpr std::size_t kTiledPathMinObjects = 64;
-TracePath chooseTracePath(Traversal traversal, std::size_t objectCount);
+inline constexpr std::size_t kTiledPathMinObjectsWithoutBvh = 4;
+TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount);
 
 const char* tracePathName(TracePath path);
 TracePath parseTracePath(const std::string& name, const std::string& flag);
 // As parseTracePath, and "auto" by chooseTracePath.
-TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag);
+TracePath resolveTracePath(const std::string& name, Traversal traversal, bool hasBvh, std::size_t objectCount, const std::string& flag);
 
 } // namespace hart

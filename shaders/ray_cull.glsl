@@ -23,11 +23,11 @@ float g_cullClear[kRayCullListSize];
 float g_cullExit[kRayCullListSize];
 uint g_cullCount = 0u;
 
-// The tiled compute path (trace.comp) lists, once per tile, every object whose bounds the tile's
-// frustum touches; its rays then gather from that list instead of the BVH or the whole scene.
-// tileListObject(k) is the list's k-th object, tileListSphere(k) its world bounding sphere grown
-// by at least the pad objectInterval grows bounds by; the fragment shader defines both but never
-// calls them.
+// The tiled compute path (trace.comp) lists, once per 4x4 quarter of a tile, every object whose
+// bounds the quarter's frustum touches; its rays then gather from that list instead of the BVH or
+// the whole scene. tileListObject(k) is the list's k-th object, tileListSphere(k) its world
+// bounding sphere grown by more than the pad objectInterval grows bounds by, plus rounding slack;
+// the fragment shader defines both but never calls them.
 uint tileListObject(uint k);
 vec4 tileListSphere(uint k);
 bool g_useTileList = false;
@@ -76,8 +76,9 @@ void removeDoneCandidates() {
     g_cullCount = kept;
 }
 
-// Without a BVH: every object's interval from t on. When more reach the ray than the list holds,
-// the nearest entries are kept and the returned horizon is the first entry left out.
+// Without a BVH (or from a tile list): every object's interval from t on. When more reach the ray
+// than the list holds, the nearest entries are kept and the returned horizon is the first entry
+// left out.
 float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint objectCount, float pad) {
     g_cullCount = 0u;
     float horizon = kNoEntry;
@@ -87,8 +88,7 @@ float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint ob
             // Most of a tile's list misses any one ray: rejected here from shared memory.
             vec4 sphere = tileListSphere(k);
             g_boundEvals += 1u;
-            vec2 reach = raySphereInterval(origin, direction, sphere.xyz, sphere.w);
-            if (max(reach.x, t) > min(reach.y, tMax)) continue;
+            if (!rayPassesSphere(origin, direction, sphere.xyz, sphere.w, t, tMax)) continue;
             i = tileListObject(k);
         }
         vec2 span = objectInterval(i, origin, direction, pad);

@@ -17,6 +17,20 @@ vec2 raySphereInterval(vec3 o, vec3 d, vec3 centre, float radius) {
     return vec2((-b - s) / a, (-b + s) / a);
 }
 
+// Whether the ray o + t d, d of unit length, passes within radius of centre for some t in
+// [tMin, tMax]. The miss distance comes from the offset's part across the ray (no b^2 - a c, which
+// loses the answer to cancellation when the sphere is small and far), so its rounding is a few
+// ulps of the distance to the centre: a caller's slack of 1e-5 of that covers it.
+bool rayPassesSphere(vec3 o, vec3 d, vec3 centre, float radius, float tMin, float tMax) {
+    vec3 offset = centre - o;
+    float along = dot(offset, d);
+    vec3 across = offset - along * d;
+    float h2 = radius * radius - dot(across, across);
+    if (h2 < 0.0) return false;
+    float h = sqrt(h2);
+    return along + h >= tMin && along - h <= tMax;
+}
+
 // invD: 1 / d per component, with zero components replaced by a tiny number of either sign so
 // the slabs stay finite (safeInverse).
 vec2 rayBoxInterval(vec3 o, vec3 invD, vec3 boxMin, vec3 boxMax) {

@@ -25,7 +25,7 @@ const uint kQuarterSize = 4u;                              // pixels per side of
 const uint kQuartersPerSide = kTraceTileSize / kQuarterSize;
 const uint kQuarters = kQuartersPerSide * kQuartersPerSide;
 shared uint s_tileObjects[kQuarters][kTileListSize];
-shared uint s_tileCount[kQuarters]; // kTileListSize + 1: the frustum touches more than the list holds
+shared uint s_tileCount[kQuarters]; // kTileListSize + 1: the list overflowed (a leaf that touches the frustum did not fit)
 // Each listed object's bounding sphere in world space, grown by the ray's pad and by rounding
 // slack: a ray that misses it misses the object's own bounds, so the ray's gather rejects most of
 // the list from shared memory without the object-space interval (objectInterval).
@@ -85,20 +85,23 @@ vec4 worldBoundSphere(uint i) {
 }
 
 // Lists object i for the quarter unless its bounding sphere, grown by pad, lies outside the
-// frustum; the sphere is kept grown by pad and by slack for float rounding, so that the rays'
-// test against it (ray_cull.glsl) rejects only objects that objectInterval rejects too.
+// frustum. The sphere is kept grown by pad (twice what the ray grows the object's own bounds by)
+// and by slack for the rounding of its transform (relative to the coordinates' size) and of the
+// rays' test (relative to the distance, rayPassesSphere), so that a ray rejects by it only objects
+// it cannot reach.
 void listObjectIfReached(uint quarter, inout uint count, uint i, TileFrustum f, vec3 origin, float pad) {
     g_boundEvals += 1u;
     vec4 sphere = worldBoundSphere(i);
     if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) return;
-    float slack = 1e-4 * (sphere.w + distance(sphere.xyz, origin));
+    float slack = 1e-5 * (sphere.w + length(sphere.xyz) + distance(sphere.xyz, origin));
     s_tileObjects[quarter][count] = i;
     s_tileSpheres[quarter][count] = vec4(sphere.xyz, sphere.w + pad + slack);
     ++count;
 }
 
-// Run by one invocation per quarter: BVH leaves (or, without a BVH, objects) whose bounds, grown
-// as the ray traversal grows them, touch the quarter's frustum. A quarter wholly past the image's
+// Run by one invocation per quarter: the objects whose world bounding spheres, grown by twice the
+// hit epsilon, touch the quarter's frustum, taken from the BVH leaves whose grown boxes (or
+// spheres) touch it, or without a BVH from every object. A quarter wholly past the image's
 // edge lists nothing (none of its invocations trace). Its node and bound tests are counted on the
 // builder's own pixel (builders are the first four pixels of the tile's top row), so per-frame sums
 // hold them, except where the image ends within those four pixels.
@@ -111,7 +114,7 @@ void buildTileList(uint quarter, uvec2 first) {
     uvec2 last = min(first + uvec2(kQuarterSize - 1u), frame.sizes.xy - 1u);
     TileFrustum f = tileFrustum(first, last);
     vec3 origin = frame.cameraOrigin.xyz;
-    float pad = 2.0 * frame.march.x; // as pushNodeIfReached grows nodes
+    float pad = 2.0 * frame.march.x; // as pushNodeIfReached grows nodes (and more than objectInterval grows objects)
     uint count = 0u;
     bool overflow = false;
     if (kBvhNodeBound != kBvhNone) {
@@ -141,6 +144,7 @@ void buildTileList(uint quarter, uvec2 first) {
         for (uint i = 0u; i < frame.sizes.z; ++i) {
             if (count == kTileListSize) {
                 // Full: one more object that reaches the frustum would overflow it.
+                g_boundEvals += 1u;
                 vec4 sphere = worldBoundSphere(i);
                 if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) continue;
                 overflow = true;

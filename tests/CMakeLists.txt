@@ -7,6 +7,7 @@ add_executable(hart_tests
   bench_compare_test.cpp
   ${PROJECT_SOURCE_DIR}/app/bench_compare.cpp   # part of the hart CLI, not hart_core
   ${PROJECT_SOURCE_DIR}/app/bench_plan.cpp      # likewise
+  ${PROJECT_SOURCE_DIR}/app/render_command.cpp  # likewise
   bvh_builder_test.cpp
   bvh_traversal_test.cpp
   camera_test.cpp

@@ -1,28 +1,39 @@
-// --path auto (hart render) and path=auto (hart bench): the tiled path for ray culling of
-// kTiledPathMinObjects or more objects, the fragment path otherwise.
+// --path auto (hart render, hart-demo) and path=auto (hart bench): the tiled path for ray culling
+// of kTiledPathMinObjects objects or more under a BVH (kTiledPathMinObjectsWithoutBvh without
+// one), the fragment path otherwise.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
 #include <tuple>
 
+#include <nlohmann/json.hpp>
+
 #include "bench_plan.h"
+#include "render_command.h"
 #include "trace_pipeline.h"
 
 namespace hart {
 namespace {
 
 TEST(TracePathChoice, TiledOnlyForRayCullingOfManyObjects) {
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, kTiledPathMinObjects), TracePath::Tiled);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, 1000000), TracePath::Tiled);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, kTiledPathMinObjects - 1), TracePath::Fragment);
+    static_assert(kTiledPathMinObjectsWithoutBvh > 1 && kTiledPathMinObjectsWithoutBvh < kTiledPathMinObjects);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, true, kTiledPathMinObjects), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, true, 1000000), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, true, kTiledPathMinObjects - 1), TracePath::Fragment);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, false, kTiledPathMinObjectsWithoutBvh), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, false, kTiledPathMinObjectsWithoutBvh - 1), TracePath::Fragment);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, false, 1), TracePath::Fragment);
     for (const Traversal t : {Traversal::Linear, Traversal::Paper, Traversal::Pruned, Traversal::Nearest}) {
-        EXPECT_EQ(chooseTracePath(t, 1000000), TracePath::Fragment) << static_cast<int>(t);
+        EXPECT_EQ(chooseTracePath(t, true, 1000000), TracePath::Fragment) << static_cast<int>(t);
+        EXPECT_EQ(chooseTracePath(t, false, 1000000), TracePath::Fragment) << static_cast<int>(t);
     }
-    EXPECT_EQ(resolveTracePath("auto", Traversal::Ray, 100, "--path"), TracePath::Tiled);
-    EXPECT_EQ(resolveTracePath("compute", Traversal::Ray, 100, "--path"), TracePath::Compute);
-    EXPECT_THROW(resolveTracePath("tile", Traversal::Ray, 100, "--path"), std::runtime_error);
+    EXPECT_EQ(resolveTracePath("auto", Traversal::Ray, true, 100, "--path"), TracePath::Tiled);
+    EXPECT_EQ(resolveTracePath("compute", Traversal::Ray, true, 100, "--path"), TracePath::Compute);
+    EXPECT_THROW(resolveTracePath("tile", Traversal::Ray, true, 100, "--path"), std::runtime_error);
 }
 
 // On the scaling suite (16 .. 100000 objects) path=auto,tiled runs each configuration once per
@@ -41,9 +52,10 @@ TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
         const auto& [scene, camera, bvh, traversal] = key;
         const std::size_t objects = plan.scenes[scene].objects.size();
         SCOPED_TRACE(std::to_string(objects) + " objects, " + traversal + ", bvh " + bvh);
+        const std::size_t threshold = bvh == "none" ? kTiledPathMinObjectsWithoutBvh : kTiledPathMinObjects;
         if (traversal != "ray") {
             EXPECT_EQ(got, std::multiset<std::string>{"fragment"});
-        } else if (objects >= kTiledPathMinObjects) {
+        } else if (objects >= threshold) {
             EXPECT_EQ(got, std::multiset<std::string>{"tiled"});
             sawLargeRay = true;
         } else {
@@ -53,6 +65,30 @@ TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
     }
     EXPECT_TRUE(sawSmallRay);
     EXPECT_TRUE(sawLargeRay);
+}
+
+// hart render's default is auto, and --stats says which path ran: the 13-primitive scene with
+// ray culling takes the tiled path without a BVH and the fragment path under one.
+TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hart_trace_path_test";
+    std::filesystem::create_directories(dir);
+    for (const std::string bvh : {"none", "box"}) {
+        RenderCommandOptions o;
+        o.scenePath = std::string(HART_TEST_DATA_DIR) + "/scenes/good/every_primitive.json";
+        o.width = 24;
+        o.height = 16;
+        o.out = (dir / ("image_" + bvh + ".png")).string();
+        o.stats = (dir / ("stats_" + bvh + ".json")).string();
+        o.acceleration.bvh = bvh;
+        o.acceleration.bvhTraversal = "ray";
+        o.warmup = 0;
+        ASSERT_EQ(runRenderCommand(o), 0);
+        std::ifstream in(o.stats);
+        const nlohmann::json stats = nlohmann::json::parse(in);
+        EXPECT_EQ(stats.at("path_requested"), "auto");
+        EXPECT_EQ(stats.at("path"), bvh == "none" ? "tiled" : "fragment") << "bvh " << bvh;
+    }
+    std::filesystem::remove_all(dir);
 }
 
 } // namespace

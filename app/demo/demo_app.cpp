@@ -129,7 +129,7 @@ private:
 };
 
 Demo::Demo(const DemoOptions& o, Scene scene)
-    : options(o), settings(demoSettings(o, scene)), gpu(windowGpuOptions(o)),
+    : options(o), settings(demoSettings(o)), gpu(windowGpuOptions(o)),
       window(glfw, "hart-demo: " + scene.name, windowSize(o, scene).width, windowSize(o, scene).height, !o.hidden),
       presenter(gpu, window, window.createSurface(gpu.instance)),
       overlay(gpu, window, presenter.renderPass(), presenter.imageCount()),
@@ -275,7 +275,9 @@ int Demo::run() {
         const bool wantImage = screenshotKey || (lastFrame && !options.screenshot.empty());
 
         const bool heatmapShading = settings.shading == DemoShading::Evaluations;
-        const TraceVariant variant = traceVariant(settings.shading, settings.acceleration.traversal, live->prepared.bvh.has_value(), settings.path);
+        const bool hasBvh = live->prepared.bvh.has_value();
+        const TracePath path = settings.path.value_or(chooseTracePath(settings.acceleration.traversal, hasBvh, live->prepared.scene.objects.size()));
+        const TraceVariant variant = traceVariant(settings.shading, settings.acceleration.traversal, hasBvh, path);
         FrameResult frame = live->renderer.render(controller.camera(), width, height, variant, wantImage && !heatmapShading);
         BlitSource source;
         if (heatmapShading) {
@@ -331,7 +333,7 @@ int Demo::run() {
 int runDemo(const DemoOptions& options) {
     // Everything the flags and the file can get wrong fails here, before a window opens.
     Scene scene = loadScene(options.scenePath);
-    demoSettings(options, scene);
+    demoSettings(options);
     windowSize(options, scene);
     startCameraIndex(options, scene);
     checkRunFlags(options);

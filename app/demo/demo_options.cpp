@@ -32,7 +32,7 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
     app.add_option("--bvh-traversal", o.acceleration.bvhTraversal, "pruned, paper, nearest or ray (ray-versus-bound culling, also without --bvh)")
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
-    app.add_option("--path", o.path, "Trace pipeline: auto (default: tiled for ray culling of 64 or more objects, else fragment), "
+    app.add_option("--path", o.path, "Trace pipeline: auto (default, as hart render's: chosen by traversal, BVH and object count), "
                    "fragment, compute, or tiled (compute with per-tile object lists, for ray culling)")
         ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
     app.add_option("--bvh-build", o.acceleration.bvhBuild, "binned or paper")->check(CLI::IsMember({"paper", "binned"}));
@@ -50,11 +50,11 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
                "reloaded; a bad edit is shown in the overlay and the last good scene stays.");
 }
 
-DemoSettings demoSettings(const DemoOptions& o, const Scene& scene) {
+DemoSettings demoSettings(const DemoOptions& o) {
     DemoSettings s;
     s.acceleration = parseAccelerationFlags(o.acceleration);
     s.shading = parseDemoShading(o.shading, "--shading");
-    s.path = resolveTracePath(o.path, s.acceleration.traversal, scene.objects.size(), "--path"); // auto: for the scene it starts with
+    if (o.path != "auto") s.path = parseTracePath(o.path, "--path");
     s.resolutionScale = o.scale;
     return s;
 }

@@ -38,7 +38,7 @@ struct WindowSize {
 };
 
 // What the flags mean for this scene; each throws std::runtime_error naming the flag.
-DemoSettings demoSettings(const DemoOptions& options, const Scene& scene);
+DemoSettings demoSettings(const DemoOptions& options);
 WindowSize windowSize(const DemoOptions& options, const Scene& scene);
 std::size_t startCameraIndex(const DemoOptions& options, const Scene& scene);
 void checkRunFlags(const DemoOptions& options); // --screenshot, --hidden and the limits that make them sensible

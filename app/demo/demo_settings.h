@@ -17,7 +17,7 @@ enum class DemoShading { Paper, Lit, Steps, Evaluations };
 struct DemoSettings {
     AccelerationOptions acceleration;      // traversal applies at once; the rest needs prepareScene
     DemoShading shading = DemoShading::Paper;
-    TracePath path = TracePath::Fragment;  // applies at once
+    std::optional<TracePath> path;         // applies at once; none: auto (chooseTracePath, every frame)
     float resolutionScale = 1.0f;          // trace size = window size x this
     std::optional<float> hitEpsilon;       // override the scene's march settings, read every frame
     std::optional<std::uint32_t> maxSteps;

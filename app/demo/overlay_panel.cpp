@@ -81,7 +81,14 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     combo("BVH", a.bvh, allBvhKinds(), bvhKindName);
     // Without a BVH only ray culling differs from brute force.
     combo("traversal", a.traversal, allBvhTraversals(), traversalName);
-    combo("path", s.path, std::vector<TracePath>{TracePath::Fragment, TracePath::Compute, TracePath::Tiled}, tracePathName);
+    // "auto" picks by traversal, BVH and object count every frame, as hart render's --path auto.
+    if (ImGui::BeginCombo("path", s.path ? tracePathName(*s.path) : "auto")) {
+        if (ImGui::Selectable("auto", !s.path)) s.path.reset();
+        for (TracePath path : {TracePath::Fragment, TracePath::Compute, TracePath::Tiled}) {
+            if (ImGui::Selectable(tracePathName(path), s.path == path)) s.path = path;
+        }
+        ImGui::EndCombo();
+    }
 
     ImGui::SliderFloat("resolution scale", &s.resolutionScale, kMinResolutionScale, kMaxResolutionScale, "%.2f",
                        ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
