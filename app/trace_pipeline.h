@@ -60,7 +60,7 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
 // wins on lavapipe. Measured there (README, "Scaling"), tiled / fragment time with a box BVH:
 // 1.03-1.38 at 16 wall objects, 0.87-1.07 at 64, 0.40-0.97 beyond, and 1.07-1.94 on the paper's
 // scenes; without a BVH, where each ray would otherwise test every object: 1.5-1.9 for one
-// object, 0.85-1.01 on the paper's scenes of 4-12 objects, 0.14-0.43 at 16-256 wall objects.
+// object, 0.53-1.01 on the paper's scenes of 4-12 objects, 0.10-0.43 at 16-256 wall objects.
 inline constexpr std::size_t kTiledPathMinObjects = 64;
 inline constexpr std::size_t kTiledPathMinObjectsWithoutBvh = 4;
 TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount);
