@@ -105,7 +105,8 @@ void listObjectIfReached(uint quarter, inout uint count, uint i, TileFrustum f, 
 // edge lists nothing (none of its invocations trace). Its node and bound tests are counted on the
 // builder's own pixel (builders are the first four pixels of the tile's top row), so per-frame sums
 // hold them, except where the image ends within those four pixels.
-// Without a BVH each builder tests every object: tiled pays off there only for small scenes.
+// Without a BVH each builder tests every object, still far fewer tests than every ray testing
+// every object (the fragment path's ray culling without a BVH).
 void buildTileList(uint quarter, uvec2 first) {
     if (first.x >= frame.sizes.x || first.y >= frame.sizes.y) {
         s_tileCount[quarter] = 0u;

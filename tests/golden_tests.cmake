@@ -22,7 +22,7 @@ set(HART_GOLDEN_CONFIGS
   "box" "--bounds|box"
   "sphere_numerical" "--bounds|sphere|--bound-estimator|numerical"
   "box_numerical" "--bounds|box|--bound-estimator|numerical"
-  "ray" "--bvh-traversal|ray"
+  "ray" "--bvh-traversal|ray|--path|fragment" # explicit: --path auto would take tiled on Low/Medium/High
   "compute" "--path|compute"
   "ray_compute" "--bvh-traversal|ray|--path|compute"
   "ray_tiled" "--bvh-traversal|ray|--path|tiled"

@@ -10,6 +10,8 @@
 #include <string>
 #include <tuple>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "bench_plan.h"
@@ -70,8 +72,17 @@ TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
 // hart render's default is auto, and --stats says which path ran: the 13-primitive scene with
 // ray culling takes the tiled path without a BVH and the fragment path under one.
 TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hart_trace_path_test";
-    std::filesystem::create_directories(dir);
+    // A directory of this process's own (ctest runs tests in parallel processes), removed however
+    // the test ends.
+    struct TemporaryDirectory {
+        std::filesystem::path path = std::filesystem::temp_directory_path() / ("hart_trace_path_test_" + std::to_string(::getpid()));
+        TemporaryDirectory() {
+            std::filesystem::remove_all(path);
+            std::filesystem::create_directories(path);
+        }
+        ~TemporaryDirectory() { std::filesystem::remove_all(path); }
+    } const temporary;
+    const std::filesystem::path& dir = temporary.path;
     for (const std::string bvh : {"none", "box"}) {
         RenderCommandOptions o;
         o.scenePath = std::string(HART_TEST_DATA_DIR) + "/scenes/good/every_primitive.json";
@@ -88,7 +99,6 @@ TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
         EXPECT_EQ(stats.at("path_requested"), "auto");
         EXPECT_EQ(stats.at("path"), bvh == "none" ? "tiled" : "fragment") << "bvh " << bvh;
     }
-    std::filesystem::remove_all(dir);
 }
 
 } // namespace

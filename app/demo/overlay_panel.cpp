@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include <imgui.h>
 
@@ -81,8 +82,11 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     combo("BVH", a.bvh, allBvhKinds(), bvhKindName);
     // Without a BVH only ray culling differs from brute force.
     combo("traversal", a.traversal, allBvhTraversals(), traversalName);
-    // "auto" picks by traversal, BVH and object count every frame, as hart render's --path auto.
-    if (ImGui::BeginCombo("path", s.path ? tracePathName(*s.path) : "auto")) {
+    // "auto" picks by traversal, BVH and object count every frame, as hart render's --path auto,
+    // and says what it picked.
+    const std::string autoLabel =
+        std::string("auto (") + tracePathName(chooseTracePath(a.traversal, prepared.bvh.has_value(), prepared.scene.objects.size())) + ")";
+    if (ImGui::BeginCombo("path", s.path ? tracePathName(*s.path) : autoLabel.c_str())) {
         if (ImGui::Selectable("auto", !s.path)) s.path.reset();
         for (TracePath path : {TracePath::Fragment, TracePath::Compute, TracePath::Tiled}) {
             if (ImGui::Selectable(tracePathName(path), s.path == path)) s.path = path;
