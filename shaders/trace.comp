@@ -84,15 +84,19 @@ vec4 worldBoundSphere(uint i) {
     return vec4(scale * scale * p, objects[i].boundSphere.w * scale);
 }
 
-// Lists object i for the quarter unless its bounding sphere, grown by pad, lies outside the
-// frustum. The sphere is kept grown by pad (twice what the ray grows the object's own bounds by)
-// and by slack for the rounding of its transform (relative to the coordinates' size) and of the
-// rays' test (relative to the distance, rayPassesSphere), so that a ray rejects by it only objects
-// it cannot reach.
-void listObjectIfReached(uint quarter, inout uint count, uint i, TileFrustum f, vec3 origin, float pad) {
+// Whether object i's bounding sphere (world), grown by pad, touches the frustum; sphere is that
+// sphere, ungrown.
+bool objectReached(uint i, TileFrustum f, vec3 origin, float pad, out vec4 sphere) {
     g_boundEvals += 1u;
-    vec4 sphere = worldBoundSphere(i);
-    if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) return;
+    sphere = worldBoundSphere(i);
+    return !sphereOutside(f, origin, sphere.xyz, sphere.w + pad);
+}
+
+// Appends a reached object to the quarter's list. Its sphere is kept grown by pad (twice what the
+// ray grows the object's own bounds by) and by slack for the rounding of its transform (relative
+// to the coordinates' size) and of the rays' test (relative to the distance, rayPassesSphere), so
+// that a ray rejects by it only objects it cannot reach.
+void appendTileObject(uint quarter, inout uint count, uint i, vec4 sphere, vec3 origin, float pad) {
     float slack = 1e-5 * (sphere.w + length(sphere.xyz) + distance(sphere.xyz, origin));
     s_tileObjects[quarter][count] = i;
     s_tileSpheres[quarter][count] = vec4(sphere.xyz, sphere.w + pad + slack);
@@ -139,19 +143,20 @@ void buildTileList(uint quarter, uvec2 first) {
                 overflow = true;
                 break;
             }
-            for (uint i = link.x; i < link.x + link.y; ++i) listObjectIfReached(quarter, count, i, f, origin, pad);
+            for (uint i = link.x; i < link.x + link.y; ++i) {
+                vec4 sphere;
+                if (objectReached(i, f, origin, pad, sphere)) appendTileObject(quarter, count, i, sphere, origin, pad);
+            }
         }
     } else {
         for (uint i = 0u; i < frame.sizes.z; ++i) {
+            vec4 sphere;
+            if (!objectReached(i, f, origin, pad, sphere)) continue;
             if (count == kTileListSize) {
-                // Full: one more object that reaches the frustum would overflow it.
-                g_boundEvals += 1u;
-                vec4 sphere = worldBoundSphere(i);
-                if (sphereOutside(f, origin, sphere.xyz, sphere.w + pad)) continue;
-                overflow = true;
+                overflow = true; // one more object reaches the frustum than the list holds
                 break;
             }
-            listObjectIfReached(quarter, count, i, f, origin, pad);
+            appendTileObject(quarter, count, i, sphere, origin, pad);
         }
     }
     s_tileCount[quarter] = overflow ? kTileListSize + 1u : count;
