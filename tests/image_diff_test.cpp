@@ -1,5 +1,6 @@
 // The image comparison behind the golden tests and hart-imgdiff: metrics, threshold, file I/O.
 #include "image_diff.h"
+#include "temporary_directory.h"
 
 #include <cmath>
 #include <cstdint>
@@ -11,7 +12,6 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace hart::imgdiff {
 namespace {
@@ -36,16 +36,9 @@ void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_
 // A directory per test and process, since ctest runs tests in parallel processes.
 class ImageFileTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        const std::string testName = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-        directory = std::filesystem::temp_directory_path() /
-                    ("hart_image_diff_test_" + std::to_string(::getpid()) + "_" + testName);
-        std::filesystem::remove_all(directory);
-        std::filesystem::create_directories(directory);
-    }
-    void TearDown() override { std::filesystem::remove_all(directory); }
-
-    std::filesystem::path directory;
+    const hart::TemporaryDirectory temporary{"hart_image_diff_test_" +
+                                             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+    const std::filesystem::path& directory = temporary.path();
 };
 
 TEST(DiffImages, IdenticalImagesHaveZeroDifference) {

@@ -10,12 +10,11 @@
 #include <string>
 #include <tuple>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "bench_plan.h"
 #include "render_command.h"
+#include "temporary_directory.h"
 #include "trace_pipeline.h"
 
 namespace hart {
@@ -72,17 +71,8 @@ TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
 // hart render's default is auto, and --stats says which path ran: the 13-primitive scene with
 // ray culling takes the tiled path without a BVH and the fragment path under one.
 TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
-    // A directory of this process's own (ctest runs tests in parallel processes), removed however
-    // the test ends.
-    struct TemporaryDirectory {
-        std::filesystem::path path = std::filesystem::temp_directory_path() / ("hart_trace_path_test_" + std::to_string(::getpid()));
-        TemporaryDirectory() {
-            std::filesystem::remove_all(path);
-            std::filesystem::create_directories(path);
-        }
-        ~TemporaryDirectory() { std::filesystem::remove_all(path); }
-    } const temporary;
-    const std::filesystem::path& dir = temporary.path;
+    const TemporaryDirectory temporary("hart_trace_path_test");
+    const std::filesystem::path& dir = temporary.path();
     for (const std::string bvh : {"none", "box"}) {
         RenderCommandOptions o;
         o.scenePath = std::string(HART_TEST_DATA_DIR) + "/scenes/good/every_primitive.json";
