@@ -132,7 +132,7 @@ set(interleaved ${CMAKE_CURRENT_SOURCE_DIR}/../tools/interleaved_bench.py)
 add_test(NAME bench.interleaved_same_build
          COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}
                  "-DARGS=${interleaved}|--a|$<TARGET_FILE:hart>|--b|$<TARGET_FILE:hart>|--rounds|2|--out|${bench_out}/interleaved|--|--suite|quick|--frames|1|--warmup|0"
-                 -DCLEAN_DIR=${bench_out}/interleaved "-DSTDOUT=[1-9][0-9]* case.s.; B/A median [0-9.]+, range [0-9.]+-[0-9.]+; 0 with different counters"
+                 -DCLEAN_DIR=${bench_out}/interleaved "-DSTDOUT=[1-9][0-9]* case.s.; B/A median [0-9.]+, range [0-9.]+-[0-9.]+; counters: [1-9][0-9]* case.s. compared, 0 counter regression.s. beyond tolerance .0% relative"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 add_test(NAME bench.interleaved_missing_binary
          COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}

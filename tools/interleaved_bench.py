@@ -2,14 +2,15 @@
 """Times two hart builds against each other on a noisy machine: runs `hart bench` with the same
 arguments alternately with each binary (A B, then B A, ... so slow drifts of the machine's load
 fall on both), then prints per case the median over rounds of each side's median GPU ms, the
-ratio B / A, and whether the counters agree (they do not depend on the machine, so a difference
-means the two builds do different work).
+ratio B / A, and whether the counters agree: `hart bench --compare` of the first two runs with no
+tolerance (counters do not depend on the machine, so a difference means the builds do different
+work).
 
     interleaved_bench.py --a OLD/hart --b NEW/hart --rounds 3 --out DIR -- --suite quick --frames 5
 
 Everything after `--` goes to `hart bench` (not --out: each run writes DIR/a-1, DIR/b-1, ...).
-Writes DIR/summary.txt (the printed table). Exit 0; 3 when the counters of a case differ; 1 when
-a run fails; 2 on bad arguments.
+Writes DIR/summary.txt (the printed table) and DIR/compare.txt (the comparison). Exit 0; 3 when
+a counter differs; 1 when a run fails; 2 on bad arguments.
 Only the standard library: runs wherever the tests run.
 """
 import argparse
@@ -19,9 +20,6 @@ import statistics
 import subprocess
 import sys
 from pathlib import Path
-
-COUNTERS = ["hit_pixels", "steps_per_pixel", "sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"]
-
 
 def fail(message, status):
     print(f"interleaved_bench.py: {message}", file=sys.stderr)
@@ -61,24 +59,34 @@ def run(binary, bench_args, out_dir):
         return {case["id"]: case for case in json.load(f)["cases"]}
 
 
-def summarize(runs_a, runs_b):
-    lines = [f"{'case':<64} {'A ms':>8} {'B ms':>8} {'B/A':>6}  counters",]
-    ratios, differing = [], 0
+def compare_counters(binary, out):
+    """hart bench --compare of run a-1 (old) and b-1 (new) with no tolerance: (its verdict line, differ)."""
+    command = [binary, "bench", "--compare", str(out / "a-1" / "results.json"), "--against", str(out / "b-1" / "results.json"),
+               "--counter-tolerance", "0", "--hit-tolerance", "0"]
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode not in (0, 3):
+        last = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}"
+        fail(f"{' '.join(command)}: {last}", 1)
+    (out / "compare.txt").write_text(done.stdout, encoding="utf-8")
+    verdict = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else "no comparison printed"
+    return verdict, done.returncode == 3
+
+
+def summarize(runs_a, runs_b, counter_verdict):
+    lines = [f"{'case':<64} {'A ms':>8} {'B ms':>8} {'B/A':>6}"]
+    ratios = []
     for case_id in runs_a[0]:
         if not all(case_id in r for r in runs_a + runs_b):
             continue
         a = statistics.median(r[case_id]["gpu"]["median_ms"] for r in runs_a)
         b = statistics.median(r[case_id]["gpu"]["median_ms"] for r in runs_b)
-        ca, cb = runs_a[0][case_id]["counters"], runs_b[0][case_id]["counters"]
-        changed = [name for name in COUNTERS if ca.get(name) != cb.get(name)]
         ratios.append(b / a)
-        differing += bool(changed)
-        lines.append(f"{case_id:<64} {a:8.2f} {b:8.2f} {b / a:6.3f}  {'differ: ' + ', '.join(changed) if changed else 'same'}")
+        lines.append(f"{case_id:<64} {a:8.2f} {b:8.2f} {b / a:6.3f}")
     if not ratios:
         fail("the two builds ran no case in common", 1)
     lines.append(f"{len(ratios)} case(s); B/A median {statistics.median(ratios):.3f}, range {min(ratios):.3f}-{max(ratios):.3f}; "
-                 f"{differing} with different counters")
-    return "\n".join(lines) + "\n", differing
+                 f"counters: {counter_verdict}")
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -92,7 +100,8 @@ def main():
             order.reverse()
         for side, binary, runs in order:
             runs.append(run(binary, args.bench, out / f"{side}-{r}"))
-    text, differing = summarize(runs_a, runs_b)
+    counter_verdict, differing = compare_counters(args.b, out)
+    text = summarize(runs_a, runs_b, counter_verdict)
     sys.stdout.write(text)
     temporary = out / "summary.txt.tmp"
     temporary.write_text(text, encoding="utf-8")
