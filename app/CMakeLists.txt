@@ -30,6 +30,7 @@ add_library(hart_core STATIC
   auto_bounds.cpp
   scene_setup.cpp
   text_file.cpp
+  tile_bands.cpp
   timestamp_pool.cpp
   trace_pipeline.cpp
 )

@@ -22,6 +22,7 @@ gpu::FrameParams makeFrameParams(const Scene& scene, const Camera& camera, std::
         .background = glm::vec4(scene.background, 1.0f),
         .march = glm::vec4(scene.march.hitEpsilon, scene.march.maxDistance, scene.march.boundThreshold, scene.march.relaxation),
         .sizes = glm::uvec4(width, height, static_cast<std::uint32_t>(scene.objects.size()), scene.march.maxSteps),
+        .band = glm::uvec4(0, height, 0, 0), // the whole image; the compute paths narrow it per dispatch
     };
 }
 

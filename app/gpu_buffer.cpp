@@ -19,7 +19,10 @@ void recordHostReadBarrier(vk::CommandBuffer commands, vk::PipelineStageFlags2 s
     commands.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &toHost});
 }
 
-GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what) {
+namespace {
+
+GpuBuffer allocateBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, vk::MemoryPropertyFlags required,
+                         vk::MemoryPropertyFlags preferred, const std::string& what) {
     GpuBuffer b;
     b.size = size;
     try {
@@ -27,18 +30,27 @@ GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::Buffe
         const vk::MemoryRequirements req = b.buffer.getMemoryRequirements();
         simulateAllocationFault();
         b.memory = vk::raii::DeviceMemory(gpu.device, vk::MemoryAllocateInfo{
-            .allocationSize = req.size,
-            .memoryTypeIndex = gpu.memoryType(req.memoryTypeBits,
-                                              vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent,
-                                              vk::MemoryPropertyFlagBits::eDeviceLocal)});
+            .allocationSize = req.size, .memoryTypeIndex = gpu.memoryType(req.memoryTypeBits, required, preferred)});
     } catch (const vk::OutOfDeviceMemoryError&) {
         throw std::runtime_error("out of device memory allocating " + std::to_string(size >> 20) + " MiB for " + what);
     } catch (const vk::OutOfHostMemoryError&) {
         throw std::runtime_error("out of host memory allocating " + std::to_string(size >> 20) + " MiB for " + what);
     }
     b.buffer.bindMemory(*b.memory, 0);
+    return b;
+}
+
+} // namespace
+
+GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what) {
+    GpuBuffer b = allocateBuffer(gpu, size, usage, vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent,
+                                 vk::MemoryPropertyFlagBits::eDeviceLocal, what);
     b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
     return b;
+}
+
+GpuBuffer createDeviceBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what) {
+    return allocateBuffer(gpu, size, usage, vk::MemoryPropertyFlagBits::eDeviceLocal, {}, what);
 }
 
 } // namespace hart

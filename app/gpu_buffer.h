@@ -23,6 +23,9 @@ struct GpuBuffer {
 // device-local memory where the device has host-visible VRAM. `what` names the buffer in errors.
 GpuBuffer createHostBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what);
 
+// Device-local, not mapped: for data only shaders read and write (the tiled path's lists).
+GpuBuffer createDeviceBuffer(const GpuContext& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage, const std::string& what);
+
 // Throws std::runtime_error, naming `what` and the limit, when bytes exceed the device's
 // maxStorageBufferRange (what one storage-buffer binding can see).
 void checkStorageBufferRange(const GpuContext& gpu, std::uint64_t bytes, const std::string& what);

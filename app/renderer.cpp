@@ -1,5 +1,6 @@
 #include "renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -10,12 +11,15 @@
 #include "scene_buffers.h"
 
 namespace hart {
-Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh)
-    : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext) {
+Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
+                   std::uint64_t tileListBudgetBytes)
+    : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext),
+      tileListBudget(std::min<std::uint64_t>(tileListBudgetBytes, gpuContext.info.maxStorageBufferRange)) {
     buffers = createSceneBuffers(gpu, scene, bounds, bvh);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
+    tileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 
-    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 6},
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 8},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
@@ -46,6 +50,28 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &costInfo},
     };
     gpu.device.updateDescriptorSets(writes, {});
+    writeTileListDescriptor(set);
+}
+
+void Renderer::writeTileListDescriptor(const vk::raii::DescriptorSet& set) const {
+    const vk::DescriptorBufferInfo info{.buffer = *tileLists.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    gpu.device.updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingTileLists, .descriptorCount = 1,
+                                                           .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &info}, {});
+}
+
+void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
+    if (!*tileListPipeline) tileListPipeline = createTileListPipeline(gpu, layout, buffers.bvhNodeBound);
+    const TileBands bands = planTileBands(width, height, tileListBudget);
+    if (bands.bufferBytes == tileBands.bufferBytes && bands.rowsPerBand == tileBands.rowsPerBand) {
+        tileBands = bands;
+        return;
+    }
+    checkStorageBufferRange(gpu, bands.bufferBytes, "the tile lists of " + std::to_string(width) + "-pixel-wide rows");
+    tileLists = GpuBuffer{}; // the old one first: both at once could exceed what the device has
+    tileLists = createDeviceBuffer(gpu, bands.bufferBytes, vk::BufferUsageFlagBits::eStorageBuffer, "the tile list buffer");
+    tileBands = bands;
+    writeTileListDescriptor(plainSet);
+    writeTileListDescriptor(costSet);
 }
 
 void Renderer::prepareSize(std::uint32_t width, std::uint32_t height, bool withCosts) {
@@ -81,16 +107,14 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
 }
 
 void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
-                      const gpu::FrameParams& frame, TracePath path) const {
+                      gpu::FrameParams frame, TracePath path) const {
     const vk::Extent2D extent{target->width, target->height};
     timestamps.recordStart(cmd);
     if (isComputePath(path)) {
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
-        cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout.pipelineLayout, 0, *set, {});
-        cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
-        cmd.dispatch((extent.width + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize, (extent.height + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize, 1);
+        recordCompute(cmd, pipe, frame, path);
         timestamps.recordEnd(cmd);
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
@@ -120,6 +144,36 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
     recordReadback(cmd, vk::PipelineStageFlagBits2::eFragmentShader);
 }
 
+// The compute paths, band by band (one band of the whole image untiled): the tiled path's list
+// pass writes the band's lists, its trace pass reads them, and the next band's list pass waits
+// for those reads before overwriting them.
+void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, TracePath path) const {
+    const bool tiled = path == TracePath::Tiled;
+    const std::uint32_t width = target->width, height = target->height;
+    const std::uint32_t rowsPerBand = tiled ? tileBands.rowsPerBand : height;
+    const auto groups = [](std::uint32_t n, std::uint32_t perGroup) { return (n + perGroup - 1) / perGroup; };
+    const auto storageBarrier = [&](vk::AccessFlags2 src, vk::AccessFlags2 dst) {
+        const vk::MemoryBarrier2 barrier{.srcStageMask = vk::PipelineStageFlagBits2::eComputeShader, .srcAccessMask = src,
+                                         .dstStageMask = vk::PipelineStageFlagBits2::eComputeShader, .dstAccessMask = dst};
+        cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &barrier});
+    };
+    for (std::uint32_t first = 0; first < height; first += rowsPerBand) {
+        const std::uint32_t rows = std::min(rowsPerBand, height - first);
+        frame.band = glm::uvec4(first, first + rows, 0, 0);
+        if (tiled) {
+            if (first > 0) storageBarrier(vk::AccessFlagBits2::eShaderStorageRead, vk::AccessFlagBits2::eShaderStorageWrite);
+            cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *tileListPipeline);
+            cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
+            // 8x8 patches per workgroup (tile_lists.comp).
+            cmd.dispatch(groups(groups(width, gpu::kTileListPatchSize), 8), groups(groups(rows, gpu::kTileListPatchSize), 8), 1);
+            storageBarrier(vk::AccessFlagBits2::eShaderStorageWrite, vk::AccessFlagBits2::eShaderStorageRead);
+        }
+        cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
+        cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
+        cmd.dispatch(groups(width, gpu::kTraceTileSize), groups(rows, gpu::kTraceTileSize), 1);
+    }
+}
+
 void Renderer::recordReadback(vk::CommandBuffer cmd, vk::PipelineStageFlags2 costWriteStage) const {
     const vk::BufferImageCopy region{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
                                      .imageExtent = {target->width, target->height, 1}};
@@ -132,6 +186,7 @@ void Renderer::recordReadback(vk::CommandBuffer cmd, vk::PipelineStageFlags2 cos
 FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
                              bool readImage) {
     prepareSize(width, height, variant.recordCost);
+    if (variant.path == TracePath::Tiled) prepareTileLists(width, height);
     const vk::raii::Pipeline& pipe = pipeline(variant);
     const gpu::FrameParams frame = makeFrameParams(scene, camera, width, height);
 

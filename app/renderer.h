@@ -17,6 +17,7 @@
 #include "render_target.h"
 #include "scene_buffers.h"
 #include "scene.h"
+#include "tile_bands.h"
 #include "timestamp_pool.h"
 #include "trace_pipeline.h"
 
@@ -35,8 +36,10 @@ public:
     // and, when bvh is given, its nodes, with the objects in its leaf order. Variants with a BVH
     // traversal need one. Throws std::runtime_error when a buffer exceeds a device limit.
     // The scene must outlive the renderer: its march settings and background are read at every
-    // render(), so changing them needs no new renderer.
-    Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh = nullptr);
+    // render(), so changing them needs no new renderer. The tiled path's list buffer is kept within
+    // tileListBudgetBytes (and maxStorageBufferRange) by tracing in bands of rows (tile_bands.h).
+    Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh = nullptr,
+             std::uint64_t tileListBudgetBytes = kTileListBudgetBytes);
 
     // Creates the targets and buffers for frames of this size (render() does it too), so that a size
     // beyond a device limit is refused before any frame is drawn. Throws std::runtime_error naming
@@ -60,9 +63,12 @@ public:
 
 private:
     const vk::raii::Pipeline& pipeline(const TraceVariant& variant);
+    void prepareTileLists(std::uint32_t width, std::uint32_t height);
     void writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costs) const;
+    void writeTileListDescriptor(const vk::raii::DescriptorSet& set) const;
     void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
-                const gpu::FrameParams& frame, TracePath path) const;
+                gpu::FrameParams frame, TracePath path) const;
+    void recordCompute(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, TracePath path) const;
     void recordReadback(vk::CommandBuffer commands, vk::PipelineStageFlags2 costWriteStage) const;
 
     const GpuContext& gpu;
@@ -71,6 +77,10 @@ private:
     TimestampPool timestamps;
     SceneBuffers buffers;
     GpuBuffer unusedCosts;                 // bound where the variant writes no costs
+    std::uint64_t tileListBudget;
+    TileBands tileBands;                   // of the size the list buffer was made for; count 0 before
+    GpuBuffer tileLists;                   // one band's lists, or one list's bytes until a tiled frame
+    vk::raii::Pipeline tileListPipeline = nullptr;
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet plainSet = nullptr;
     vk::raii::DescriptorSet costSet = nullptr;

@@ -6,6 +6,7 @@
 
 #include "shaders/fullscreen_vert.spv.h"
 #include "shaders/trace_comp.spv.h"
+#include "shaders/tile_lists_comp.spv.h"
 #include "shaders/trace_frag.spv.h"
 
 namespace hart {
@@ -26,6 +27,8 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingBvhNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTraceImage, .descriptorType = vk::DescriptorType::eStorageImage,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTileLists, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
     };
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
@@ -97,6 +100,16 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         .pMultisampleState = &multisample,
         .pColorBlendState = &blend,
         .pDynamicState = &dynamic,
+        .layout = *layout.pipelineLayout});
+}
+
+vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound) {
+    // constant_id 3 (bvh_traversal.glsl), as in the trace pipelines.
+    const vk::SpecializationMapEntry entry{.constantID = 3, .offset = 0, .size = sizeof(std::uint32_t)};
+    const vk::SpecializationInfo specInfo{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(bvhNodeBound), .pData = &bvhNodeBound};
+    const vk::raii::ShaderModule compute = shaderModule(gpu, tile_lists_comp_spv);
+    return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
+        .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
         .layout = *layout.pipelineLayout});
 }
 

@@ -22,9 +22,9 @@ enum class Traversal : std::uint32_t {
 };
 
 // Which pipeline traces: the full-screen fragment shader, the compute shader (8x8 tiles into a
-// storage image), or the compute shader whose tiles first list the objects their frustum touches
-// in shared memory (Tiled: with ray culling; other traversals run it as Compute). The same pixel
-// code every way.
+// storage image), or the compute shader after a list pass that lists, per 4x4 patch of pixels, the
+// objects its frustum touches (Tiled: with ray culling; other traversals run it as Compute). The
+// same pixel code every way.
 enum class TracePath : std::uint32_t { Fragment, Compute, Tiled };
 
 constexpr bool isComputePath(TracePath path) { return path != TracePath::Fragment; }
@@ -39,8 +39,8 @@ struct TraceVariant {
     auto operator<=>(const TraceVariant&) const = default;
 };
 
-// Layouts shared by every variant: set 0 = {objects, pixel costs, BVH nodes, the compute path's
-// storage image}, push constants = FrameParams.
+// Layouts shared by every variant and the tiled path's list pass: set 0 = {objects, pixel costs,
+// BVH nodes, the compute path's storage image, the tiled path's lists}, push constants = FrameParams.
 struct TraceLayout {
     explicit TraceLayout(const GpuContext& gpu);
 
@@ -54,6 +54,9 @@ inline constexpr vk::ShaderStageFlags kTraceStages = vk::ShaderStageFlagBits::eF
 // A graphics pipeline drawing into colorFormat, or for TracePath::Compute a compute pipeline.
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant);
+
+// The tiled path's list pass (tile_lists.comp) for BVH nodes of kind bvhNodeBound.
+vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound);
 
 // --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more under a BVH
 // (kTiledPathMinObjectsWithoutBvh without one), else the fragment path; untiled compute never

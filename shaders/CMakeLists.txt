@@ -7,6 +7,8 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_distance.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bvh_traversal.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_query.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/frame_push.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/tile_lists.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/camera_ray.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/march.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/ray_interval.glsl
@@ -14,7 +16,7 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/trace_pixel.glsl
 )
-set(HART_SHADERS fullscreen.vert trace.frag trace.comp probe.comp scene_probe.comp)
+set(HART_SHADERS fullscreen.vert trace.frag trace.comp tile_lists.comp probe.comp scene_probe.comp)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir}/shaders)

@@ -61,8 +61,11 @@ HART_CONST(uint, kBindingObjects, 0u);
 HART_CONST(uint, kBindingPixelCosts, 1u);
 HART_CONST(uint, kBindingBvhNodes, 2u);
 HART_CONST(uint, kBindingTraceImage, 5u); // the compute path's output (storage image)
+HART_CONST(uint, kBindingTileLists, 6u);  // the tiled path's per-patch object lists (GpuTileList)
 // Pixels per side of a compute-path workgroup.
 HART_CONST(uint, kTraceTileSize, 8u);
+// Pixels per side of the patch one tile list serves (a quarter of a kTraceTileSize^2 tile).
+HART_CONST(uint, kTileListPatchSize, 4u);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);
@@ -102,9 +105,18 @@ HART_CONST(uint, kTraversalNearest, 3u); // branch and bound down to the leaves'
 HART_CONST(uint, kTraversalRay, 4u);     // ray-versus-bound intervals; only objects whose interval holds t
 // Object intervals one ray keeps at once (ray culling); more are gathered again further along the ray.
 HART_CONST(uint, kRayCullListSize, 16u);
-// Objects the tiled compute path's pre-pass can list for one quarter of a kTraceTileSize^2 tile;
-// a quarter whose frustum touches more falls back to each ray's own traversal.
+// Objects the tiled compute path's list pass can list for one kTileListPatchSize^2 patch of pixels;
+// a patch whose frustum touches more falls back to each ray's own traversal.
 HART_CONST(uint, kTileListSize, 128u);
+// What the tiled path's list pass (tile_lists.comp) found for one 4x4 patch of pixels: every
+// object whose world bounding sphere, grown by the ray's pad, touches the patch's frustum.
+struct GpuTileList {
+    uvec4 header;                   // x = object count (kTileListSize + 1: overflowed), y = BVH nodes
+                                    // and z = bounds the list pass tested (for the cost counters)
+    uint objects[kTileListSize];    // object indices
+    vec4 spheres[kTileListSize];    // each object's world bounding sphere, grown (see tile_lists.comp)
+};
+
 // Deepest BVH the traversal stack holds (the builder's trees are far shallower).
 HART_CONST(uint, kBvhMaxDepth, 64u);
 
@@ -127,6 +139,8 @@ struct FrameParams {
     vec4 background;    // rgb
     vec4 march;         // x = hit epsilon, y = max distance, z = early-out bound threshold, w = over-relaxation
     uvec4 sizes;        // x = width, y = height, z = object count, w = max steps
+    uvec4 band;         // the compute paths' band of rows, [x, y) (they trace the image in bands
+                        // whose tile lists fit one buffer); zw unused
 };
 
 // What one pixel's march cost, written only by the cost-recording pipeline variant.
@@ -162,7 +176,8 @@ static_assert(offsetof(GpuObject, params0) == 48);
 static_assert(offsetof(GpuObject, color) == 80);
 static_assert(offsetof(GpuObject, boundSphere) == 96);
 static_assert(offsetof(GpuObject, info) == 144);
-static_assert(sizeof(FrameParams) == 112);
+static_assert(sizeof(FrameParams) == 128); // Vulkan's guaranteed maxPushConstantsSize
+static_assert(sizeof(GpuTileList) == 16 + 20 * kTileListSize);
 static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);
 static_assert(sizeof(PixelCost) == 32);

@@ -23,9 +23,9 @@ float g_cullClear[kRayCullListSize];
 float g_cullExit[kRayCullListSize];
 uint g_cullCount = 0u;
 
-// The tiled compute path (trace.comp) lists, once per 4x4 quarter of a tile, every object whose
-// bounds the quarter's frustum touches; its rays then gather from that list instead of the BVH or
-// the whole scene. tileListObject(k) is the list's k-th object, tileListSphere(k) its world
+// The tiled compute path lists (tile_lists.comp), once per 4x4 patch of pixels, every object whose
+// bounds the patch's frustum touches; its rays then gather from that list (trace.comp) instead of
+// the BVH or the whole scene. tileListObject(k) is the list's k-th object, tileListSphere(k) its world
 // bounding sphere grown by more than the pad objectInterval grows bounds by, plus rounding slack;
 // the fragment shader defines both but never calls them.
 uint tileListObject(uint k);
@@ -85,7 +85,7 @@ float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint ob
     for (uint k = 0u; k < objectCount; ++k) {
         uint i = k;
         if (g_useTileList) {
-            // Most of a tile's list misses any one ray: rejected here from shared memory.
+            // Most of a patch's list misses any one ray: rejected by the listed sphere alone.
             vec4 sphere = tileListSphere(k);
             g_boundEvals += 1u;
             if (!rayPassesSphere(origin, direction, sphere.xyz, sphere.w, t, tMax)) continue;

@@ -6,7 +6,7 @@
 layout(constant_id = 0) const uint kShading = kShadingPaper;
 layout(constant_id = 1) const bool kRecordCost = false; // separate variant so timed frames never pay for it
 
-layout(push_constant) uniform FramePush { FrameParams frame; };
+#include "frame_push.glsl"
 
 layout(std430, set = 0, binding = kBindingPixelCosts) writeonly buffer PixelCostBuffer { PixelCost pixelCosts[]; };
 

@@ -21,6 +21,7 @@ add_executable(hart_tests
   render_test.cpp
   scene_json_test.cpp
   scenegen_test.cpp
+  tile_bands_test.cpp
   trace_path_test.cpp
 )
 target_link_libraries(hart_tests PRIVATE hart_core hart_demo_headless hart_scenegen hart_image_diff GTest::gtest_main hart_warnings)

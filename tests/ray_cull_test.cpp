@@ -3,6 +3,7 @@
 // a camera inside an object, the step limit) behave as the plain march does.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "random_scene.h"
 #include "renderer.h"
 #include "scene_setup.h"
+#include "tile_bands.h"
 
 namespace hart {
 namespace {
@@ -96,13 +98,13 @@ TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
     }
 }
 
-// The tiled path's pre-pass runs on the first four pixels of each 8x8 tile's top row and counts
-// its work there; every other pixel's counters are its ray's own.
+// The tiled path's list pass counts each 4x4 patch's work on the patch's first pixel; every other
+// pixel's counters are its ray's own.
 bool isTileListBuilder(std::size_t pixel, std::uint32_t width) {
-    return pixel % width % gpu::kTraceTileSize < 4u && pixel / width % gpu::kTraceTileSize == 0u;
+    return pixel % width % gpu::kTileListPatchSize == 0u && pixel / width % gpu::kTileListPatchSize == 0u;
 }
 
-// The tiled compute path: rays gather from their quarter tile's frustum list, not the BVH. Same
+// The tiled compute path: rays gather from their 4x4 patch's frustum list, not the BVH. Same
 // hits and hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles
 // (the size is not a multiple of 8); the rays open no BVH node and test fewer bounds.
 TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
@@ -133,7 +135,35 @@ TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
     }
 }
 
-// A quarter whose frustum touches more objects than kTileListSize falls back to each ray's own
+// The tiled path traces in bands of rows when the image's lists would not fit the list buffer's
+// budget (tile_bands.h): the same image and the same counters, pixel for pixel, as one band, here
+// with a budget so small that every band is one row of trace workgroups, on an image whose sides
+// are not multiples of the tile or patch size.
+TEST_F(RayCullTest, TiledPathInBandsTracesWhatOneBandTraces) {
+    constexpr std::uint32_t kWidth = 101, kHeight = 203;
+    const Scene scene = randomScene({.count = 300, .seed = 3, .layout = RandomSceneOptions::Layout::Wall});
+    AccelerationOptions options;
+    options.bvh = BvhKind::Box;
+    options.traversal = Traversal::Ray;
+    const PreparedScene prepared = prepareScene(scene, options, gpu);
+    const TraceVariant variant{.recordCost = true, .traversal = prepared.traversal, .path = TracePath::Tiled};
+    ASSERT_EQ(planTileBands(kWidth, kHeight, kTileListBudgetBytes).count, 1u);
+    ASSERT_EQ(planTileBands(kWidth, kHeight, 1).count, (kHeight + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize);
+    Renderer oneBand(gpu, prepared.scene, prepared.bounds, &*prepared.bvh);
+    Renderer banded(gpu, prepared.scene, prepared.bounds, &*prepared.bvh, 1);
+    const FrameResult expected = oneBand.render(scene.cameras.front(), kWidth, kHeight, variant);
+    const FrameResult actual = banded.render(scene.cameras.front(), kWidth, kHeight, variant);
+    EXPECT_GT(summarizeCosts(expected.costs, kWidth).hitPixels, 1000u);
+    EXPECT_EQ(actual.image.pixels, expected.image.pixels);
+    ASSERT_EQ(actual.costs.size(), expected.costs.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < expected.costs.size(); ++i) {
+        differing += std::memcmp(&actual.costs[i], &expected.costs[i], sizeof(gpu::PixelCost)) != 0;
+    }
+    EXPECT_EQ(differing, 0u);
+}
+
+// A patch whose frustum touches more objects than kTileListSize falls back to each ray's own
 // traversal, and still hits the same: 400 spheres in a column of 16 layers straight ahead.
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
     Scene scene = sphereScene(1.0f, 8.0f);
