@@ -6,6 +6,8 @@
 
 namespace hart {
 
+static_assert(gpu::kTraceTileSize % gpu::kTileListPatchSize == 0, "a band of whole trace workgroups holds whole patches");
+
 TileBands planTileBands(std::uint32_t width, std::uint32_t height, std::uint64_t budgetBytes) {
     constexpr std::uint32_t kPatchRowsPerTileRow = gpu::kTraceTileSize / gpu::kTileListPatchSize;
     const std::uint64_t patchesPerRow = (std::uint64_t{width} + gpu::kTileListPatchSize - 1) / gpu::kTileListPatchSize;
