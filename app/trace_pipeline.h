@@ -60,11 +60,13 @@ vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayo
 
 // --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more under a BVH
 // (kTiledPathMinObjectsWithoutBvh without one), else the fragment path; untiled compute never
-// wins on lavapipe. Measured there (README, "Scaling"), tiled / fragment time with a box BVH:
-// 1.03-1.38 at 16 wall objects, 0.87-1.07 at 64, 0.40-0.97 beyond, and 1.07-1.94 on the paper's
-// scenes; without a BVH, where each ray would otherwise test every object: 1.5-1.9 for one
-// object, 0.53-1.01 on the paper's scenes of 4-12 objects, 0.10-0.43 at 16-256 wall objects.
-inline constexpr std::size_t kTiledPathMinObjects = 64;
+// wins on lavapipe. Measured there with the list pass as its own dispatch (README, "Scaling"),
+// tiled / fragment time with a box BVH, three runs each: 0.95-1.71 at 8 wall objects, 0.57-1.62
+// at 12-24 (either way by run and camera), 0.69-0.85 at 32, 0.78-1.04 at 48, 0.45-0.96 beyond,
+// and 1.06-1.76 on the paper's 1-12-object scenes; without a BVH, where each ray would otherwise
+// test every object: about even on the 4-object Low scene, 0.42-0.56 on Medium, 0.10-0.43 (the
+// shared-memory version) at 16-256 wall objects, 1.5-1.9 slower for one object.
+inline constexpr std::size_t kTiledPathMinObjects = 32;
 inline constexpr std::size_t kTiledPathMinObjectsWithoutBvh = 4;
 TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount);
 
