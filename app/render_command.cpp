@@ -74,7 +74,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
         ->check(CLI::Range(0.0f, 0.999f));
     render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 32 or more objects, 4 without --bvh; else fragment), "
                        "fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
-                       "(compute, each tile first listing the objects its frustum touches; needs --bvh-traversal ray)")
+                       "(compute after a pass listing the objects each 4x4 patch's frustum touches; needs --bvh-traversal ray)")
         ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
     render->add_option("--device", o.device, "Vulkan device: index or part of its name");
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));

@@ -17,7 +17,7 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
       tileListBudget(std::min<std::uint64_t>(tileListBudgetBytes, gpuContext.info.maxStorageBufferRange)) {
     buffers = createSceneBuffers(gpu, scene, bounds, bvh);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
-    tileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
+    emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 
     const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 8},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
@@ -54,7 +54,8 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
 }
 
 void Renderer::writeTileListDescriptor(const vk::raii::DescriptorSet& set) const {
-    const vk::DescriptorBufferInfo info{.buffer = *tileLists.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const GpuBuffer& lists = tileBands.count > 0 ? tileLists : emptyTileLists;
+    const vk::DescriptorBufferInfo info{.buffer = *lists.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     gpu.device.updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingTileLists, .descriptorCount = 1,
                                                            .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &info}, {});
 }
@@ -67,7 +68,12 @@ void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
         return;
     }
     checkStorageBufferRange(gpu, bands.bufferBytes, "the tile lists of " + std::to_string(width) + "-pixel-wide rows");
-    tileLists = GpuBuffer{}; // the old one first: both at once could exceed what the device has
+    // The sets point at the empty buffer while the old one is freed before the new one is made
+    // (both at once could exceed what the device has), so a failed allocation leaves none dangling.
+    tileBands = TileBands{};
+    writeTileListDescriptor(plainSet);
+    writeTileListDescriptor(costSet);
+    tileLists = GpuBuffer{};
     tileLists = createDeviceBuffer(gpu, bands.bufferBytes, vk::BufferUsageFlagBits::eStorageBuffer, "the tile list buffer");
     tileBands = bands;
     writeTileListDescriptor(plainSet);
@@ -107,14 +113,14 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
 }
 
 void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
-                      gpu::FrameParams frame, TracePath path) const {
+                      gpu::FrameParams frame, const TraceVariant& variant) const {
     const vk::Extent2D extent{target->width, target->height};
     timestamps.recordStart(cmd);
-    if (isComputePath(path)) {
+    if (isComputePath(variant.path)) {
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout.pipelineLayout, 0, *set, {});
-        recordCompute(cmd, pipe, frame, path);
+        recordCompute(cmd, pipe, frame, usesTileLists(variant));
         timestamps.recordEnd(cmd);
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
@@ -147,8 +153,7 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
 // The compute paths, band by band (one band of the whole image untiled): the tiled path's list
 // pass writes the band's lists, its trace pass reads them, and the next band's list pass waits
 // for those reads before overwriting them.
-void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, TracePath path) const {
-    const bool tiled = path == TracePath::Tiled;
+void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, bool tiled) const {
     const std::uint32_t width = target->width, height = target->height;
     const std::uint32_t rowsPerBand = tiled ? tileBands.rowsPerBand : height;
     const auto groups = [](std::uint32_t n, std::uint32_t perGroup) { return (n + perGroup - 1) / perGroup; };
@@ -186,13 +191,13 @@ void Renderer::recordReadback(vk::CommandBuffer cmd, vk::PipelineStageFlags2 cos
 FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
                              bool readImage) {
     prepareSize(width, height, variant.recordCost);
-    if (variant.path == TracePath::Tiled) prepareTileLists(width, height);
+    if (usesTileLists(variant)) prepareTileLists(width, height);
     const vk::raii::Pipeline& pipe = pipeline(variant);
     const gpu::FrameParams frame = makeFrameParams(scene, camera, width, height);
 
     commands.reset();
     commands.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-    record(*commands, pipe, variant.recordCost ? costSet : plainSet, frame, variant.path);
+    record(*commands, pipe, variant.recordCost ? costSet : plainSet, frame, variant);
     commands.end();
 
     gpu.device.resetFences(*fence);

@@ -67,8 +67,8 @@ private:
     void writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costs) const;
     void writeTileListDescriptor(const vk::raii::DescriptorSet& set) const;
     void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
-                gpu::FrameParams frame, TracePath path) const;
-    void recordCompute(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, TracePath path) const;
+                gpu::FrameParams frame, const TraceVariant& variant) const;
+    void recordCompute(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, bool tiled) const;
     void recordReadback(vk::CommandBuffer commands, vk::PipelineStageFlags2 costWriteStage) const;
 
     const GpuContext& gpu;
@@ -78,8 +78,9 @@ private:
     SceneBuffers buffers;
     GpuBuffer unusedCosts;                 // bound where the variant writes no costs
     std::uint64_t tileListBudget;
-    TileBands tileBands;                   // of the size the list buffer was made for; count 0 before
-    GpuBuffer tileLists;                   // one band's lists, or one list's bytes until a tiled frame
+    TileBands tileBands;                   // the bands tileLists was made for; count 0: none made
+    GpuBuffer tileLists;                   // one band's lists
+    GpuBuffer emptyTileLists;              // one list, bound until tileLists is made (and while it is remade)
     vk::raii::Pipeline tileListPipeline = nullptr;
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet plainSet = nullptr;

@@ -1,7 +1,7 @@
 // How the tiled compute path splits an image into bands of rows: the list pass (tile_lists.comp)
 // writes one GpuTileList per 4x4 patch of a band into one buffer, and the trace pass reads it
 // before the next band's lists overwrite it. Bands bound that buffer (2.5 KiB per patch: a whole
-// 4K frame's lists would need 1.3 GiB, past lavapipe's 128 MiB maxStorageBufferRange), and a
+// 4K frame's lists would need 1.24 GiB, past lavapipe's 128 MiB maxStorageBufferRange), and a
 // 600x600 frame still fits one band.
 #pragma once
 
@@ -20,7 +20,7 @@ struct TileBands {
 
 // Bands as tall as budgetBytes allows, balanced so that no band is much shorter than the others,
 // and never shorter than one row of trace workgroups (a wide image may then exceed the budget:
-// 21 MiB at 16384 pixels).
+// 20 MiB at 16384 pixels). A zero width or height plans one band of one row of workgroups.
 TileBands planTileBands(std::uint32_t width, std::uint32_t height, std::uint64_t budgetBytes);
 
 } // namespace hart

@@ -50,7 +50,7 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         vk::Bool32 tileCull;
     } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
                      static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound,
-                     variant.path == TracePath::Tiled ? VK_TRUE : VK_FALSE};
+                     usesTileLists(variant) ? VK_TRUE : VK_FALSE};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},

@@ -39,6 +39,12 @@ struct TraceVariant {
     auto operator<=>(const TraceVariant&) const = default;
 };
 
+// Whether the variant runs the list pass and reads its lists: the tiled path with ray culling
+// (hart-demo can pick tiled with another traversal; that traces as the compute path does).
+constexpr bool usesTileLists(const TraceVariant& variant) {
+    return variant.path == TracePath::Tiled && variant.traversal == Traversal::Ray;
+}
+
 // Layouts shared by every variant and the tiled path's list pass: set 0 = {objects, pixel costs,
 // BVH nodes, the compute path's storage image, the tiled path's lists}, push constants = FrameParams.
 struct TraceLayout {

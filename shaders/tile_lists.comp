@@ -92,7 +92,7 @@ void appendObject(uint list, inout uint count, uint i, vec4 sphere, vec3 origin,
 void main() {
     uvec2 first = uvec2(gl_GlobalInvocationID.x, gl_GlobalInvocationID.y) * kTileListPatchSize + uvec2(0u, frame.band.x);
     // Patches past the image's edge have no pixel to serve (the band's last row of workgroups).
-    if (first.x >= frame.sizes.x || first.y >= min(frame.sizes.y, frame.band.y)) return;
+    if (first.x >= frame.sizes.x || first.y >= bandEnd()) return;
     uint list = tileListIndex(first);
     uvec2 last = min(first + uvec2(kTileListPatchSize - 1u), frame.sizes.xy - 1u);
     PatchFrustum f = patchFrustum(first, last);

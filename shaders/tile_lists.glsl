@@ -4,6 +4,10 @@
 #ifndef HART_TILE_LISTS_GLSL
 #define HART_TILE_LISTS_GLSL
 
+// The first pixel row past this dispatch's band: nothing at or beyond it is traced or listed
+// (the list buffer holds only the band's patches).
+uint bandEnd() { return min(frame.sizes.y, frame.band.y); }
+
 // Patches per row of the image.
 uint tileListPatchesPerRow() { return (frame.sizes.x + kTileListPatchSize - 1u) / kTileListPatchSize; }
 

@@ -26,7 +26,7 @@ vec4 tileListSphere(uint k) { return tileLists[g_tileList].spheres[k]; }
 
 void main() {
     uvec2 pixel = gl_GlobalInvocationID.xy + uvec2(0u, frame.band.x);
-    if (pixel.x >= frame.sizes.x || pixel.y >= frame.sizes.y) return;
+    if (pixel.x >= frame.sizes.x || pixel.y >= bandEnd()) return;
     if (kTileCull && kTraversal == kTraversalRay) {
         g_tileList = tileListIndex(pixel);
         uvec4 header = tileLists[g_tileList].header;

@@ -116,10 +116,15 @@ TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
             const auto own = render(scene, bvh, Traversal::Ray, size);
             const auto tiled = render(scene, bvh, Traversal::Ray, size, TracePath::Tiled);
             ASSERT_EQ(own.size(), tiled.size());
-            std::size_t objectMismatches = 0, rayNodes = 0, ownBounds = 0, tiledBounds = 0;
+            std::size_t objectMismatches = 0, rayNodes = 0, ownBounds = 0, tiledBounds = 0, builders = 0, listNodes = 0, listBounds = 0;
             for (std::size_t i = 0; i < own.size(); ++i) {
                 objectMismatches += own[i].objectIndex != tiled[i].objectIndex;
-                if (isTileListBuilder(i, size)) continue;
+                if (isTileListBuilder(i, size)) {
+                    ++builders;
+                    listNodes += tiled[i].nodesVisited;
+                    listBounds += tiled[i].boundEvals;
+                    continue;
+                }
                 rayNodes += tiled[i].nodesVisited;
                 ownBounds += own[i].boundEvals;
                 tiledBounds += tiled[i].boundEvals;
@@ -128,8 +133,14 @@ TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
             EXPECT_LE(hitMismatches(own, tiled), 2u);
             EXPECT_LE(objectMismatches, 4u);
             EXPECT_EQ(rayNodes, 0u);
+            // The list pass's own work is counted, on each patch's first pixel: with a BVH at
+            // least its root per patch, without one every object up to an overflowing list's.
+            ASSERT_EQ(builders, std::size_t{(size + 3) / 4} * ((size + 3) / 4));
             if (bvh == BvhKind::None) {
                 EXPECT_LT(tiledBounds * 4, ownBounds); // a short list, not all 300
+                EXPECT_GE(listBounds, builders * (gpu::kTileListSize + 1));
+            } else {
+                EXPECT_GE(listNodes, builders);
             }
         }
     }
@@ -161,6 +172,17 @@ TEST_F(RayCullTest, TiledPathInBandsTracesWhatOneBandTraces) {
         differing += std::memcmp(&actual.costs[i], &expected.costs[i], sizeof(gpu::PixelCost)) != 0;
     }
     EXPECT_EQ(differing, 0u);
+}
+
+// hart-demo can ask for the tiled path with a traversal other than ray culling: it traces as the
+// compute path does, with no list pass (whose work would show in the patches' first pixels).
+TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
+    const Scene scene = randomScene({.count = 40, .seed = 5, .layout = RandomSceneOptions::Layout::Wall});
+    const auto compute = render(scene, BvhKind::Box, Traversal::Pruned, kSize, TracePath::Compute);
+    const auto tiled = render(scene, BvhKind::Box, Traversal::Pruned, kSize, TracePath::Tiled);
+    ASSERT_EQ(compute.size(), tiled.size());
+    EXPECT_GT(summarizeCosts(compute, kSize).hitPixels, 500u);
+    EXPECT_EQ(std::memcmp(compute.data(), tiled.data(), compute.size() * sizeof(gpu::PixelCost)), 0);
 }
 
 // A patch whose frustum touches more objects than kTileListSize falls back to each ray's own

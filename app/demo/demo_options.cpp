@@ -33,7 +33,7 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.add_option("--bvh-traversal", o.acceleration.bvhTraversal, "pruned, paper, nearest or ray (ray-versus-bound culling, also without --bvh)")
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
     app.add_option("--path", o.path, "Trace pipeline: auto (default, as hart render's: chosen by traversal, BVH and object count), "
-                   "fragment, compute, or tiled (compute with per-tile object lists, for ray culling)")
+                   "fragment, compute, or tiled (compute with per-patch object lists, for ray culling)")
         ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
     app.add_option("--bvh-build", o.acceleration.bvhBuild, "binned or paper")->check(CLI::IsMember({"paper", "binned"}));
     app.add_option("--bvh-leaf-size", o.acceleration.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
