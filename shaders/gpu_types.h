@@ -66,6 +66,8 @@ HART_CONST(uint, kBindingTileLists, 6u);  // the tiled path's per-patch object l
 HART_CONST(uint, kTraceTileSize, 8u);
 // Pixels per side of the patch one tile list serves (a quarter of a kTraceTileSize^2 tile).
 HART_CONST(uint, kTileListPatchSize, 4u);
+// Patches per side of a workgroup of the tiled path's list pass (tile_lists.comp).
+HART_CONST(uint, kTileListGroupSize, 8u);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);

@@ -17,7 +17,7 @@
 #include "bvh_traversal.glsl"
 #include "tile_lists.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileListGroupSize, local_size_y = kTileListGroupSize) in;
 
 layout(std430, set = 0, binding = kBindingTileLists) writeonly buffer TileListBuffer { GpuTileList tileLists[]; };
 
@@ -90,7 +90,7 @@ void appendObject(uint list, inout uint count, uint i, vec4 sphere, vec3 origin,
 }
 
 void main() {
-    uvec2 first = uvec2(gl_GlobalInvocationID.x, gl_GlobalInvocationID.y) * kTileListPatchSize + uvec2(0u, frame.band.x);
+    uvec2 first = gl_GlobalInvocationID.xy * kTileListPatchSize + uvec2(0u, frame.band.x);
     // Patches past the image's edge have no pixel to serve (the band's last row of workgroups).
     if (first.x >= frame.sizes.x || first.y >= bandEnd()) return;
     uint list = tileListIndex(first);
