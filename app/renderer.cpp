@@ -175,7 +175,9 @@ void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pi
         }
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
         cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
-        cmd.dispatch(groups(width, gpu::kTraceTileSize), groups(rows, gpu::kTraceTileSize), 1);
+        // Tiled: one workgroup per kTiledBlockSize^2 block, several pixels per invocation (trace.comp).
+        const std::uint32_t pixelsPerGroup = tiled ? gpu::kTiledBlockSize : gpu::kTraceTileSize;
+        cmd.dispatch(groups(width, pixelsPerGroup), groups(rows, pixelsPerGroup), 1);
     }
 }
 

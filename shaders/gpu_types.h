@@ -64,6 +64,9 @@ HART_CONST(uint, kBindingTraceImage, 5u); // the compute path's output (storage 
 HART_CONST(uint, kBindingTileLists, 6u);  // the tiled path's per-patch object lists (GpuTileList)
 // Pixels per side of a compute-path workgroup.
 HART_CONST(uint, kTraceTileSize, 8u);
+// Pixels per side of the block one workgroup of the tiled path's trace pass serves
+// (trace.comp): kTraceTileSize^2 invocations, several pixels each, whole patches.
+HART_CONST(uint, kTiledBlockSize, 16u);
 // Pixels per side of the patch one tile list serves (a quarter of a kTraceTileSize^2 tile).
 HART_CONST(uint, kTileListPatchSize, 4u);
 // Patches per side of a workgroup of the tiled path's list pass (tile_lists.comp).
@@ -180,6 +183,7 @@ static_assert(offsetof(GpuObject, boundSphere) == 96);
 static_assert(offsetof(GpuObject, info) == 144);
 static_assert(sizeof(FrameParams) == 128); // Vulkan's guaranteed maxPushConstantsSize
 static_assert(sizeof(GpuTileList) == 16 + 20 * kTileListSize);
+static_assert(kTiledBlockSize % kTileListPatchSize == 0, "a tiled trace block holds whole patches");
 static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);
 static_assert(sizeof(PixelCost) == 32);
