@@ -40,19 +40,35 @@ uint g_cullStack[kBvhMaxDepth + 1u];
 float g_cullStackEnter[kBvhMaxDepth + 1u];
 uint g_cullTop = 0u;
 
-// Object i's interval along the ray, both of its bounds intersected, each grown by pad (world
+// What objectInterval reads of an object: its transform, scale and both object-space bounds.
+struct ObjectBounds {
+    vec4 worldToObject0, worldToObject1, worldToObject2;
+    vec4 sphere;
+    vec4 boxCentre, boxHalf;
+    float scale;
+};
+
+ObjectBounds loadObjectBounds(uint i) {
+    return ObjectBounds(objects[i].worldToObject0, objects[i].worldToObject1, objects[i].worldToObject2, objects[i].boundSphere,
+                        objects[i].boundBoxCentre, objects[i].boundBoxHalf, objects[i].color.w);
+}
+
+// The object's interval along the ray, both of its bounds intersected, each grown by pad (world
 // units) so that a ray passing within the hit epsilon of the surface still reaches it.
-vec2 objectInterval(uint i, vec3 origin, vec3 direction, float pad) {
+vec2 boundsInterval(ObjectBounds b, vec3 origin, vec3 direction, float pad) {
     g_boundEvals += 1u;
-    vec3 o = toObjectSpace(i, origin);
-    vec3 d = vec3(dot(objects[i].worldToObject0.xyz, direction), dot(objects[i].worldToObject1.xyz, direction),
-                  dot(objects[i].worldToObject2.xyz, direction));
-    float objectPad = pad / objects[i].color.w;
-    vec4 sphere = objects[i].boundSphere;
-    vec2 s = raySphereInterval(o, d, sphere.xyz, sphere.w + objectPad);
-    vec3 centre = objects[i].boundBoxCentre.xyz, halfExtent = objects[i].boundBoxHalf.xyz + objectPad;
-    vec2 b = rayBoxInterval(o, safeInverse(d), centre - halfExtent, centre + halfExtent);
-    return vec2(max(s.x, b.x), min(s.y, b.y));
+    vec3 o = vec3(dot(b.worldToObject0.xyz, origin) + b.worldToObject0.w, dot(b.worldToObject1.xyz, origin) + b.worldToObject1.w,
+                  dot(b.worldToObject2.xyz, origin) + b.worldToObject2.w);
+    vec3 d = vec3(dot(b.worldToObject0.xyz, direction), dot(b.worldToObject1.xyz, direction), dot(b.worldToObject2.xyz, direction));
+    float objectPad = pad / b.scale;
+    vec2 s = raySphereInterval(o, d, b.sphere.xyz, b.sphere.w + objectPad);
+    vec3 centre = b.boxCentre.xyz, halfExtent = b.boxHalf.xyz + objectPad;
+    vec2 box = rayBoxInterval(o, safeInverse(d), centre - halfExtent, centre + halfExtent);
+    return vec2(max(s.x, box.x), min(s.y, box.y));
+}
+
+vec2 objectInterval(uint i, vec3 origin, vec3 direction, float pad) {
+    return boundsInterval(loadObjectBounds(i), origin, direction, pad);
 }
 
 bool candidateLive(uint j) { return g_cullClear[j] <= g_cullExit[j]; }
@@ -76,12 +92,38 @@ void removeDoneCandidates() {
     g_cullCount = kept;
 }
 
-// Without a BVH (or from a tile list): every object's interval from t on. When more reach the ray
-// than the list holds, the nearest entries are kept and the returned horizon is the first entry
-// left out.
+// Takes object i, its interval span, as a candidate from t on. When more reach the ray than the
+// list holds, the nearest entries are kept and horizon becomes the first entry left out.
+void considerCandidate(uint i, vec2 span, float t, float tMax, inout float horizon) {
+    float enter = max(span.x, t);
+    if (enter > min(span.y, tMax)) return;
+    if (g_cullCount < kRayCullListSize) {
+        appendCandidate(i, enter, span.y);
+        return;
+    }
+    uint farthest = 0u;
+    for (uint j = 1u; j < kRayCullListSize; ++j) {
+        if (g_cullClear[j] > g_cullClear[farthest]) farthest = j;
+    }
+    if (enter >= g_cullClear[farthest]) {
+        horizon = min(horizon, enter);
+        return;
+    }
+    horizon = min(horizon, g_cullClear[farthest]);
+    g_cullObject[farthest] = i;
+    g_cullClear[farthest] = enter;
+    g_cullExit[farthest] = span.y;
+}
+
+// The tiled path's gather when the lanes can share their loads of one list (trace.comp): the
+// same candidates, in the same order, as the loop below. False, doing nothing, when they cannot.
+bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon);
+
+// Without a BVH (or from a tile list): every object's interval from t on. Returns the horizon.
 float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint objectCount, float pad) {
     g_cullCount = 0u;
     float horizon = kNoEntry;
+    if (g_useTileList && gatherSharedTileList(origin, direction, t, tMax, pad, horizon)) return horizon;
     for (uint k = 0u; k < objectCount; ++k) {
         uint i = k;
         if (g_useTileList) {
@@ -91,19 +133,7 @@ float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint ob
             if (!rayPassesSphere(origin, direction, sphere.xyz, sphere.w, t, tMax)) continue;
             i = tileListObject(k);
         }
-        vec2 span = objectInterval(i, origin, direction, pad);
-        float enter = max(span.x, t);
-        if (enter > min(span.y, tMax)) continue;
-        if (g_cullCount < kRayCullListSize) { appendCandidate(i, enter, span.y); continue; }
-        uint farthest = 0u;
-        for (uint j = 1u; j < kRayCullListSize; ++j) {
-            if (g_cullClear[j] > g_cullClear[farthest]) farthest = j;
-        }
-        if (enter >= g_cullClear[farthest]) { horizon = min(horizon, enter); continue; }
-        horizon = min(horizon, g_cullClear[farthest]);
-        g_cullObject[farthest] = i;
-        g_cullClear[farthest] = enter;
-        g_cullExit[farthest] = span.y;
+        considerCandidate(i, objectInterval(i, origin, direction, pad), t, tMax, horizon);
     }
     return horizon;
 }

@@ -1,5 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_vote : require
 // The sphere tracer as a compute shader, written to a storage image, one band of rows per
 // dispatch (FrameParams.band). The same pixel code as the fragment path (trace_pixel.glsl); on
 // GPUs with few units that run fragment shaders (data-centre parts) this path can use the whole
@@ -24,6 +26,39 @@ layout(std430, set = 0, binding = kBindingTileLists) readonly buffer TileListBuf
 uint g_tileList = 0u; // the list of the pixel being traced
 uint tileListObject(uint k) { return tileLists[g_tileList].objects[k]; }
 vec4 tileListSphere(uint k) { return tileLists[g_tileList].spheres[k]; }
+
+// When every lane of the subgroup is tracing a ray of the same patch (8-lane groups on a 4x4
+// patch, trace.comp's pixel order), lane r fetches entry base + r of the list and its object's
+// bounds, and every lane tests its own ray against each fetched entry in turn, broadcast from its
+// fetcher. On lavapipe every load a lane makes is a gather of its own, a broadcast a register
+// move, so the list is read once per subgroup instead of once per lane. Each lane still tests
+// entries in list order and takes the same candidates (considerCandidate) as gatherAllObjects.
+bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon) {
+    uint lanes = gl_SubgroupSize;
+    if (subgroupBallotBitCount(subgroupBallot(true)) != lanes || !subgroupAllEqual(g_tileList)) return false;
+    uint count = g_tileListCount;
+    for (uint base = 0u; base < count; base += lanes) {
+        uint k = base + gl_SubgroupInvocationID;
+        bool fetched = k < count;
+        vec4 fetchedSphere = fetched ? tileListSphere(k) : vec4(0.0);
+        uint fetchedObject = fetched ? tileListObject(k) : 0u;
+        ObjectBounds fetchedBounds = loadObjectBounds(fetchedObject);
+        uint entries = min(lanes, count - base);
+        for (uint r = 0u; r < entries; ++r) {
+            vec4 sphere = subgroupBroadcast(fetchedSphere, r);
+            g_boundEvals += 1u;
+            bool reaches = rayPassesSphere(origin, direction, sphere.xyz, sphere.w, t, tMax);
+            if (!subgroupAny(reaches)) continue;
+            uint i = subgroupBroadcast(fetchedObject, r);
+            ObjectBounds b = ObjectBounds(subgroupBroadcast(fetchedBounds.worldToObject0, r), subgroupBroadcast(fetchedBounds.worldToObject1, r),
+                                          subgroupBroadcast(fetchedBounds.worldToObject2, r), subgroupBroadcast(fetchedBounds.sphere, r),
+                                          subgroupBroadcast(fetchedBounds.boxCentre, r), subgroupBroadcast(fetchedBounds.boxHalf, r),
+                                          subgroupBroadcast(fetchedBounds.scale, r));
+            if (reaches) considerCandidate(i, boundsInterval(b, origin, direction, pad), t, tMax, horizon);
+        }
+    }
+    return true;
+}
 
 // Points the tile-list accessors at pixel's list; the list pass's work lands on its patch's
 // first pixel, so that per-frame sums stay true.

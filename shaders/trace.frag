@@ -9,6 +9,7 @@ layout(location = 0) out vec4 outColor;
 
 uint tileListObject(uint k) { return k; } // no tile lists in the fragment path
 vec4 tileListSphere(uint k) { return vec4(0.0); }
+bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon) { return false; }
 
 void main() {
     outColor = tracePixel(uvec2(gl_FragCoord.xy));
