@@ -32,13 +32,6 @@ find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names /usr/include/opencv4, absent without OpenCV: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-# Git commit, recorded in stats and benchmark results.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE HART_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT HART_GIT_COMMIT)
-  set(HART_GIT_COMMIT unknown)
-endif()
-
 add_subdirectory(shaders)
 add_subdirectory(app)
 add_subdirectory(tools)

@@ -28,19 +28,27 @@ add_library(hart_core STATIC
   scene_json_write.cpp
   scene_probe.cpp
   auto_bounds.cpp
+  build_info.cpp
   scene_setup.cpp
   text_file.cpp
   tile_bands.cpp
   timestamp_pool.cpp
   trace_pipeline.cpp
 )
-target_include_directories(hart_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hart_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The commit is taken at every build, not once at configure time (cmake/write_git_commit.cmake).
+add_custom_target(hart_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
+  COMMENT "Recording the git commit"
+  VERBATIM)
+add_dependencies(hart_core hart_git_commit)
 target_compile_definitions(hart_core PUBLIC
   VULKAN_HPP_NO_CONSTRUCTORS         # C++20 designated initializers for Vulkan structs
   VULKAN_HPP_NO_STRUCT_SETTERS
   GLM_FORCE_DEPTH_ZERO_TO_ONE
-  HART_VERSION="${PROJECT_VERSION}"
-  HART_GIT_COMMIT="${HART_GIT_COMMIT}")
+  HART_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hart_core
   PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json hart_shaders
   PRIVATE hart_warnings PkgConfig::OIIO Threads::Threads)

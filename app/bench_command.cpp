@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include "build_info.h"
 #include "bench_compare.h"
 #include "bench_plan.h"
 #include "bench_results.h"
@@ -255,7 +256,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"vulkan_api", gpu.info.apiVersion},
                              {"cpu_count", std::thread::hardware_concurrency()},
                              {"hart_version", HART_VERSION},
-                             {"hart_commit", HART_GIT_COMMIT},
+                             {"hart_commit", gitCommit()},
                              {"date", utcNow()},
                              {"seconds_per_case", o.frames ? 0.0 : o.seconds},
                              {"frames_per_case", o.frames},
@@ -263,7 +264,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"settings", settingsJson(settings)}};
     if (!resumedRun.is_null()) {
         run = resumedRun; // the first run's record stands; each resumption is added to it
-        run["resumed"].push_back({{"date", utcNow()}, {"command", commandLine}, {"hart_commit", HART_GIT_COMMIT}});
+        run["resumed"].push_back({{"date", utcNow()}, {"command", commandLine}, {"hart_commit", gitCommit()}});
     }
     std::set<std::string> done;
     for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());

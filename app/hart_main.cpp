@@ -7,6 +7,7 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include "bench_command.h"
+#include "build_info.h"
 #include "render_command.h"
 #include "scene_json.h"
 
@@ -22,7 +23,7 @@ int fail(const char* what, int code) {
 int main(int argc, char** argv) {
     CLI::App app{"hart: a Vulkan sphere tracer for scenes of many signed distance fields"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", std::string(HART_VERSION) + " (" + HART_GIT_COMMIT + ")");
+    app.set_version_flag("--version", hart::versionText());
     hart::RenderCommandOptions render;
     hart::addRenderCommand(app, render);
     hart::BenchCommandOptions bench;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "build_info.h"
 #include "atomic_file.h"
 #include "cost_summary.h"
 #include "gpu_context.h"
@@ -146,7 +147,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
         stats["gpu_ms"] = frame.gpuMs;
         stats["wall_ms"] = frame.wallMs;
         stats["hart_version"] = HART_VERSION;
-        stats["hart_commit"] = HART_GIT_COMMIT;
+        stats["hart_commit"] = gitCommit();
         statsText = stats.dump(2) + "\n";
     }
     if (gpu.validationMessages() > 0) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <vulkan/vulkan_raii.hpp>
 
+#include "build_info.h"
 #include "demo_app.h"
 #include "demo_options.h"
 
@@ -21,7 +22,7 @@ int fail(const std::string& what, int code) {
 
 int main(int argc, char** argv) {
     CLI::App app{"hart-demo: the hart sphere tracer in a window, with camera controls, an overlay and hot reload"};
-    app.set_version_flag("--version", std::string(HART_VERSION) + " (" + HART_GIT_COMMIT + ")");
+    app.set_version_flag("--version", hart::versionText());
     hart::DemoOptions options;
     hart::addDemoOptions(app, options);
     try {
