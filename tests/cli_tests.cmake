@@ -99,3 +99,11 @@ endfunction()
 set(every_primitive ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json)
 hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--height|96|--bounds|sphere|--bvh|box")
 hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--height|96|--bounds|box|--bvh|sphere|--bvh-traversal|ray|--path|compute")
+
+# --version names the commit the tree is at (taken at build time, cmake/write_git_commit.cmake).
+foreach(exe hart hart-demo)
+  add_test(NAME cli.version_names_commit.${exe}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/version_check.cmake)
+  set_tests_properties(cli.version_names_commit.${exe} PROPERTIES TIMEOUT 30)
+endforeach()
