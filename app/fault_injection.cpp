@@ -27,4 +27,6 @@ void simulateDeviceLoss() {
     if (failing > 0 && ++count == failing) throw vk::DeviceLostError("HART_FAIL_DEVICE_LOST");
 }
 
+bool simulateMissingSubgroupOps() { return countFromEnvironment("HART_FAIL_SUBGROUP_OPS") > 0; }
+
 } // namespace hart

@@ -1,7 +1,8 @@
 // Test hooks for the fault paths (issue 8), so tests can check that each site gives one clear line
 // and no output: with HART_FAIL_DEVICE_ALLOCATION=N in the environment, the N-th device memory
 // allocation of the process fails as if the device were out of memory; with
-// HART_FAIL_DEVICE_LOST=N, the N-th queue submission reports the device lost.
+// HART_FAIL_DEVICE_LOST=N, the N-th queue submission reports the device lost; with
+// HART_FAIL_SUBGROUP_OPS=1, the device is taken to lack subgroup ballot and vote in compute.
 #pragma once
 
 namespace hart {
@@ -11,5 +12,8 @@ void simulateAllocationFault();
 
 // Called just before each queue submission; throws vk::DeviceLostError when due.
 void simulateDeviceLoss();
+
+// Whether to take the device as lacking the compute paths' subgroup operations.
+bool simulateMissingSubgroupOps();
 
 } // namespace hart

@@ -121,7 +121,8 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     physicalDevice = std::move(devices[selectDevice(candidates, options.deviceSelector)]);
     queueFamily = *graphicsQueueFamily(instance, physicalDevice, options);
 
-    const auto props = physicalDevice.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+    const auto props = physicalDevice.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties,
+                                                     vk::PhysicalDeviceVulkan11Properties>();
     const vk::PhysicalDeviceProperties& base = props.get<vk::PhysicalDeviceProperties2>().properties;
     const vk::PhysicalDeviceDriverProperties& driver = props.get<vk::PhysicalDeviceDriverProperties>();
     info.name = base.deviceName.data();
@@ -133,6 +134,11 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     info.timestampValidBits = physicalDevice.getQueueFamilyProperties()[queueFamily].timestampValidBits;
     info.maxStorageBufferRange = base.limits.maxStorageBufferRange;
     info.maxImageDimension2D = base.limits.maxImageDimension2D;
+    const vk::PhysicalDeviceVulkan11Properties& vulkan11 = props.get<vk::PhysicalDeviceVulkan11Properties>();
+    info.subgroupSize = vulkan11.subgroupSize;
+    const vk::SubgroupFeatureFlags needed = vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eVote;
+    info.computeSubgroupBallotVote = (vulkan11.subgroupSupportedStages & vk::ShaderStageFlagBits::eCompute) &&
+                                     (vulkan11.subgroupSupportedOperations & needed) == needed && !simulateMissingSubgroupOps();
 
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queueInfo{.queueFamilyIndex = queueFamily, .queueCount = 1, .pQueuePriorities = &priority};

@@ -33,6 +33,10 @@ struct DeviceInfo {
     std::uint32_t timestampValidBits = 0;
     std::uint64_t maxStorageBufferRange = 0;
     std::uint32_t maxImageDimension2D = 0;
+    std::uint32_t subgroupSize = 0;
+    // Subgroup ballot and vote in compute shaders: the compute paths' shader uses them (the tiled
+    // path's shared list reads); Vulkan 1.3 guarantees only basic subgroup operations.
+    bool computeSubgroupBallotVote = false;
 };
 
 // Validation messages seen so far; shared with the debug callback, which may run on any thread.

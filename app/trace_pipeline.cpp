@@ -3,6 +3,7 @@
 #include <array>
 #include <span>
 #include <stdexcept>
+#include <string>
 
 #include "shaders/fullscreen_vert.spv.h"
 #include "shaders/trace_comp.spv.h"
@@ -61,6 +62,10 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
     if (isComputePath(variant.path)) {
+        if (!gpu.info.computeSubgroupBallotVote) {
+            throw std::runtime_error("--path " + std::string(tracePathName(variant.path)) + ": " + gpu.info.name +
+                                     " lacks subgroup ballot and vote in compute shaders, which the compute paths use; use --path fragment");
+        }
         const vk::raii::ShaderModule compute = shaderModule(gpu, trace_comp_spv);
         return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
             .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
@@ -132,6 +137,11 @@ TracePath parseTracePath(const std::string& name, const std::string& flag) {
 TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount) {
     const std::size_t threshold = hasBvh ? kTiledPathMinObjects : kTiledPathMinObjectsWithoutBvh;
     return traversal == Traversal::Ray && objectCount >= threshold ? TracePath::Tiled : TracePath::Fragment;
+}
+
+TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, bool hasBvh, std::size_t objectCount) {
+    const TracePath path = chooseTracePath(traversal, hasBvh, objectCount);
+    return isComputePath(path) && !device.computeSubgroupBallotVote ? TracePath::Fragment : path;
 }
 
 TracePath resolveTracePath(const std::string& name, Traversal traversal, bool hasBvh, std::size_t objectCount, const std::string& flag) {

@@ -75,6 +75,9 @@ vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayo
 inline constexpr std::size_t kTiledPathMinObjects = 32;
 inline constexpr std::size_t kTiledPathMinObjectsWithoutBvh = 4;
 TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount);
+// auto's choice on this device: the fragment path where the device cannot run the compute paths
+// (DeviceInfo::computeSubgroupBallotVote), chooseTracePath's otherwise.
+TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, bool hasBvh, std::size_t objectCount);
 
 const char* tracePathName(TracePath path);
 TracePath parseTracePath(const std::string& name, const std::string& flag);

@@ -7,7 +7,7 @@ execute_process(COMMAND git -C "${SOURCE_DIR}" rev-parse --short HEAD
 if(failed OR NOT commit)
   set(commit unknown)
 else()
-  execute_process(COMMAND git -C "${SOURCE_DIR}" status --porcelain --untracked-files=no
+  execute_process(COMMAND git --no-optional-locks -C "${SOURCE_DIR}" status --porcelain --untracked-files=no
                   OUTPUT_VARIABLE changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(changes)
     string(APPEND commit "-dirty")

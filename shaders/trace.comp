@@ -35,6 +35,8 @@ vec4 tileListSphere(uint k) { return tileLists[g_tileList].spheres[k]; }
 // entries in list order and takes the same candidates (considerCandidate) as gatherAllObjects.
 bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon) {
     uint lanes = gl_SubgroupSize;
+    // A patch is 16 consecutive invocations: wider subgroups always span several lists.
+    if (lanes > kTileListPatchSize * kTileListPatchSize) return false;
     if (subgroupBallotBitCount(subgroupBallot(true)) != lanes || !subgroupAllEqual(g_tileList)) return false;
     uint count = g_tileListCount;
     for (uint base = 0u; base < count; base += lanes) {

@@ -70,6 +70,12 @@ endforeach()
 hart_add_cli_error_test(device_lost_in_bound_probe ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json
   "the Vulkan device was lost during a distance probe" EXTRA_ARGS "--width|64|--height|64|--bounds|sphere")
 set_property(TEST cli.device_lost_in_bound_probe APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_LOST=1")
+# A device without subgroup ballot and vote in compute shaders: the compute paths say so and
+# name the fragment path, instead of failing in pipeline creation.
+foreach(path compute tiled)
+  hart_add_cli_error_test(no_subgroup_ops_${path} ${good_scene} "lacks subgroup ballot and vote in compute shaders" EXTRA_ARGS "--path|${path}|--bvh-traversal|ray")
+  set_property(TEST cli.no_subgroup_ops_${path} APPEND PROPERTY ENVIRONMENT "HART_FAIL_SUBGROUP_OPS=1")
+endforeach()
 # No Vulkan driver at all: one line saying what to install, not a crash.
 hart_add_cli_error_test(no_vulkan_driver ${good_scene} "no Vulkan" )
 set_property(TEST cli.no_vulkan_driver APPEND PROPERTY ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json" "VK_ICD_FILENAMES=/nonexistent/icd.json")

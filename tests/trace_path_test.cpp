@@ -3,6 +3,7 @@
 // one), the fragment path otherwise.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -89,6 +90,34 @@ TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
         EXPECT_EQ(stats.at("path_requested"), "auto");
         EXPECT_EQ(stats.at("path"), bvh == "none" ? "tiled" : "fragment") << "bvh " << bvh;
     }
+}
+
+// On a device without subgroup ballot and vote in compute shaders, auto takes the fragment path
+// where it would take tiled (an explicit --path tiled is refused: cli.no_subgroup_ops_*).
+TEST(TracePathChoice, AutoAvoidsComputePathsTheDeviceCannotRun) {
+    DeviceInfo able, unable;
+    able.computeSubgroupBallotVote = true;
+    EXPECT_EQ(chooseTracePath(able, Traversal::Ray, true, 100000), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(unable, Traversal::Ray, true, 100000), TracePath::Fragment);
+    EXPECT_EQ(chooseTracePath(able, Traversal::Pruned, true, 100000), TracePath::Fragment);
+
+    const TemporaryDirectory temporary("hart_trace_path_no_subgroups");
+    RenderCommandOptions o;
+    o.scenePath = std::string(HART_TEST_DATA_DIR) + "/scenes/good/every_primitive.json";
+    o.width = 24;
+    o.height = 16;
+    o.out = (temporary.path() / "image.png").string();
+    o.stats = (temporary.path() / "stats.json").string();
+    o.acceleration.bvhTraversal = "ray"; // 13 objects without a BVH: auto takes tiled where it can
+    o.warmup = 0;
+    ASSERT_EQ(setenv("HART_FAIL_SUBGROUP_OPS", "1", 1), 0);
+    const int status = runRenderCommand(o);
+    unsetenv("HART_FAIL_SUBGROUP_OPS");
+    ASSERT_EQ(status, 0);
+    std::ifstream in(o.stats);
+    const nlohmann::json stats = nlohmann::json::parse(in);
+    EXPECT_EQ(stats.at("path_requested"), "auto");
+    EXPECT_EQ(stats.at("path"), "fragment");
 }
 
 } // namespace

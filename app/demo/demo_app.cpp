@@ -203,7 +203,7 @@ PanelFacts Demo::panelFacts(vk::Extent2D windowExtent, vk::Extent2D trace) const
     PanelFacts facts;
     facts.scenePath = options.scenePath;
     facts.scene = &live->prepared;
-    facts.device = gpu.info.name;
+    facts.device = &gpu.info;
     facts.window = windowExtent;
     facts.trace = trace;
     facts.gpuTimes = &gpuTimes;
@@ -276,7 +276,7 @@ int Demo::run() {
 
         const bool heatmapShading = settings.shading == DemoShading::Evaluations;
         const bool hasBvh = live->prepared.bvh.has_value();
-        const TracePath path = settings.path.value_or(chooseTracePath(settings.acceleration.traversal, hasBvh, live->prepared.scene.objects.size()));
+        const TracePath path = settings.path.value_or(chooseTracePath(gpu.info, settings.acceleration.traversal, hasBvh, live->prepared.scene.objects.size()));
         const TraceVariant variant = traceVariant(settings.shading, settings.acceleration.traversal, hasBvh, path);
         FrameResult frame = live->renderer.render(controller.camera(), width, height, variant, wantImage && !heatmapShading);
         BlitSource source;

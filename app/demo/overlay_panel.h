@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.hpp>
 
 #include "demo_settings.h"
+#include "gpu_context.h"
 #include "scene_setup.h"
 
 namespace hart {
@@ -33,7 +34,7 @@ private:
 struct PanelFacts {
     std::string scenePath;
     const PreparedScene* scene = nullptr;
-    std::string device;
+    const DeviceInfo* device = nullptr; // its name is shown; what it can run decides "auto"
     vk::Extent2D window;
     vk::Extent2D trace;
     const FrameTimeHistory* gpuTimes = nullptr;
