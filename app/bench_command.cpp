@@ -11,10 +11,10 @@
 
 #include <unistd.h>
 
-#include "build_info.h"
 #include "bench_compare.h"
 #include "bench_plan.h"
 #include "bench_results.h"
+#include "build_info.h"
 #include "cost_heatmap.h"
 #include "gpu_context.h"
 #include "image_io.h"

@@ -135,7 +135,6 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     info.maxStorageBufferRange = base.limits.maxStorageBufferRange;
     info.maxImageDimension2D = base.limits.maxImageDimension2D;
     const vk::PhysicalDeviceVulkan11Properties& vulkan11 = props.get<vk::PhysicalDeviceVulkan11Properties>();
-    info.subgroupSize = vulkan11.subgroupSize;
     const vk::SubgroupFeatureFlags needed = vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eVote;
     info.computeSubgroupBallotVote = (vulkan11.subgroupSupportedStages & vk::ShaderStageFlagBits::eCompute) &&
                                      (vulkan11.subgroupSupportedOperations & needed) == needed && !simulateMissingSubgroupOps();

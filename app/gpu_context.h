@@ -33,7 +33,6 @@ struct DeviceInfo {
     std::uint32_t timestampValidBits = 0;
     std::uint64_t maxStorageBufferRange = 0;
     std::uint32_t maxImageDimension2D = 0;
-    std::uint32_t subgroupSize = 0;
     // Subgroup ballot and vote in compute shaders: the compute paths' shader uses them (the tiled
     // path's shared list reads); Vulkan 1.3 guarantees only basic subgroup operations.
     bool computeSubgroupBallotVote = false;

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "build_info.h"
 #include "atomic_file.h"
+#include "build_info.h"
 #include "cost_summary.h"
 #include "gpu_context.h"
 #include "image_io.h"

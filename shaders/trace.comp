@@ -65,6 +65,7 @@ bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, floa
 // Points the tile-list accessors at pixel's list; the list pass's work lands on its patch's
 // first pixel, so that per-frame sums stay true.
 void useTileList(uvec2 pixel) {
+    g_tileList = tileListIndex(pixel);
     uvec4 header = tileLists[g_tileList].header;
     g_useTileList = header.x <= kTileListSize;
     g_tileListCount = header.x;
@@ -104,9 +105,7 @@ void traceTiled() {
     const uint blockPixels = kTiledBlockSize * kTiledBlockSize;
     for (uint k = gl_LocalInvocationIndex; k < blockPixels; k += invocations) {
         uvec2 pixel = blockPixel(k);
-        if (pixel.x >= frame.sizes.x || pixel.y >= bandEnd()) continue;
-        g_tileList = tileListIndex(pixel);
-        traceListedPixel(pixel);
+        if (pixel.x < frame.sizes.x && pixel.y < bandEnd()) traceListedPixel(pixel);
     }
 }
 
