@@ -169,8 +169,8 @@ void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pi
             if (first > 0) storageBarrier(vk::AccessFlagBits2::eShaderStorageRead, vk::AccessFlagBits2::eShaderStorageWrite);
             cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *tileListPipeline);
             cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
-            const std::uint32_t patchColumns = groups(width, gpu::kTileListPatchSize), patchRows = groups(rows, gpu::kTileListPatchSize);
-            cmd.dispatch(groups(patchColumns, gpu::kTileListGroupSize), groups(patchRows, gpu::kTileListGroupSize), 1);
+            const std::uint32_t tileColumns = groups(width, gpu::kTileListTileSize), tileRows = groups(rows, gpu::kTileListTileSize);
+            cmd.dispatch(groups(tileColumns, gpu::kTileListGroupSize), groups(tileRows, gpu::kTileListGroupSize), 1);
             storageBarrier(vk::AccessFlagBits2::eShaderStorageWrite, vk::AccessFlagBits2::eShaderStorageRead);
         }
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);

@@ -69,8 +69,10 @@ HART_CONST(uint, kTraceTileSize, 8u);
 HART_CONST(uint, kTiledBlockSize, 16u);
 // Pixels per side of the patch one tile list serves (a quarter of a kTraceTileSize^2 tile).
 HART_CONST(uint, kTileListPatchSize, 4u);
-// Patches per side of a workgroup of the tiled path's list pass (tile_lists.comp).
-HART_CONST(uint, kTileListGroupSize, 8u);
+// Pixels per side of the tile (2x2 patches) one invocation of the tiled path's list pass
+// (tile_lists.comp) lists, and tiles per side of its workgroup.
+HART_CONST(uint, kTileListTileSize, 8u);
+HART_CONST(uint, kTileListGroupSize, 4u);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);
@@ -184,6 +186,8 @@ static_assert(offsetof(GpuObject, info) == 144);
 static_assert(sizeof(FrameParams) == 128); // Vulkan's guaranteed maxPushConstantsSize
 static_assert(sizeof(GpuTileList) == 16 + 20 * kTileListSize);
 static_assert(kTiledBlockSize % kTileListPatchSize == 0, "a tiled trace block holds whole patches");
+static_assert(kTileListTileSize == 2 * kTileListPatchSize, "the list pass lists 2x2 patches per invocation");
+static_assert(kTraceTileSize % kTileListTileSize == 0, "a band of whole trace workgroups holds whole list-pass tiles");
 static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);
 static_assert(sizeof(PixelCost) == 32);

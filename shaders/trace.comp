@@ -62,8 +62,8 @@ bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, floa
     return true;
 }
 
-// Points the tile-list accessors at pixel's list; the list pass's work lands on its patch's
-// first pixel, so that per-frame sums stay true.
+// Points the tile-list accessors at pixel's list; the list pass's work lands on the first pixel
+// of its 8x8 tile (only the tile's first patch's header counts it), so that per-frame sums stay true.
 void useTileList(uvec2 pixel) {
     g_tileList = tileListIndex(pixel);
     uvec4 header = tileLists[g_tileList].header;

@@ -98,13 +98,14 @@ TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
     }
 }
 
-// The tiled path's list pass counts each 4x4 patch's work on the patch's first pixel; every other
+// The tiled path's list pass counts each 8x8 tile's work on the tile's first pixel; every other
 // pixel's counters are its ray's own.
 bool isTileListBuilder(std::size_t pixel, std::uint32_t width) {
-    return pixel % width % gpu::kTileListPatchSize == 0u && pixel / width % gpu::kTileListPatchSize == 0u;
+    return pixel % width % gpu::kTileListTileSize == 0u && pixel / width % gpu::kTileListTileSize == 0u;
 }
 
-// The tiled compute path: rays gather from their 4x4 patch's frustum list, not the BVH. Same
+// The tiled compute path: rays gather from their 4x4 patch's entries of their 8x8 tile's list,
+// not the BVH. Same
 // hits and hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles
 // (the size is not a multiple of 8); the rays open no BVH node and test fewer bounds.
 TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
@@ -133,9 +134,9 @@ TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
             EXPECT_LE(hitMismatches(own, tiled), 2u);
             EXPECT_LE(objectMismatches, 4u);
             EXPECT_EQ(rayNodes, 0u);
-            // The list pass's own work is counted, on each patch's first pixel: with a BVH at
-            // least its root per patch, without one every object up to an overflowing list's.
-            ASSERT_EQ(builders, std::size_t{(size + 3) / 4} * ((size + 3) / 4));
+            // The list pass's own work is counted, on each tile's first pixel: with a BVH at
+            // least its root per tile, without one every object up to an overflowing list's.
+            ASSERT_EQ(builders, std::size_t{(size + 7) / 8} * ((size + 7) / 8));
             if (bvh == BvhKind::None) {
                 EXPECT_LT(tiledBounds * 4, ownBounds); // a short list, not all 300
                 EXPECT_GE(listBounds, builders * (gpu::kTileListSize + 1));
@@ -175,7 +176,7 @@ TEST_F(RayCullTest, TiledPathInBandsTracesWhatOneBandTraces) {
 }
 
 // hart-demo can ask for the tiled path with a traversal other than ray culling: it traces as the
-// compute path does, with no list pass (whose work would show in the patches' first pixels).
+// compute path does, with no list pass (whose work would show in the tiles' first pixels).
 TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
     const Scene scene = randomScene({.count = 40, .seed = 5, .layout = RandomSceneOptions::Layout::Wall});
     const auto compute = render(scene, BvhKind::Box, Traversal::Pruned, kSize, TracePath::Compute);
@@ -185,7 +186,7 @@ TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
     EXPECT_EQ(std::memcmp(compute.data(), tiled.data(), compute.size() * sizeof(gpu::PixelCost)), 0);
 }
 
-// A patch whose frustum touches more objects than kTileListSize falls back to each ray's own
+// A tile whose patches' frusta touch more objects than kTileListSize falls back to each ray's own
 // traversal, and still hits the same: 400 spheres in a column of 16 layers straight ahead.
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
     Scene scene = sphereScene(1.0f, 8.0f);
