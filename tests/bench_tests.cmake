@@ -89,24 +89,30 @@ hart_add_bench_test(compare.malformed_old FIXTURE bench_quick
 hart_add_bench_test(compare.against_runs_nothing
   ARGS "bench|--compare|a.json|--against|b.json|--suite|quick" STATUS 2 ONE_LINE ON STDERR "--suite excludes --against")
 
-# The paper's scenes: hit counts within a few pixels and evaluations per pixel within 0.1% of
-# the pinned counters, the same cases on both sides, run with the arguments the file was recorded with.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HART_PINNED_COUNTERS})
-set(pinned_args "")
-if(EXISTS ${HART_PINNED_COUNTERS})
-  file(READ ${HART_PINNED_COUNTERS} pinned_json)
+# Pinned counters (tests/pinned/, tools/update-pinned-counters.sh): hit counts within a few pixels
+# and evaluations per pixel within 0.1% of the file's, the same cases on both sides, run with the
+# arguments the file was recorded with. bench.pinned_paper_counters: the paper's scenes;
+# bench.pinned_tiled_counters: the scaling walls on the tiled path (its list pass and rays).
+function(hart_add_pinned_counters_test name file)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  if(NOT EXISTS ${file})
+    message(WARNING "${file} is missing: create it with the update-pinned-counters target")
+    return()
+  endif()
+  file(READ ${file} pinned_json)
   string(JSON last LENGTH "${pinned_json}" run bench_args)
   math(EXPR last "${last} - 1")
+  set(pinned_args "")
   foreach(i RANGE ${last})
     string(JSON arg GET "${pinned_json}" run bench_args ${i})
     string(APPEND pinned_args "|${arg}")
   endforeach()
-else()
-  message(WARNING "${HART_PINNED_COUNTERS} is missing: create it with the update-pinned-counters target")
-endif()
-hart_add_bench_test(pinned_paper_counters CLEAN_DIR ${bench_out}/bench-pinned
-  ARGS "bench${pinned_args}|--out|${bench_out}/bench-pinned|--compare|${HART_PINNED_COUNTERS}"
-  STDOUT "${compared}, 0 counter regression.*, 0 case.s. only in old, 0 only in new" TIMEOUT 300)
+  hart_add_bench_test(pinned_${name}_counters CLEAN_DIR ${bench_out}/bench-pinned-${name}
+    ARGS "bench${pinned_args}|--out|${bench_out}/bench-pinned-${name}|--compare|${file}"
+    STDOUT "${compared}, 0 counter regression.*, 0 case.s. only in old, 0 only in new" TIMEOUT 300)
+endfunction()
+hart_add_pinned_counters_test(paper ${HART_PINNED_COUNTERS})
+hart_add_pinned_counters_test(tiled ${CMAKE_CURRENT_SOURCE_DIR}/pinned/tiled_counters.json)
 
 add_custom_target(update-pinned-counters
   COMMAND ${CMAKE_SOURCE_DIR}/tools/update-pinned-counters.sh ${CMAKE_BINARY_DIR}

@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
-# Re-records tests/pinned/paper_counters.json: the paper suite's counters at 200x200, the work the
-# bench.pinned_paper_counters test holds every change to. Run it through
-# `cmake --build BUILD --target update-pinned-counters` (or directly: tools/update-pinned-counters.sh BUILD),
-# read the diff, and commit it with a message that says why the work changed.
+# Re-records the counters that bench.pinned_* tests hold every change to, at 200x200:
+#   tests/pinned/paper_counters.json  the paper suite (its default configurations, fragment path);
+#   tests/pinned/tiled_counters.json  the scaling suite's walls of 16 to 10^5 objects on the tiled
+#                                     path with both BVH kinds (the list pass's walk and the rays).
+# Run it through `cmake --build BUILD --target update-pinned-counters` (or directly:
+# tools/update-pinned-counters.sh BUILD), read the diff, and commit it with a message that says
+# why the work changed.
 set -euo pipefail
 build=${1:?usage: tools/update-pinned-counters.sh BUILD_DIR}
 root=$(cd "$(dirname "$0")/.." && pwd)
-pinned=$root/tests/pinned/paper_counters.json
-# Counters do not depend on frame counts or timing; one frame per case keeps the test short.
-# tests/bench_tests.cmake runs the test with the bench_args recorded in the file.
-bench_args=(--suite paper --width 200 --height 200 --frames 1 --warmup 0)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-"$build/hart" bench "${bench_args[@]}" --out "$out" --validation
-python3 - "$out/results.json" "$pinned" "${bench_args[@]}" <<'PY'
+
+# pin FILE BENCH_ARGS...: runs hart bench with BENCH_ARGS and writes their counters to FILE.
+# Counters do not depend on frame counts or timing; one frame per case keeps the tests short.
+# tests/bench_tests.cmake runs each test with the bench_args recorded in its file.
+pin() {
+    local pinned=$1
+    shift
+    rm -rf "$out/run"
+    "$build/hart" bench "$@" --out "$out/run" --validation
+    python3 - "$out/run/results.json" "$pinned" "$@" <<'PY'
 import json, sys
 results_path, pinned_path, *bench_args = sys.argv[1:]
 results = json.load(open(results_path))
@@ -29,3 +36,8 @@ with open(pinned_path, "w") as f:
     f.write('{\n "run": ' + json.dumps(pinned_run, indent=1).replace("\n", "\n ") + ',\n "cases": [\n' + lines + "\n ]\n}\n")
 print(f"updated {pinned_path}: {len(cases)} cases")
 PY
+}
+
+frame=(--width 200 --height 200 --frames 1 --warmup 0)
+pin "$root/tests/pinned/paper_counters.json" --suite paper "${frame[@]}"
+pin "$root/tests/pinned/tiled_counters.json" --suite scaling --configs "bvh=box,sphere traversal=ray path=tiled" "${frame[@]}"
