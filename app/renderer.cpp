@@ -170,7 +170,7 @@ void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pi
             cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *tileListPipeline);
             cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
             const std::uint32_t tileColumns = groups(width, gpu::kTileListTileSize), tileRows = groups(rows, gpu::kTileListTileSize);
-            cmd.dispatch(groups(tileColumns, gpu::kTileListGroupSize), groups(tileRows, gpu::kTileListGroupSize), 1);
+            cmd.dispatch(groups(tileColumns, gpu::kTileListGroupWidth), groups(tileRows, gpu::kTileListGroupHeight), 1);
             storageBarrier(vk::AccessFlagBits2::eShaderStorageWrite, vk::AccessFlagBits2::eShaderStorageRead);
         }
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);

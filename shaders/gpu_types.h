@@ -70,9 +70,13 @@ HART_CONST(uint, kTiledBlockSize, 16u);
 // Pixels per side of the patch one tile list serves (a quarter of a kTraceTileSize^2 tile).
 HART_CONST(uint, kTileListPatchSize, 4u);
 // Pixels per side of the tile (2x2 patches) one invocation of the tiled path's list pass
-// (tile_lists.comp) lists, and tiles per side of its workgroup.
+// (tile_lists.comp) lists, and its workgroup in tiles: 32 invocations, a whole SIMD group on most
+// GPUs, four of lavapipe's; smaller groups than the 64 of the earlier per-patch pass, since a
+// tile's invocation does four patches' work and the views that overflow many lists concentrate
+// it in a few workgroups (README, "The list pass per tile").
 HART_CONST(uint, kTileListTileSize, 8u);
-HART_CONST(uint, kTileListGroupSize, 4u);
+HART_CONST(uint, kTileListGroupWidth, 8u);
+HART_CONST(uint, kTileListGroupHeight, 4u);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);

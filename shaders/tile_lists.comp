@@ -11,10 +11,13 @@
 // one invocation lists a whole tile's four patches: it walks the BVH once, by the tile's frustum,
 // and tests each leaf and object it reaches against the four patches' frusta at once (they share
 // their planes), so that the walk's upper levels and every object's load are paid once per tile,
-// not per patch; each patch's list is what a walk of its own would have listed. A separate
-// dispatch, not a pre-pass in the trace workgroup's shared memory: the builders run at the full
-// SIMD width instead of 4 of 64 invocations, and the trace shader needs no workgroup barrier,
-// which lavapipe runs as a coroutine switch of every invocation (README, "Scaling").
+// not per patch. A node is entered while its bound reaches the frustum of a patch whose list has
+// not overflowed, so where node bounds nest (the binned builder's) each patch's list, and whether
+// it overflows, is what a walk of its own would have given; the paper builder's bounds need not
+// nest, and there a patch may overflow at a leaf that its own walk would have culled higher up.
+// A separate dispatch, not a pre-pass in the trace workgroup's shared memory: the builders run
+// whole SIMD groups instead of 4 of 64 invocations, and the trace shader needs no workgroup
+// barrier, which lavapipe runs as a coroutine switch of every invocation (README, "Scaling").
 
 #include "gpu_types.h"
 #include "frame_push.glsl"
@@ -22,7 +25,7 @@
 #include "bvh_traversal.glsl"
 #include "tile_lists.glsl"
 
-layout(local_size_x = kTileListGroupSize, local_size_y = kTileListGroupSize) in;
+layout(local_size_x = kTileListGroupWidth, local_size_y = kTileListGroupHeight) in;
 
 layout(std430, set = 0, binding = kBindingTileLists) writeonly buffer TileListBuffer { GpuTileList tileLists[]; };
 
@@ -100,9 +103,6 @@ uint patchBits(PlaneSpans s, uint patches) {
     return bits & patches;
 }
 
-// Whether the bound lies wholly outside one of the tile's outer planes.
-bool outsideTile(PlaneSpans s) { return s.column[0].y < 0.0 || s.column[2].x > 0.0 || s.row[0].y < 0.0 || s.row[2].x > 0.0; }
-
 // Node n's bound, grown by pad, across the tile's planes.
 PlaneSpans nodeSpans(uint n, TileFrustum f, vec3 origin, float pad) {
     if (kBvhNodeBound == kBvhSphere) return sphereSpans(f, origin, nodes[n].boundA.xyz, nodes[n].boundA.w + pad);
@@ -175,7 +175,9 @@ void main() {
             PlaneSpans spans = nodeSpans(n, f, origin, pad);
             uvec4 link = nodes[n].link;
             if (link.y == 0u) {
-                n = outsideTile(spans) ? link.z : n + 1u;
+                // By the patches, not the tile's outer planes: those also pass bounds behind the
+                // camera that no patch's frustum reaches (its planes meet at the camera).
+                n = patchBits(spans, patches & ~g_overflowed) == 0u ? link.z : n + 1u;
                 continue;
             }
             n = link.z;

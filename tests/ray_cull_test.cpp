@@ -104,8 +104,7 @@ bool isTileListBuilder(std::size_t pixel, std::uint32_t width) {
     return pixel % width % gpu::kTileListTileSize == 0u && pixel / width % gpu::kTileListTileSize == 0u;
 }
 
-// The tiled compute path: rays gather from their 4x4 patch's entries of their 8x8 tile's list,
-// not the BVH. Same
+// The tiled compute path: rays gather from their 4x4 patch's frustum list, not the BVH. Same
 // hits and hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles
 // (the size is not a multiple of 8); the rays open no BVH node and test fewer bounds.
 TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
@@ -186,7 +185,7 @@ TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
     EXPECT_EQ(std::memcmp(compute.data(), tiled.data(), compute.size() * sizeof(gpu::PixelCost)), 0);
 }
 
-// A tile whose patches' frusta touch more objects than kTileListSize falls back to each ray's own
+// A patch whose frustum touches more objects than kTileListSize falls back to each ray's own
 // traversal, and still hits the same: 400 spheres in a column of 16 layers straight ahead.
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
     Scene scene = sphereScene(1.0f, 8.0f);
