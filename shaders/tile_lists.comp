@@ -172,18 +172,18 @@ void main() {
         uint last = nodes[0].link.z;
         for (uint n = 0u; n < last && g_overflowed != patches;) {
             g_nodesVisited += 1u;
-            PlaneSpans spans = nodeSpans(n, f, origin, pad);
+            // The patches with room whose frusta reach the node: by the patches, not the tile's
+            // outer planes, which also pass bounds behind the camera that no patch's frustum
+            // reaches (its planes meet at the camera).
+            uint reached = patchBits(nodeSpans(n, f, origin, pad), patches & ~g_overflowed);
             uvec4 link = nodes[n].link;
             if (link.y == 0u) {
-                // By the patches, not the tile's outer planes: those also pass bounds behind the
-                // camera that no patch's frustum reaches (its planes meet at the camera).
-                n = patchBits(spans, patches & ~g_overflowed) == 0u ? link.z : n + 1u;
+                n = reached == 0u ? link.z : n + 1u;
                 continue;
             }
             n = link.z;
-            // The patches whose frusta reach the leaf; one that the leaf's objects could take past
-            // its list's size overflows, as a walk of its own would have decided there.
-            uint reached = patchBits(spans, patches) & ~g_overflowed;
+            // A patch that the leaf's objects could take past its list's size overflows, as a walk
+            // of its own would have decided there.
             [[unroll]] for (uint p = 0u; p < 4u; ++p) {
                 if ((reached & (1u << p)) != 0u && g_count[p] + link.y > kTileListSize) g_overflowed |= 1u << p;
             }
