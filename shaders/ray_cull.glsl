@@ -23,16 +23,6 @@ float g_cullClear[kRayCullListSize];
 float g_cullExit[kRayCullListSize];
 uint g_cullCount = 0u;
 
-// The tiled compute path lists (tile_lists.comp), once per 4x4 patch of pixels, every object whose
-// bounds the patch's frustum touches; its rays then gather from that list (trace.comp) instead of
-// the BVH or the whole scene. tileListObject(k) is the list's k-th object, tileListSphere(k) its world
-// bounding sphere grown by more than the pad objectInterval grows bounds by, plus rounding slack;
-// the fragment shader defines both but never calls them.
-uint tileListObject(uint k);
-vec4 tileListSphere(uint k);
-bool g_useTileList = false;
-uint g_tileListCount = 0u;
-
 // The BVH nodes not yet opened, each with the t at which the ray enters it. Every object not yet
 // in the list lies in one of them, so the list holds every object entered before the smallest
 // of those t (the horizon).
@@ -115,26 +105,11 @@ void considerCandidate(uint i, vec2 span, float t, float tMax, inout float horiz
     g_cullExit[farthest] = span.y;
 }
 
-// The tiled path's gather when the lanes can share their loads of one list (trace.comp): the
-// same candidates, in the same order, as the loop below. False, doing nothing, when they cannot.
-bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon);
-
-// Without a BVH (or from a tile list): every object's interval from t on. Returns the horizon.
+// Without a BVH: every object's interval from t on. Returns the horizon.
 float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint objectCount, float pad) {
     g_cullCount = 0u;
     float horizon = kNoEntry;
-    if (g_useTileList && gatherSharedTileList(origin, direction, t, tMax, pad, horizon)) return horizon;
-    for (uint k = 0u; k < objectCount; ++k) {
-        uint i = k;
-        if (g_useTileList) {
-            // Most of a patch's list misses any one ray: rejected by the listed sphere alone.
-            vec4 sphere = tileListSphere(k);
-            g_boundEvals += 1u;
-            if (!rayPassesSphere(origin, direction, sphere.xyz, sphere.w, t, tMax)) continue;
-            i = tileListObject(k);
-        }
-        considerCandidate(i, objectInterval(i, origin, direction, pad), t, tMax, horizon);
-    }
+    for (uint i = 0u; i < objectCount; ++i) considerCandidate(i, objectInterval(i, origin, direction, pad), t, tMax, horizon);
     return horizon;
 }
 
@@ -224,22 +199,18 @@ MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float max
     float t = 0.0;
     float horizon;
     g_cullCount = 0u;
-    // A tile list replaces the BVH and the scene as the place objects are gathered from; the
-    // overflow fallback below still takes the full scene distance, through the BVH if there is one.
-    bool gatherThroughBvh = throughBvh && !g_useTileList;
-    uint gatherCount = g_useTileList ? g_tileListCount : objectCount;
-    if (gatherThroughBvh) {
+    if (throughBvh) {
         g_cullTop = 0u;
         pushNodeIfReached(0u, origin, direction, safeInverse(direction), t, maxDistance, hitEpsilon);
         horizon = stackHorizon();
     } else {
-        horizon = gatherAllObjects(origin, direction, t, maxDistance, gatherCount, hitEpsilon);
+        horizon = gatherAllObjects(origin, direction, t, maxDistance, objectCount, hitEpsilon);
     }
     uint steps = 0u;
     while (steps < maxSteps) {
         if (horizon <= t) {
-            horizon = gatherThroughBvh ? openNodesUpTo(t, origin, direction, maxDistance, hitEpsilon)
-                                       : gatherAllObjects(origin, direction, t, maxDistance, gatherCount, hitEpsilon);
+            horizon = throughBvh ? openNodesUpTo(t, origin, direction, maxDistance, hitEpsilon)
+                                 : gatherAllObjects(origin, direction, t, maxDistance, objectCount, hitEpsilon);
         }
         if (t > maxDistance || (g_cullCount == 0u && horizon >= kNoEntry)) return MarchResult(t, steps, 0u, kNoObject);
         ++steps;

@@ -7,14 +7,15 @@
 // GPUs with few units that run fragment shaders (data-centre parts) this path can use the whole
 // chip. Untiled, one invocation per pixel, kTraceTileSize^2 pixels per workgroup.
 //
-// The tiled variant (kTileCull, with ray culling) gathers each ray's objects from the list that
-// tile_lists.comp built for its 4x4 patch of pixels, each object with a world bounding sphere,
-// so that a ray rejects most entries without reading the object's own bounds. A workgroup serves
-// a kTiledBlockSize^2 block, several pixels per invocation (traceTiled).
+// The tiled variant (kTileCull, with ray culling) marches each ray through the objects of the
+// list that tile_lists.comp built for its 4x4 patch of pixels (list_march.glsl), each object with
+// a world bounding sphere, so that a ray rejects most entries without reading the object's own
+// bounds. A workgroup serves a kTiledBlockSize^2 block, several pixels per invocation (traceTiled).
 
 #include "gpu_types.h"
 #include "trace_pixel.glsl"
 #include "tile_lists.glsl"
+#include "list_march.glsl"
 
 layout(local_size_x = kTraceTileSize, local_size_y = kTraceTileSize) in;
 
@@ -23,44 +24,8 @@ layout(constant_id = 4) const bool kTileCull = false;
 layout(set = 0, binding = kBindingTraceImage, rgba8) uniform writeonly image2D traceImage;
 layout(std430, set = 0, binding = kBindingTileLists) readonly buffer TileListBuffer { GpuTileList tileLists[]; };
 
-uint g_tileList = 0u; // the list of the pixel being traced
 uint tileListObject(uint k) { return tileLists[g_tileList].objects[k]; }
 vec4 tileListSphere(uint k) { return tileLists[g_tileList].spheres[k]; }
-
-// When every lane of the subgroup is tracing a ray of the same patch (8-lane groups on a 4x4
-// patch, trace.comp's pixel order), lane r fetches entry base + r of the list and its object's
-// bounds, and every lane tests its own ray against each fetched entry in turn, broadcast from its
-// fetcher. On lavapipe every load a lane makes is a gather of its own, a broadcast a register
-// move, so the list is read once per subgroup instead of once per lane. Each lane still tests
-// entries in list order and takes the same candidates (considerCandidate) as gatherAllObjects.
-bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon) {
-    uint lanes = gl_SubgroupSize;
-    // A patch is 16 consecutive invocations: wider subgroups always span several lists.
-    if (lanes > kTileListPatchSize * kTileListPatchSize) return false;
-    if (subgroupBallotBitCount(subgroupBallot(true)) != lanes || !subgroupAllEqual(g_tileList)) return false;
-    uint count = g_tileListCount;
-    for (uint base = 0u; base < count; base += lanes) {
-        uint k = base + gl_SubgroupInvocationID;
-        bool fetched = k < count;
-        vec4 fetchedSphere = fetched ? tileListSphere(k) : vec4(0.0);
-        uint fetchedObject = fetched ? tileListObject(k) : 0u;
-        ObjectBounds fetchedBounds = loadObjectBounds(fetchedObject);
-        uint entries = min(lanes, count - base);
-        for (uint r = 0u; r < entries; ++r) {
-            vec4 sphere = subgroupBroadcast(fetchedSphere, r);
-            g_boundEvals += 1u;
-            bool reaches = rayPassesSphere(origin, direction, sphere.xyz, sphere.w, t, tMax);
-            if (!subgroupAny(reaches)) continue;
-            uint i = subgroupBroadcast(fetchedObject, r);
-            ObjectBounds b = ObjectBounds(subgroupBroadcast(fetchedBounds.worldToObject0, r), subgroupBroadcast(fetchedBounds.worldToObject1, r),
-                                          subgroupBroadcast(fetchedBounds.worldToObject2, r), subgroupBroadcast(fetchedBounds.sphere, r),
-                                          subgroupBroadcast(fetchedBounds.boxCentre, r), subgroupBroadcast(fetchedBounds.boxHalf, r),
-                                          subgroupBroadcast(fetchedBounds.scale, r));
-            if (reaches) considerCandidate(i, boundsInterval(b, origin, direction, pad), t, tMax, horizon);
-        }
-    }
-    return true;
-}
 
 // Points the tile-list accessors at pixel's list; the list pass's work lands on the first pixel
 // of its 8x8 tile (only the tile's first patch's header counts it), so that per-frame sums stay true.

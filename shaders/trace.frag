@@ -7,9 +7,11 @@
 
 layout(location = 0) out vec4 outColor;
 
-uint tileListObject(uint k) { return k; } // no tile lists in the fragment path
-vec4 tileListSphere(uint k) { return vec4(0.0); }
-bool gatherSharedTileList(vec3 origin, vec3 direction, float t, float tMax, float pad, inout float horizon) { return false; }
+// No tile lists in the fragment path.
+bool marchFromTileList(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, out MarchResult result) {
+    result = MarchResult(0.0, 0u, 0u, kNoObject);
+    return false;
+}
 
 void main() {
     outColor = tracePixel(uvec2(gl_FragCoord.xy));

@@ -15,15 +15,23 @@ layout(std430, set = 0, binding = kBindingPixelCosts) writeonly buffer PixelCost
 #include "ray_cull.glsl"
 #include "shading.glsl"
 
+// The tiled path's march from its patch's object list (list_march.glsl, defined by trace.comp);
+// false where the pixel has no list, and the other paths define it so.
+bool marchFromTileList(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, out MarchResult result);
+
 // pixel: integer coordinates, y = 0 at the top.
 vec4 tracePixel(uvec2 pixel) {
     vec3 origin = frame.cameraOrigin.xyz;
     vec3 direction = cameraRayDirection(frame, vec2(pixel) + 0.5);
     uint objectCount = frame.sizes.z;
     float boundThreshold = frame.march.z;
-    MarchResult result = kTraversal == kTraversalRay
-        ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
-        : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, frame.march.w);
+    MarchResult result;
+    bool listed = kTraversal == kTraversalRay && marchFromTileList(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, result);
+    if (!listed) {
+        result = kTraversal == kTraversalRay
+            ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
+            : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, frame.march.w);
+    }
     uint marchSdfEvals = g_sdfEvals;
     uint marchSdfWork = g_sdfWork;
     uint marchBoundEvals = g_boundEvals;
