@@ -104,7 +104,7 @@ bool isTileListBuilder(std::size_t pixel, std::uint32_t width) {
     return pixel % width % gpu::kTileListTileSize == 0u && pixel / width % gpu::kTileListTileSize == 0u;
 }
 
-// The tiled compute path: rays gather from their 4x4 patch's frustum list, not the BVH. Same
+// The tiled compute path: rays march the objects of their 4x4 patch's frustum list, not the BVH. Same
 // hits and hit objects as each ray's own traversal, with and without a BVH, on partial edge tiles
 // (the size is not a multiple of 8); the rays open no BVH node and test fewer bounds.
 TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
@@ -216,7 +216,7 @@ TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
 }
 
 // More overlapping bounds around one t than the candidate list holds: the step falls back to
-// the full scene distance and still finds the same surface.
+// the full scene distance and still finds the same surface (the tiled path needs no fallback).
 TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
     Scene scene = sphereScene(1.0f, 6.0f);
     scene.objects.clear();
@@ -237,6 +237,11 @@ TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
         std::uint32_t mostEvals = 0;
         for (const gpu::PixelCost& c : culled) mostEvals = std::max(mostEvals, c.sdfEvals);
         EXPECT_GT(mostEvals, 2 * gpu::kRayCullListSize) << "bvh " << bvhKindName(bvh);
+        // The tiled path marches its patch's listed objects one at a time (list_march.glsl): no
+        // candidate list, so no fallback, and the same surface.
+        const auto tiled = render(scene, bvh, Traversal::Ray, kSize, TracePath::Tiled);
+        EXPECT_LE(hitMismatches(brute, tiled), 8u) << "bvh " << bvhKindName(bvh) << ", tiled";
+        EXPECT_EQ(summarizeCosts(tiled, kSize).stepLimitPixels, 0u);
     }
 }
 
