@@ -2,9 +2,11 @@
 // SDF evaluations for rays that miss every bound, and the fallbacks (a full candidate list,
 // a camera inside an object, the step limit) behave as the plain march does.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -146,32 +148,63 @@ TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
     }
 }
 
+// Columns of 400 spheres in 16 layers straight ahead, at each of the given heights: the patches
+// that see a column touch more objects than kTileListSize. Aligned: each layer of a column seen
+// through the same pixels (its offsets from the view axis and its radius grow with its distance
+// from the camera, 8 units in front of the first layer), so that columns off the axis overflow too.
+Scene sphereColumnScene(std::initializer_list<float> heights, bool aligned) {
+    Scene scene = sphereScene(1.0f, 8.0f);
+    scene.objects.clear();
+    for (const float height : heights) {
+        for (std::uint32_t i = 0; i < 400; ++i) {
+            const float z = -0.3f * float(i / 25), grow = aligned ? (8.0f - z) / 8.0f : 1.0f;
+            const float x = 0.1f * float(i % 5) - 0.2f, y = height + 0.1f * float(i / 5 % 5) - 0.2f;
+            scene.objects.push_back({.type = PrimitiveType::Sphere, .params = {0.04f * grow}, .position = {x * grow, y * grow, z},
+                                     .color = {1, 1, 0}});
+        }
+    }
+    return scene;
+}
+
 // The tiled path traces in bands of rows when the image's lists would not fit the list buffer's
 // budget (tile_bands.h): the same image and the same counters, pixel for pixel, as one band, here
 // with a budget so small that every band is one row of trace workgroups, on an image whose sides
-// are not multiples of the tile or patch size.
+// are not multiples of the tile or patch size. In the second scene the patches that see its three
+// columns overflow, and the overflow pass traces them in the bands that hold them.
 TEST_F(RayCullTest, TiledPathInBandsTracesWhatOneBandTraces) {
     constexpr std::uint32_t kWidth = 101, kHeight = 203;
-    const Scene scene = randomScene({.count = 300, .seed = 3, .layout = RandomSceneOptions::Layout::Wall});
-    AccelerationOptions options;
-    options.bvh = BvhKind::Box;
-    options.traversal = Traversal::Ray;
-    const PreparedScene prepared = prepareScene(scene, options, gpu);
-    const TraceVariant variant{.recordCost = true, .traversal = prepared.traversal, .path = TracePath::Tiled};
-    ASSERT_EQ(planTileBands(kWidth, kHeight, kTileListBudgetBytes).count, 1u);
-    ASSERT_EQ(planTileBands(kWidth, kHeight, 1).count, (kHeight + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize);
-    Renderer oneBand(gpu, prepared.scene, prepared.bounds, &*prepared.bvh);
-    Renderer banded(gpu, prepared.scene, prepared.bounds, &*prepared.bvh, 1);
-    const FrameResult expected = oneBand.render(scene.cameras.front(), kWidth, kHeight, variant);
-    const FrameResult actual = banded.render(scene.cameras.front(), kWidth, kHeight, variant);
-    EXPECT_GT(summarizeCosts(expected.costs, kWidth).hitPixels, 1000u);
-    EXPECT_EQ(actual.image.pixels, expected.image.pixels);
-    ASSERT_EQ(actual.costs.size(), expected.costs.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < expected.costs.size(); ++i) {
-        differing += std::memcmp(&actual.costs[i], &expected.costs[i], sizeof(gpu::PixelCost)) != 0;
+    const std::array scenes{randomScene({.count = 300, .seed = 3, .layout = RandomSceneOptions::Layout::Wall}),
+                             sphereColumnScene({-2.0f, 0.0f, 2.0f}, true)};
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+        SCOPED_TRACE("scene " + std::to_string(s));
+        AccelerationOptions options;
+        options.bvh = BvhKind::Box;
+        options.traversal = Traversal::Ray;
+        const PreparedScene prepared = prepareScene(scenes[s], options, gpu);
+        const TraceVariant variant{.recordCost = true, .traversal = prepared.traversal, .path = TracePath::Tiled};
+        ASSERT_EQ(planTileBands(kWidth, kHeight, kTileListBudgetBytes).count, 1u);
+        ASSERT_EQ(planTileBands(kWidth, kHeight, 1).count, (kHeight + gpu::kTraceTileSize - 1) / gpu::kTraceTileSize);
+        Renderer oneBand(gpu, prepared.scene, prepared.bounds, &*prepared.bvh);
+        Renderer banded(gpu, prepared.scene, prepared.bounds, &*prepared.bvh, 1);
+        const FrameResult expected = oneBand.render(scenes[s].cameras.front(), kWidth, kHeight, variant);
+        const FrameResult actual = banded.render(scenes[s].cameras.front(), kWidth, kHeight, variant);
+        EXPECT_GT(summarizeCosts(expected.costs, kWidth).hitPixels, 100u);
+        EXPECT_EQ(actual.image.pixels, expected.image.pixels);
+        ASSERT_EQ(actual.costs.size(), expected.costs.size());
+        std::size_t differing = 0, ownTraversals = 0;
+        for (std::size_t i = 0; i < expected.costs.size(); ++i) {
+            differing += std::memcmp(&actual.costs[i], &expected.costs[i], sizeof(gpu::PixelCost)) != 0;
+            ownTraversals += !isTileListBuilder(i, kWidth) && actual.costs[i].nodesVisited > 0;
+        }
+        EXPECT_EQ(differing, 0u);
+        // Only a ray of an overflowed patch opens BVH nodes itself: the 16 of each column's
+        // patch, less the one whose counters also hold its tile's list pass.
+        if (s == 1) {
+            EXPECT_GE(ownTraversals, 3u * 15u);
+        } else {
+            EXPECT_EQ(ownTraversals, 0u);
+        }
     }
-    EXPECT_EQ(differing, 0u);
 }
 
 // hart-demo can ask for the tiled path with a traversal other than ray culling: it traces as the
@@ -186,14 +219,9 @@ TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
 }
 
 // A patch whose frustum touches more objects than kTileListSize falls back to each ray's own
-// traversal, and still hits the same: 400 spheres in a column of 16 layers straight ahead.
+// traversal (the overflow pass), and still hits the same.
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
-    Scene scene = sphereScene(1.0f, 8.0f);
-    scene.objects.clear();
-    for (std::uint32_t i = 0; i < 400; ++i) {
-        const float x = 0.1f * float(i % 5) - 0.2f, y = 0.1f * float(i / 5 % 5) - 0.2f, z = -0.3f * float(i / 25);
-        scene.objects.push_back({.type = PrimitiveType::Sphere, .params = {0.04f}, .position = {x, y, z}, .color = {1, 1, 0}});
-    }
+    const Scene scene = sphereColumnScene({0.0f}, false);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
         SCOPED_TRACE(std::string("bvh ") + bvhKindName(bvh));
         const auto own = render(scene, bvh, Traversal::Ray, kSize);
