@@ -18,10 +18,8 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
     buffers = createSceneBuffers(gpu, scene, bounds, bvh);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
     emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
-    emptyOverflowPatches = createDeviceBuffer(gpu, gpu::kOverflowPatchesOffset + sizeof(std::uint32_t), vk::BufferUsageFlagBits::eStorageBuffer,
-                                              "an empty overflow patch buffer");
 
-    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 10},
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 8},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
@@ -56,17 +54,10 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
 }
 
 void Renderer::writeTileListDescriptor(const vk::raii::DescriptorSet& set) const {
-    const bool made = tileBands.count > 0;
-    const vk::DescriptorBufferInfo listInfo{.buffer = *(made ? tileLists : emptyTileLists).buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-    const vk::DescriptorBufferInfo overflowInfo{.buffer = *(made ? overflowPatches : emptyOverflowPatches).buffer, .offset = 0,
-                                                .range = VK_WHOLE_SIZE};
-    const std::array writes{
-        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingTileLists, .descriptorCount = 1,
-                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &listInfo},
-        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingOverflowPatches, .descriptorCount = 1,
-                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &overflowInfo},
-    };
-    gpu.device.updateDescriptorSets(writes, {});
+    const GpuBuffer& lists = tileBands.count > 0 ? tileLists : emptyTileLists;
+    const vk::DescriptorBufferInfo info{.buffer = *lists.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    gpu.device.updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingTileLists, .descriptorCount = 1,
+                                                           .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &info}, {});
 }
 
 void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
@@ -83,13 +74,7 @@ void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
     writeTileListDescriptor(plainSet);
     writeTileListDescriptor(costSet);
     tileLists = GpuBuffer{};
-    overflowPatches = GpuBuffer{};
     tileLists = createDeviceBuffer(gpu, bands.bufferBytes, vk::BufferUsageFlagBits::eStorageBuffer, "the tile list buffer");
-    // One index per patch of a band, all of which may overflow, after the dispatch command.
-    overflowPatches = createDeviceBuffer(gpu, gpu::kOverflowPatchesOffset + bands.bufferBytes / sizeof(gpu::GpuTileList) * sizeof(std::uint32_t),
-                                         vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
-                                             vk::BufferUsageFlagBits::eTransferDst,
-                                         "the overflow patch buffer");
     tileBands = bands;
     writeTileListDescriptor(plainSet);
     writeTileListDescriptor(costSet);
@@ -127,25 +112,15 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
     return it->second;
 }
 
-const vk::raii::Pipeline& Renderer::overflowPipeline(const TraceVariant& requested) {
-    TraceVariant variant = requested;
-    variant.bvhNodeBound = buffers.bvhNodeBound;
-    auto it = overflowPipelines.find(variant);
-    if (it == overflowPipelines.end()) {
-        it = overflowPipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant, true)).first;
-    }
-    return it->second;
-}
-
-void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::Pipeline* overflowPipe,
-                      const vk::raii::DescriptorSet& set, gpu::FrameParams frame, const TraceVariant& variant) const {
+void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
+                      gpu::FrameParams frame, const TraceVariant& variant) const {
     const vk::Extent2D extent{target->width, target->height};
     timestamps.recordStart(cmd);
     if (isComputePath(variant.path)) {
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eTopOfPipe, {},
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout.pipelineLayout, 0, *set, {});
-        recordCompute(cmd, pipe, overflowPipe, frame);
+        recordCompute(cmd, pipe, frame, usesTileLists(variant));
         timestamps.recordEnd(cmd);
         recordImageBarrier(cmd, *target->image, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                      vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
@@ -175,53 +150,34 @@ void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, con
     recordReadback(cmd, vk::PipelineStageFlagBits2::eFragmentShader);
 }
 
-// The compute paths, band by band (one band of the whole image untiled). The tiled path
-// (overflowPipe set): the list pass writes the band's lists and appends the patches whose lists
-// overflowed, the trace pass reads the lists, the overflow pass traces the appended patches (an
-// indirect dispatch, one workgroup per patch), and the next band's list pass waits for those reads
-// before overwriting them.
-void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::Pipeline* overflowPipe,
-                             gpu::FrameParams frame) const {
-    const bool tiled = overflowPipe != nullptr;
+// The compute paths, band by band (one band of the whole image untiled): the tiled path's list
+// pass writes the band's lists, its trace pass reads them, and the next band's list pass waits
+// for those reads before overwriting them.
+void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, bool tiled) const {
     const std::uint32_t width = target->width, height = target->height;
     const std::uint32_t rowsPerBand = tiled ? tileBands.rowsPerBand : height;
     const auto groups = [](std::uint32_t n, std::uint32_t perGroup) { return (n + perGroup - 1) / perGroup; };
-    using Stage = vk::PipelineStageFlagBits2;
-    using Access = vk::AccessFlagBits2;
-    const auto barrier = [&](vk::PipelineStageFlags2 srcStages, vk::AccessFlags2 src, vk::PipelineStageFlags2 dstStages, vk::AccessFlags2 dst) {
-        const vk::MemoryBarrier2 memory{.srcStageMask = srcStages, .srcAccessMask = src, .dstStageMask = dstStages, .dstAccessMask = dst};
-        cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &memory});
+    const auto storageBarrier = [&](vk::AccessFlags2 src, vk::AccessFlags2 dst) {
+        const vk::MemoryBarrier2 barrier{.srcStageMask = vk::PipelineStageFlagBits2::eComputeShader, .srcAccessMask = src,
+                                         .dstStageMask = vk::PipelineStageFlagBits2::eComputeShader, .dstAccessMask = dst};
+        cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &barrier});
     };
-    // The overflow buffer's dispatch before any patch is appended: x = 0 workgroups, y = z = 1.
-    const std::array<std::uint32_t, 4> noOverflow{0u, 1u, 1u, 0u};
-    static_assert(sizeof(noOverflow) == gpu::kOverflowPatchesOffset);
     for (std::uint32_t first = 0; first < height; first += rowsPerBand) {
         const std::uint32_t rows = std::min(rowsPerBand, height - first);
         frame.band = glm::uvec4(first, first + rows, 0, 0);
         if (tiled) {
-            // The previous band's passes (or frame's, already waited on) read the lists and the
-            // overflow buffer that this band's list pass and reset overwrite.
-            barrier(Stage::eComputeShader | Stage::eDrawIndirect, Access::eShaderStorageRead | Access::eIndirectCommandRead,
-                    Stage::eComputeShader | Stage::eAllTransfer, Access::eShaderStorageWrite | Access::eTransferWrite);
-            cmd.updateBuffer(*overflowPatches.buffer, 0, sizeof(noOverflow), noOverflow.data());
-            barrier(Stage::eAllTransfer, Access::eTransferWrite, Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite);
+            if (first > 0) storageBarrier(vk::AccessFlagBits2::eShaderStorageRead, vk::AccessFlagBits2::eShaderStorageWrite);
             cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *tileListPipeline);
             cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
             const std::uint32_t tileColumns = groups(width, gpu::kTileListTileSize), tileRows = groups(rows, gpu::kTileListTileSize);
             cmd.dispatch(groups(tileColumns, gpu::kTileListGroupWidth), groups(tileRows, gpu::kTileListGroupHeight), 1);
-            barrier(Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader | Stage::eDrawIndirect,
-                    Access::eShaderStorageRead | Access::eIndirectCommandRead);
+            storageBarrier(vk::AccessFlagBits2::eShaderStorageWrite, vk::AccessFlagBits2::eShaderStorageRead);
         }
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipe);
         cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
         // Tiled: one workgroup per kTiledBlockSize^2 block, several pixels per invocation (trace.comp).
         const std::uint32_t pixelsPerGroup = tiled ? gpu::kTiledBlockSize : gpu::kTraceTileSize;
         cmd.dispatch(groups(width, pixelsPerGroup), groups(rows, pixelsPerGroup), 1);
-        if (tiled) {
-            cmd.bindPipeline(vk::PipelineBindPoint::eCompute, **overflowPipe);
-            cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
-            cmd.dispatchIndirect(*overflowPatches.buffer, 0);
-        }
     }
 }
 
@@ -239,12 +195,11 @@ FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uin
     prepareSize(width, height, variant.recordCost);
     if (usesTileLists(variant)) prepareTileLists(width, height);
     const vk::raii::Pipeline& pipe = pipeline(variant);
-    const vk::raii::Pipeline* overflowPipe = usesTileLists(variant) ? &overflowPipeline(variant) : nullptr;
     const gpu::FrameParams frame = makeFrameParams(scene, camera, width, height);
 
     commands.reset();
     commands.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-    record(*commands, pipe, overflowPipe, variant.recordCost ? costSet : plainSet, frame, variant);
+    record(*commands, pipe, variant.recordCost ? costSet : plainSet, frame, variant);
     commands.end();
 
     gpu.device.resetFences(*fence);

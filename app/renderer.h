@@ -63,14 +63,12 @@ public:
 
 private:
     const vk::raii::Pipeline& pipeline(const TraceVariant& variant);
-    const vk::raii::Pipeline& overflowPipeline(const TraceVariant& variant);
     void prepareTileLists(std::uint32_t width, std::uint32_t height);
     void writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costs) const;
     void writeTileListDescriptor(const vk::raii::DescriptorSet& set) const;
-    void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::Pipeline* overflowPipe,
-                const vk::raii::DescriptorSet& set, gpu::FrameParams frame, const TraceVariant& variant) const;
-    void recordCompute(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::Pipeline* overflowPipe,
-                       gpu::FrameParams frame) const;
+    void record(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
+                gpu::FrameParams frame, const TraceVariant& variant) const;
+    void recordCompute(vk::CommandBuffer commands, const vk::raii::Pipeline& pipe, gpu::FrameParams frame, bool tiled) const;
     void recordReadback(vk::CommandBuffer commands, vk::PipelineStageFlags2 costWriteStage) const;
 
     const GpuContext& gpu;
@@ -83,14 +81,11 @@ private:
     TileBands tileBands;                   // the bands tileLists was made for; count 0: none made
     GpuBuffer tileLists;                   // one band's lists
     GpuBuffer emptyTileLists;              // one list, bound until tileLists is made (and while it is remade)
-    GpuBuffer overflowPatches;             // one band's overflowed patches and their pass's dispatch (gpu_types.h)
-    GpuBuffer emptyOverflowPatches;        // bound with emptyTileLists
     vk::raii::Pipeline tileListPipeline = nullptr;
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet plainSet = nullptr;
     vk::raii::DescriptorSet costSet = nullptr;
     std::map<TraceVariant, vk::raii::Pipeline> pipelines;
-    std::map<TraceVariant, vk::raii::Pipeline> overflowPipelines; // the tiled variants' overflow passes
     std::unique_ptr<RenderTarget> target;
     GpuBuffer readback;
     GpuBuffer costs;

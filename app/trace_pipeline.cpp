@@ -31,8 +31,6 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTileLists, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
-        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingOverflowPatches, .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
     };
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
         .bindingCount = static_cast<std::uint32_t>(bindings.size()), .pBindings = bindings.data()});
@@ -43,25 +41,23 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
 }
 
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
-                                       const TraceVariant& variant, bool overflowPass) {
-    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl; 4 and 5 in trace.comp.
+                                       const TraceVariant& variant) {
+    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl; 4 in trace.comp.
     struct SpecData {
         std::uint32_t shading;
         vk::Bool32 recordCost;
         std::uint32_t traversal;
         std::uint32_t bvhNodeBound;
         vk::Bool32 tileCull;
-        vk::Bool32 overflowPass;
     } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
                      static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound,
-                     usesTileLists(variant) ? VK_TRUE : VK_FALSE, overflowPass ? VK_TRUE : VK_FALSE};
+                     usesTileLists(variant) ? VK_TRUE : VK_FALSE};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
         vk::SpecializationMapEntry{.constantID = 2, .offset = offsetof(SpecData, traversal), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 3, .offset = offsetof(SpecData, bvhNodeBound), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = 4, .offset = offsetof(SpecData, tileCull), .size = sizeof(vk::Bool32)},
-        vk::SpecializationMapEntry{.constantID = 5, .offset = offsetof(SpecData, overflowPass), .size = sizeof(vk::Bool32)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};

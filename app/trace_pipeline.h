@@ -57,10 +57,9 @@ struct TraceLayout {
 // The stages that see set 0 and the push constants.
 inline constexpr vk::ShaderStageFlags kTraceStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStageFlagBits::eCompute;
 
-// A graphics pipeline drawing into colorFormat, or for the compute paths a compute pipeline;
-// overflowPass: the tiled path's pass over the patches whose lists overflowed (trace.comp).
+// A graphics pipeline drawing into colorFormat, or for TracePath::Compute a compute pipeline.
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
-                                       const TraceVariant& variant, bool overflowPass = false);
+                                       const TraceVariant& variant);
 
 // The tiled path's list pass (tile_lists.comp) for BVH nodes of kind bvhNodeBound.
 vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound);

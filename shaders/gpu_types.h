@@ -62,7 +62,6 @@ HART_CONST(uint, kBindingPixelCosts, 1u);
 HART_CONST(uint, kBindingBvhNodes, 2u);
 HART_CONST(uint, kBindingTraceImage, 5u); // the compute path's output (storage image)
 HART_CONST(uint, kBindingTileLists, 6u);  // the tiled path's per-patch object lists (GpuTileList)
-HART_CONST(uint, kBindingOverflowPatches, 7u); // the band's patches whose lists overflowed (below)
 // Pixels per side of a compute-path workgroup.
 HART_CONST(uint, kTraceTileSize, 8u);
 // Pixels per side of the block one workgroup of the tiled path's trace pass serves
@@ -128,13 +127,6 @@ struct GpuTileList {
     uint objects[kTileListSize];    // object indices
     vec4 spheres[kTileListSize];    // each object's world bounding sphere, grown (see tile_lists.comp)
 };
-
-// The tiled path's overflow pass: tile_lists.comp appends, one uint each after a uvec4 header, the
-// band's patches whose lists overflowed (their GpuTileList index), and counts them in the header's
-// x, which with y = z = 1 is the VkDispatchIndirectCommand of the pass that traces them by ray
-// culling (trace.comp, kOverflowPass): one workgroup per patch, so that the tiled rays' shader
-// carries no ray-culling march (its presence alone cost them 15%: README, "Scaling").
-HART_CONST(uint, kOverflowPatchesOffset, 16u); // bytes before the first patch index
 
 // Deepest BVH the traversal stack holds (the builder's trees are far shallower).
 HART_CONST(uint, kBvhMaxDepth, 64u);

@@ -129,15 +129,13 @@ bool marchSharedTileList(vec3 origin, vec3 direction, float hitEpsilon, uint max
     return true;
 }
 
-// The march of a ray from its patch's list, in the tiled pass (kTileCull, trace.comp), which
-// traces only patches whose lists did not overflow; elsewhere (the overflow pass, the untiled
-// compute path) false, and the caller marches by ray culling instead. Being constant in each
-// pipeline, the tiled pass's shader holds no ray-culling march. Steps as the union march counts
-// them: one to reach the first entry where it is ahead of the camera, then one per evaluation;
-// the step limit applies to the evaluations.
+// The march of a ray from its patch's list; false where the pixel has none (not the tiled path,
+// or its patch's list overflowed), and the caller marches it by ray culling instead. Steps as the
+// union march counts them: one to reach the first entry where it is ahead of the camera, then one
+// per evaluation; the step limit applies to the evaluations.
 bool marchFromTileList(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, out MarchResult result) {
     result = MarchResult(0.0, 0u, 0u, kNoObject);
-    if (!kTileCull || kOverflowPass) return false;
+    if (!g_useTileList) return false;
     ListMarch m = ListMarch(maxDistance, false, 0u, kNoObject, 0u, kNoEntry);
     if (!marchSharedTileList(origin, direction, hitEpsilon, maxSteps, m)) {
         for (uint k = 0u; k < g_tileListCount; ++k) {

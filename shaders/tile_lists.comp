@@ -28,8 +28,6 @@
 layout(local_size_x = kTileListGroupWidth, local_size_y = kTileListGroupHeight) in;
 
 layout(std430, set = 0, binding = kBindingTileLists) writeonly buffer TileListBuffer { GpuTileList tileLists[]; };
-// The header's x is reset to 0 before each band's list pass (kOverflowPatchesOffset, gpu_types.h).
-layout(std430, set = 0, binding = kBindingOverflowPatches) buffer OverflowPatchBuffer { uvec4 overflowDispatch; uint overflowPatches[]; };
 
 // The frusta of a tile and of its 2x2 patches: through the camera, the planes that hold the rays
 // of the tile's pixel-column edges x0, x0 + 4, x0 + 8 and of its row edges (clipped to the image
@@ -204,14 +202,11 @@ void main() {
             if (bits != 0u) appendObject(i, bits, listedSphere(sphere, origin, pad));
         }
     }
-    // An overflowed list sends its rays to their own traversal (ray_cull.glsl), in the overflow
-    // pass that traces the patches listed here. The tile's work is counted once, in its first
-    // patch's header.
+    // An overflowed list sends its rays to their own traversal (ray_cull.glsl). The tile's work is
+    // counted once, in its first patch's header.
     [[unroll]] for (uint p = 0u; p < 4u; ++p) {
         if ((patches & (1u << p)) == 0u) continue;
-        bool overflowed = (g_overflowed & (1u << p)) != 0u;
-        if (overflowed) overflowPatches[atomicAdd(overflowDispatch.x, 1u)] = g_list[p];
-        uint count = overflowed ? kTileListSize + 1u : g_count[p];
+        uint count = (g_overflowed & (1u << p)) != 0u ? kTileListSize + 1u : g_count[p];
         tileLists[g_list[p]].header = p == 0u ? uvec4(count, g_nodesVisited, g_boundEvals, 0u) : uvec4(count, 0u, 0u, 0u);
     }
 }

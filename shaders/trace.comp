@@ -13,21 +13,16 @@
 // bounds. A workgroup serves a kTiledBlockSize^2 block, several pixels per invocation (traceTiled).
 
 #include "gpu_types.h"
-
-// The tiled path (with ray culling): its trace pass, and its second pass over the patches whose
-// lists overflowed, by ray culling (ray_cull.glsl). Declared before list_march.glsl, which reads them.
-layout(constant_id = 4) const bool kTileCull = false;
-layout(constant_id = 5) const bool kOverflowPass = false;
-
 #include "trace_pixel.glsl"
 #include "tile_lists.glsl"
 #include "list_march.glsl"
 
 layout(local_size_x = kTraceTileSize, local_size_y = kTraceTileSize) in;
 
+layout(constant_id = 4) const bool kTileCull = false;
+
 layout(set = 0, binding = kBindingTraceImage, rgba8) uniform writeonly image2D traceImage;
 layout(std430, set = 0, binding = kBindingTileLists) readonly buffer TileListBuffer { GpuTileList tileLists[]; };
-layout(std430, set = 0, binding = kBindingOverflowPatches) readonly buffer OverflowPatchBuffer { uvec4 overflowDispatch; uint overflowPatches[]; };
 
 uint tileListObject(uint k) { return tileLists[g_tileList].objects[k]; }
 vec4 tileListSphere(uint k) { return tileLists[g_tileList].spheres[k]; }
@@ -55,26 +50,14 @@ uvec2 blockPixel(uint k) {
          + uvec2(inPatch % kTileListPatchSize, inPatch / kTileListPatchSize);
 }
 
-// One pixel from its patch's list, its counters from zero (an invocation traces several); a
-// patch whose list overflowed is left to the overflow pass, which traces only those.
+// One pixel from its patch's list, its counters from zero (an invocation traces several).
 void traceListedPixel(uvec2 pixel) {
     g_sdfEvals = 0u;
     g_sdfWork = 0u;
     g_boundEvals = 0u;
     g_nodesVisited = 0u;
     useTileList(pixel);
-    if (g_useTileList != kOverflowPass) imageStore(traceImage, ivec2(pixel), tracePixel(pixel));
-}
-
-// The overflow pass: workgroup w traces the 16 pixels of the band's w-th overflowed patch.
-void traceOverflowedPatch() {
-    uint i = gl_LocalInvocationIndex;
-    if (i >= kTileListPatchSize * kTileListPatchSize) return;
-    uint patchIndex = overflowPatches[gl_WorkGroupID.x];
-    uint perRow = tileListPatchesPerRow();
-    uvec2 pixel = uvec2(patchIndex % perRow, patchIndex / perRow) * kTileListPatchSize + uvec2(0u, frame.band.x)
-                + uvec2(i % kTileListPatchSize, i / kTileListPatchSize);
-    if (pixel.x < frame.sizes.x && pixel.y < bandEnd()) traceListedPixel(pixel);
+    imageStore(traceImage, ivec2(pixel), tracePixel(pixel));
 }
 
 // The tiled path: the block's pixels in order, a workgroup's worth at a time, so that the lanes of
@@ -93,11 +76,7 @@ void traceTiled() {
 
 void main() {
     if (kTileCull && kTraversal == kTraversalRay) {
-        if (kOverflowPass) {
-            traceOverflowedPatch();
-        } else {
-            traceTiled();
-        }
+        traceTiled();
         return;
     }
     uvec2 pixel = gl_GlobalInvocationID.xy + uvec2(0u, frame.band.x);

@@ -170,7 +170,7 @@ Scene sphereColumnScene(std::initializer_list<float> heights, bool aligned) {
 // budget (tile_bands.h): the same image and the same counters, pixel for pixel, as one band, here
 // with a budget so small that every band is one row of trace workgroups, on an image whose sides
 // are not multiples of the tile or patch size. In the second scene the patches that see its three
-// columns overflow, and the overflow pass traces them in the bands that hold them.
+// columns overflow, in three bands, and their rays fall back to their own traversal.
 TEST_F(RayCullTest, TiledPathInBandsTracesWhatOneBandTraces) {
     constexpr std::uint32_t kWidth = 101, kHeight = 203;
     const std::array scenes{randomScene({.count = 300, .seed = 3, .layout = RandomSceneOptions::Layout::Wall}),
@@ -219,7 +219,7 @@ TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
 }
 
 // A patch whose frustum touches more objects than kTileListSize falls back to each ray's own
-// traversal (the overflow pass), and still hits the same.
+// traversal, and still hits the same.
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
     const Scene scene = sphereColumnScene({0.0f}, false);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
