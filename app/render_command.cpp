@@ -73,7 +73,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(CLI::Range(0.0f, 0.999f));
-    render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 32 or more objects, 4 without --bvh; else fragment), "
+    render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 4 or more objects; else fragment), "
                        "fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
                        "(compute after a pass listing the objects each 4x4 patch's frustum touches; needs --bvh-traversal ray)")
         ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));

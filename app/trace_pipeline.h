@@ -66,13 +66,13 @@ vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayo
 
 // --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more under a BVH
 // (kTiledPathMinObjectsWithoutBvh without one), else the fragment path; untiled compute never
-// wins on lavapipe. Measured there with the list pass as its own dispatch (README, "Scaling"),
-// tiled / fragment time with a box BVH, three runs each: 0.95-1.71 at 8 wall objects, 0.57-1.62
-// at 12-24 (either way by run and camera), 0.69-0.85 at 32, 0.78-1.04 at 48, 0.45-0.96 beyond,
-// and 1.06-1.76 on the paper's 1-12-object scenes; without a BVH, where each ray would otherwise
-// test every object: about even on the 4-object Low scene, 0.42-0.56 on Medium, 0.10-0.43 (the
-// shared-memory version) at 16-256 wall objects, 1.5-1.9 slower for one object.
-inline constexpr std::size_t kTiledPathMinObjects = 32;
+// wins on lavapipe. Measured there since the list march (README, "Scaling"), tiled / fragment
+// minimum frame time with a box BVH, two runs: 0.65-0.67 at 8 wall objects, 0.34-0.59 at 12-64,
+// 0.64-0.76 on the paper's 4-12-object scenes, and 0.67-1.13 on its one-object scenes (faster
+// close up, 0.97-1.13 at the normal distance); without a BVH, where each ray would otherwise test
+// every object (before the list march): about even on the 4-object Low scene, 0.42-0.56 on
+// Medium, 0.10-0.43 (the shared-memory version) at 16-256 wall objects, 1.5-1.9 slower for one.
+inline constexpr std::size_t kTiledPathMinObjects = 4;
 inline constexpr std::size_t kTiledPathMinObjectsWithoutBvh = 4;
 TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount);
 // auto's choice on this device: the fragment path where the device cannot run the compute paths

@@ -22,7 +22,7 @@ namespace hart {
 namespace {
 
 TEST(TracePathChoice, TiledOnlyForRayCullingOfManyObjects) {
-    static_assert(kTiledPathMinObjectsWithoutBvh > 1 && kTiledPathMinObjectsWithoutBvh < kTiledPathMinObjects);
+    static_assert(kTiledPathMinObjectsWithoutBvh > 1 && kTiledPathMinObjects > 1);
     EXPECT_EQ(chooseTracePath(Traversal::Ray, true, kTiledPathMinObjects), TracePath::Tiled);
     EXPECT_EQ(chooseTracePath(Traversal::Ray, true, 1000000), TracePath::Tiled);
     EXPECT_EQ(chooseTracePath(Traversal::Ray, true, kTiledPathMinObjects - 1), TracePath::Fragment);
@@ -38,20 +38,20 @@ TEST(TracePathChoice, TiledOnlyForRayCullingOfManyObjects) {
     EXPECT_THROW(resolveTracePath("tile", Traversal::Ray, true, 100, "--path"), std::runtime_error);
 }
 
-// On the scaling suite (16 .. 100000 objects) path=auto,tiled runs each configuration once per
-// distinct path: auto's choice, and tiled only where ray culling can use it.
+// On the paper suite (1 .. 12 objects) path=auto,tiled runs each configuration once per distinct
+// path: auto's choice, and tiled only where ray culling can use it.
 TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
     BenchPlanRequest request;
-    request.suite = "scaling";
+    request.suite = "paper";
     request.axes.traversal = {"pruned", "ray"};
     request.axes.path = {"auto", "tiled"};
     const BenchPlan plan = makeBenchPlan(request);
-    std::map<std::tuple<std::size_t, std::string, std::string, std::string>, std::multiset<std::string>> paths;
-    for (const BenchCase& c : plan.cases) paths[{c.scene, c.camera, c.bvh, c.traversal}].insert(c.path);
+    std::map<std::tuple<std::size_t, std::string, std::string, std::string, std::string>, std::multiset<std::string>> paths;
+    for (const BenchCase& c : plan.cases) paths[{c.scene, c.camera, c.bounds, c.bvh, c.traversal}].insert(c.path);
     ASSERT_FALSE(paths.empty());
     bool sawSmallRay = false, sawLargeRay = false;
     for (const auto& [key, got] : paths) {
-        const auto& [scene, camera, bvh, traversal] = key;
+        const auto& [scene, camera, bounds, bvh, traversal] = key;
         const std::size_t objects = plan.scenes[scene].objects.size();
         SCOPED_TRACE(std::to_string(objects) + " objects, " + traversal + ", bvh " + bvh);
         const std::size_t threshold = bvh == "none" ? kTiledPathMinObjectsWithoutBvh : kTiledPathMinObjects;
@@ -70,7 +70,7 @@ TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
 }
 
 // hart render's default is auto, and --stats says which path ran: the 13-primitive scene with
-// ray culling takes the tiled path without a BVH and the fragment path under one.
+// ray culling takes the tiled path, with and without a BVH.
 TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
     const TemporaryDirectory temporary("hart_trace_path_test");
     const std::filesystem::path& dir = temporary.path();
@@ -88,7 +88,7 @@ TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
         std::ifstream in(o.stats);
         const nlohmann::json stats = nlohmann::json::parse(in);
         EXPECT_EQ(stats.at("path_requested"), "auto");
-        EXPECT_EQ(stats.at("path"), bvh == "none" ? "tiled" : "fragment") << "bvh " << bvh;
+        EXPECT_EQ(stats.at("path"), "tiled") << "bvh " << bvh;
     }
 }
 
