@@ -16,7 +16,9 @@
 // takes over only at a smaller t (the union march, at a tie, evaluates the earlier candidate
 // first). What differs is the work: an object marched before a nearer hit is found may be
 // evaluated past that hit, which the union march never does, and there is no candidate-list
-// limit (kRayCullListSize) and so no full-scene fallback step.
+// limit (kRayCullListSize) and so no full-scene fallback step. A ray that may have reached the
+// step limit (which the union march counts in its passes, in t order) is marched again by the
+// union march (marchFromTileList), so the limit ends rays as it always did.
 #ifndef HART_LIST_MARCH_GLSL
 #define HART_LIST_MARCH_GLSL
 
@@ -34,7 +36,7 @@ vec4 tileListSphere(uint k);
 // What marching one listed object reads of it.
 struct ListedObject {
     ObjectBounds bounds; // for the ray's interval, and its transform and scale for the SDF
-    vec4 params;         // GpuObject.params0 (no primitive reads params1)
+    vec4 params;         // GpuObject.params0 (no primitive reads params1: sdf_primitives.glsl)
     uint type;           // GpuObject.info.x
     uint cost;           // GpuObject.info.z, for the sdfWork counter
     uint index;
@@ -56,7 +58,7 @@ ListedObject broadcastListedObject(ListedObject o, uint lane) {
 
 // The ray's march so far.
 struct ListMarch {
-    float end;        // marching stops before this t: the nearest hit's (or non-finite distance's) once found
+    float end;        // where marching stops: maxDistance (inclusive) until found, then the hit's t (exclusive)
     bool found;       // a hit or a non-finite distance ended the ray at end
     uint flags;       // kCostHit or kCostNonFinite once found
     uint object;      // the object hit
@@ -89,7 +91,8 @@ void marchListedObject(ListedObject o, vec3 origin, vec3 direction, float hitEps
         vec3 q = vec3(dot(b.worldToObject0.xyz, p) + b.worldToObject0.w, dot(b.worldToObject1.xyz, p) + b.worldToObject1.w,
                       dot(b.worldToObject2.xyz, p) + b.worldToObject2.w);
         float d = primitiveDistance(o.type, q, o.params, vec4(0.0)) * b.scale;
-        bool nonFinite = isnan(d) || isinf(d);
+        // As the union march: a distance below the epsilon (-inf too) is a hit, else NaN or +inf ends the ray.
+        bool nonFinite = !(d < hitEpsilon) && (isnan(d) || isinf(d));
         if (d < hitEpsilon || nonFinite) {
             m.end = t;
             m.found = true;
@@ -130,12 +133,16 @@ bool marchSharedTileList(vec3 origin, vec3 direction, float hitEpsilon, uint max
 }
 
 // The march of a ray from its patch's list; false where the pixel has none (not the tiled path,
-// or its patch's list overflowed), and the caller marches it by ray culling instead. Steps as the
-// union march counts them: one to reach the first entry where it is ahead of the camera, then one
-// per evaluation; the step limit applies to the evaluations.
+// or its patch's list overflowed), and the caller marches it by ray culling instead. Steps: one
+// to reach the first entry where it is ahead of the camera, then one per evaluation (the union
+// march's passes merge evaluations at equal t and never count those past the hit, so it takes
+// as many or fewer). Where that count reaches the step limit the ray may have run out of steps
+// in the union march, which then marches it instead, its counters restored. A miss's t is
+// maxDistance (the union march's is its last sample; no shading reads either).
 bool marchFromTileList(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, out MarchResult result) {
     result = MarchResult(0.0, 0u, 0u, kNoObject);
     if (!g_useTileList) return false;
+    uint sdfEvals = g_sdfEvals, sdfWork = g_sdfWork, boundEvals = g_boundEvals;
     ListMarch m = ListMarch(maxDistance, false, 0u, kNoObject, 0u, kNoEntry);
     if (!marchSharedTileList(origin, direction, hitEpsilon, maxSteps, m)) {
         for (uint k = 0u; k < g_tileListCount; ++k) {
@@ -144,8 +151,13 @@ bool marchFromTileList(vec3 origin, vec3 direction, float hitEpsilon, float maxD
         }
     }
     uint steps = m.evaluations + (m.firstEntry > 0.0 && m.firstEntry < kNoEntry ? 1u : 0u);
-    uint flags = m.found ? m.flags : m.evaluations >= maxSteps ? kCostStepLimit : 0u;
-    result = MarchResult(m.found ? m.end : maxDistance, steps, flags, m.object);
+    if (steps >= maxSteps) {
+        g_sdfEvals = sdfEvals;
+        g_sdfWork = sdfWork;
+        g_boundEvals = boundEvals;
+        return false;
+    }
+    result = MarchResult(m.found ? m.end : maxDistance, steps, m.found ? m.flags : 0u, m.object);
     return true;
 }
 

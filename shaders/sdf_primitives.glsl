@@ -147,6 +147,8 @@ float sdMandelbulb(vec3 p) {
 }
 
 // Distance to primitive `type` in its own frame. a, b: parameters packed by app/scene_gpu.cpp.
+// b (GpuObject.params1) is read by no primitive yet; the tiled path's list march
+// (list_march.glsl) passes zeros for it, so a primitive that comes to read it must be given it there.
 float primitiveDistance(uint type, vec3 p, vec4 a, vec4 b) {
     switch (type) {
     case kPrimSphere: return sdSphere(p, a.x);

@@ -300,11 +300,15 @@ TEST_F(RayCullTest, CameraInsideAnObjectHitsEveryPixel) {
 TEST_F(RayCullTest, MaxStepsEndsRaysAndIsCounted) {
     Scene scene = sphereScene(1.0f, 4.0f);
     scene.march.maxSteps = 1;
-    const auto costs = render(scene, BvhKind::None, Traversal::Ray, kSize);
-    const CostSummary cost = summarizeCosts(costs, kSize);
-    EXPECT_EQ(cost.hitPixels, 0u);
-    for (const gpu::PixelCost& c : costs) EXPECT_LE(c.steps, 1u);
-    EXPECT_GT(cost.stepLimitPixels, 0u);
+    // The tiled path's list march hands rays that may reach the limit to the union march.
+    for (const TracePath path : {TracePath::Fragment, TracePath::Tiled}) {
+        SCOPED_TRACE(tracePathName(path));
+        const auto costs = render(scene, BvhKind::None, Traversal::Ray, kSize, path);
+        const CostSummary cost = summarizeCosts(costs, kSize);
+        EXPECT_EQ(cost.hitPixels, 0u);
+        for (const gpu::PixelCost& c : costs) EXPECT_LE(c.steps, 1u);
+        EXPECT_GT(cost.stepLimitPixels, 0u);
+    }
 }
 
 } // namespace
