@@ -87,10 +87,8 @@ void marchListedObject(ListedObject o, vec3 origin, vec3 direction, float hitEps
         g_sdfEvals += 1u;
         g_sdfWork += o.cost;
         vec3 p = origin + t * direction;
-        ObjectBounds b = o.bounds;
-        vec3 q = vec3(dot(b.worldToObject0.xyz, p) + b.worldToObject0.w, dot(b.worldToObject1.xyz, p) + b.worldToObject1.w,
-                      dot(b.worldToObject2.xyz, p) + b.worldToObject2.w);
-        float d = primitiveDistance(o.type, q, o.params, vec4(0.0)) * b.scale;
+        vec3 q = boundsToObjectSpace(o.bounds, p);
+        float d = primitiveDistance(o.type, q, o.params, vec4(0.0)) * o.bounds.scale;
         // As the union march: a distance below the epsilon (-inf too) is a hit, else NaN or +inf ends the ray.
         bool nonFinite = !(d < hitEpsilon) && (isnan(d) || isinf(d));
         if (d < hitEpsilon || nonFinite) {

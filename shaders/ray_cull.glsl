@@ -38,6 +38,9 @@ struct ObjectBounds {
     float scale;
 };
 
+// p in the object's frame (toObjectSpace, from loaded bounds).
+vec3 boundsToObjectSpace(ObjectBounds b, vec3 p) { return affineRows(b.worldToObject0, b.worldToObject1, b.worldToObject2, p); }
+
 ObjectBounds loadObjectBounds(uint i) {
     return ObjectBounds(objects[i].worldToObject0, objects[i].worldToObject1, objects[i].worldToObject2, objects[i].boundSphere,
                         objects[i].boundBoxCentre, objects[i].boundBoxHalf, objects[i].color.w);
@@ -47,8 +50,7 @@ ObjectBounds loadObjectBounds(uint i) {
 // units) so that a ray passing within the hit epsilon of the surface still reaches it.
 vec2 boundsInterval(ObjectBounds b, vec3 origin, vec3 direction, float pad) {
     g_boundEvals += 1u;
-    vec3 o = vec3(dot(b.worldToObject0.xyz, origin) + b.worldToObject0.w, dot(b.worldToObject1.xyz, origin) + b.worldToObject1.w,
-                  dot(b.worldToObject2.xyz, origin) + b.worldToObject2.w);
+    vec3 o = boundsToObjectSpace(b, origin);
     vec3 d = vec3(dot(b.worldToObject0.xyz, direction), dot(b.worldToObject1.xyz, direction), dot(b.worldToObject2.xyz, direction));
     float objectPad = pad / b.scale;
     vec2 s = raySphereInterval(o, d, b.sphere.xyz, b.sphere.w + objectPad);

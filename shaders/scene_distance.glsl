@@ -13,11 +13,12 @@ uint g_sdfEvals = 0u;
 uint g_sdfWork = 0u; // the same evaluations weighted by their cost (GpuObject.info.z)
 uint g_boundEvals = 0u;
 
-vec3 toObjectSpace(uint i, vec3 p) {
-    return vec3(dot(objects[i].worldToObject0.xyz, p) + objects[i].worldToObject0.w,
-                dot(objects[i].worldToObject1.xyz, p) + objects[i].worldToObject1.w,
-                dot(objects[i].worldToObject2.xyz, p) + objects[i].worldToObject2.w);
+// p by the affine map whose rows are row0..row2 (xyz: the linear part, w: the translation).
+vec3 affineRows(vec4 row0, vec4 row1, vec4 row2, vec3 p) {
+    return vec3(dot(row0.xyz, p) + row0.w, dot(row1.xyz, p) + row1.w, dot(row2.xyz, p) + row2.w);
 }
+
+vec3 toObjectSpace(uint i, vec3 p) { return affineRows(objects[i].worldToObject0, objects[i].worldToObject1, objects[i].worldToObject2, p); }
 
 // Distance to object i's early-out bound, in object space.
 float boundDistance(uint i, uint kind, vec3 p) {
