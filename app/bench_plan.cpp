@@ -193,7 +193,7 @@ void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, cons
         std::vector<std::string> casePaths;
         for (const std::string& path : paths) {
             const std::string resolved = path != "auto" ? path
-                : tracePathName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, c.bvh != "none", plan.scenes[c.scene].objects.size()));
+                : tracePathName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, plan.scenes[c.scene].objects.size()));
             if (resolved == "tiled" && !ray) continue; // tile lists serve ray culling only
             if (std::find(casePaths.begin(), casePaths.end(), resolved) == casePaths.end()) casePaths.push_back(resolved);
         }

@@ -98,13 +98,13 @@ int runRenderCommand(const RenderCommandOptions& o) {
     const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
 
     // A flag combination that cannot run is refused before the device, bounds or BVH cost anything.
-    TracePath path = resolveTracePath(o.path, acceleration.traversal, acceleration.bvh != BvhKind::None, scene.objects.size(), "--path");
+    TracePath path = resolveTracePath(o.path, acceleration.traversal, scene.objects.size(), "--path");
     if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
         throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
     }
 
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
-    if (o.path == "auto") path = chooseTracePath(gpu.info, acceleration.traversal, acceleration.bvh != BvhKind::None, scene.objects.size());
+    if (o.path == "auto") path = chooseTracePath(gpu.info, acceleration.traversal, scene.objects.size());
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
     const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = camera, .width = width, .height = height});

@@ -134,18 +134,17 @@ TracePath parseTracePath(const std::string& name, const std::string& flag) {
     throw std::runtime_error(flag + " " + name + ": expected fragment, compute or tiled");
 }
 
-TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount) {
-    const std::size_t threshold = hasBvh ? kTiledPathMinObjects : kTiledPathMinObjectsWithoutBvh;
-    return traversal == Traversal::Ray && objectCount >= threshold ? TracePath::Tiled : TracePath::Fragment;
+TracePath chooseTracePath(Traversal traversal, std::size_t objectCount) {
+    return traversal == Traversal::Ray && objectCount >= kTiledPathMinObjects ? TracePath::Tiled : TracePath::Fragment;
 }
 
-TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, bool hasBvh, std::size_t objectCount) {
-    const TracePath path = chooseTracePath(traversal, hasBvh, objectCount);
+TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, std::size_t objectCount) {
+    const TracePath path = chooseTracePath(traversal, objectCount);
     return isComputePath(path) && !device.computeSubgroupBallotVote ? TracePath::Fragment : path;
 }
 
-TracePath resolveTracePath(const std::string& name, Traversal traversal, bool hasBvh, std::size_t objectCount, const std::string& flag) {
-    if (name == "auto") return chooseTracePath(traversal, hasBvh, objectCount);
+TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag) {
+    if (name == "auto") return chooseTracePath(traversal, objectCount);
     return parseTracePath(name, flag);
 }
 

@@ -64,24 +64,22 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
 // The tiled path's list pass (tile_lists.comp) for BVH nodes of kind bvhNodeBound.
 vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound);
 
-// --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more under a BVH
-// (kTiledPathMinObjectsWithoutBvh without one), else the fragment path; untiled compute never
-// wins on lavapipe. Measured there since the list march (README, "Scaling"), tiled / fragment
+// --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more, with or
+// without a BVH, else the fragment path; untiled compute never wins on lavapipe. Measured there since the list march (README, "Scaling"), tiled / fragment
 // minimum frame time with a box BVH, two runs: 0.65-0.67 at 8 wall objects, 0.34-0.59 at 12-64,
 // 0.64-0.76 on the paper's 4-12-object scenes, and 0.67-1.13 on its one-object scenes (faster
 // close up, 0.97-1.13 at the normal distance); without a BVH, where each ray would otherwise test
 // every object (before the list march): about even on the 4-object Low scene, 0.42-0.56 on
 // Medium, 0.10-0.43 (the shared-memory version) at 16-256 wall objects, 1.5-1.9 slower for one.
 inline constexpr std::size_t kTiledPathMinObjects = 4;
-inline constexpr std::size_t kTiledPathMinObjectsWithoutBvh = 4;
-TracePath chooseTracePath(Traversal traversal, bool hasBvh, std::size_t objectCount);
+TracePath chooseTracePath(Traversal traversal, std::size_t objectCount);
 // auto's choice on this device: the fragment path where the device cannot run the compute paths
 // (DeviceInfo::computeSubgroupBallotVote), chooseTracePath's otherwise.
-TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, bool hasBvh, std::size_t objectCount);
+TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, std::size_t objectCount);
 
 const char* tracePathName(TracePath path);
 TracePath parseTracePath(const std::string& name, const std::string& flag);
 // As parseTracePath, and "auto" by chooseTracePath.
-TracePath resolveTracePath(const std::string& name, Traversal traversal, bool hasBvh, std::size_t objectCount, const std::string& flag);
+TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag);
 
 } // namespace hart

@@ -1,6 +1,5 @@
 // --path auto (hart render, hart-demo) and path=auto (hart bench): the tiled path for ray culling
-// of kTiledPathMinObjects objects or more under a BVH (kTiledPathMinObjectsWithoutBvh without
-// one), the fragment path otherwise.
+// of kTiledPathMinObjects objects or more, with or without a BVH, the fragment path otherwise.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -22,20 +21,17 @@ namespace hart {
 namespace {
 
 TEST(TracePathChoice, TiledOnlyForRayCullingOfManyObjects) {
-    static_assert(kTiledPathMinObjectsWithoutBvh > 1 && kTiledPathMinObjects > 1);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, true, kTiledPathMinObjects), TracePath::Tiled);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, true, 1000000), TracePath::Tiled);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, true, kTiledPathMinObjects - 1), TracePath::Fragment);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, false, kTiledPathMinObjectsWithoutBvh), TracePath::Tiled);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, false, kTiledPathMinObjectsWithoutBvh - 1), TracePath::Fragment);
-    EXPECT_EQ(chooseTracePath(Traversal::Ray, false, 1), TracePath::Fragment);
+    static_assert(kTiledPathMinObjects > 1);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, kTiledPathMinObjects), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, 1000000), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, kTiledPathMinObjects - 1), TracePath::Fragment);
+    EXPECT_EQ(chooseTracePath(Traversal::Ray, 1), TracePath::Fragment);
     for (const Traversal t : {Traversal::Linear, Traversal::Paper, Traversal::Pruned, Traversal::Nearest}) {
-        EXPECT_EQ(chooseTracePath(t, true, 1000000), TracePath::Fragment) << static_cast<int>(t);
-        EXPECT_EQ(chooseTracePath(t, false, 1000000), TracePath::Fragment) << static_cast<int>(t);
+        EXPECT_EQ(chooseTracePath(t, 1000000), TracePath::Fragment) << static_cast<int>(t);
     }
-    EXPECT_EQ(resolveTracePath("auto", Traversal::Ray, true, 100, "--path"), TracePath::Tiled);
-    EXPECT_EQ(resolveTracePath("compute", Traversal::Ray, true, 100, "--path"), TracePath::Compute);
-    EXPECT_THROW(resolveTracePath("tile", Traversal::Ray, true, 100, "--path"), std::runtime_error);
+    EXPECT_EQ(resolveTracePath("auto", Traversal::Ray, 100, "--path"), TracePath::Tiled);
+    EXPECT_EQ(resolveTracePath("compute", Traversal::Ray, 100, "--path"), TracePath::Compute);
+    EXPECT_THROW(resolveTracePath("tile", Traversal::Ray, 100, "--path"), std::runtime_error);
 }
 
 // On the paper suite (1 .. 12 objects) path=auto,tiled runs each configuration once per distinct
@@ -54,10 +50,9 @@ TEST(TracePathChoice, BenchAutoBecomesThePathRenderWouldTake) {
         const auto& [scene, camera, bounds, bvh, traversal] = key;
         const std::size_t objects = plan.scenes[scene].objects.size();
         SCOPED_TRACE(std::to_string(objects) + " objects, " + traversal + ", bvh " + bvh);
-        const std::size_t threshold = bvh == "none" ? kTiledPathMinObjectsWithoutBvh : kTiledPathMinObjects;
         if (traversal != "ray") {
             EXPECT_EQ(got, std::multiset<std::string>{"fragment"});
-        } else if (objects >= threshold) {
+        } else if (objects >= kTiledPathMinObjects) {
             EXPECT_EQ(got, std::multiset<std::string>{"tiled"});
             sawLargeRay = true;
         } else {
@@ -97,9 +92,9 @@ TEST(TracePathChoice, RenderRecordsThePathAutoTook) {
 TEST(TracePathChoice, AutoAvoidsComputePathsTheDeviceCannotRun) {
     DeviceInfo able, unable;
     able.computeSubgroupBallotVote = true;
-    EXPECT_EQ(chooseTracePath(able, Traversal::Ray, true, 100000), TracePath::Tiled);
-    EXPECT_EQ(chooseTracePath(unable, Traversal::Ray, true, 100000), TracePath::Fragment);
-    EXPECT_EQ(chooseTracePath(able, Traversal::Pruned, true, 100000), TracePath::Fragment);
+    EXPECT_EQ(chooseTracePath(able, Traversal::Ray, 100000), TracePath::Tiled);
+    EXPECT_EQ(chooseTracePath(unable, Traversal::Ray, 100000), TracePath::Fragment);
+    EXPECT_EQ(chooseTracePath(able, Traversal::Pruned, 100000), TracePath::Fragment);
 
     const TemporaryDirectory temporary("hart_trace_path_no_subgroups");
     RenderCommandOptions o;

@@ -276,7 +276,7 @@ int Demo::run() {
 
         const bool heatmapShading = settings.shading == DemoShading::Evaluations;
         const bool hasBvh = live->prepared.bvh.has_value();
-        const TracePath path = settings.path.value_or(chooseTracePath(gpu.info, settings.acceleration.traversal, hasBvh, live->prepared.scene.objects.size()));
+        const TracePath path = settings.path.value_or(chooseTracePath(gpu.info, settings.acceleration.traversal, live->prepared.scene.objects.size()));
         const TraceVariant variant = traceVariant(settings.shading, settings.acceleration.traversal, hasBvh, path);
         FrameResult frame = live->renderer.render(controller.camera(), width, height, variant, wantImage && !heatmapShading);
         BlitSource source;

@@ -85,7 +85,7 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     // "auto" picks by traversal, BVH and object count every frame, as hart render's --path auto,
     // and says what it picked.
     const std::string autoLabel =
-        std::string("auto (") + tracePathName(chooseTracePath(*facts.device, a.traversal, prepared.bvh.has_value(), prepared.scene.objects.size())) + ")";
+        std::string("auto (") + tracePathName(chooseTracePath(*facts.device, a.traversal, prepared.scene.objects.size())) + ")";
     if (ImGui::BeginCombo("path", s.path ? tracePathName(*s.path) : autoLabel.c_str())) {
         if (ImGui::Selectable("auto", !s.path)) s.path.reset();
         for (TracePath path : {TracePath::Fragment, TracePath::Compute, TracePath::Tiled}) {
