@@ -1,0 +1,36 @@
+# Reads cost dumps of a counting build (see ../README.md): 600x600 x 40 uint32 per pixel, PixelCost
+# (8 words) then 128 bytes, one per list entry: 0 = its sphere not reached, else 1 + the SDF
+# evaluations the ray spent on it. Prints march slots per 8-lane group (lavapipe: 2x4 pixels of a patch).
+import numpy as np, sys
+W=H=600
+def load(f):
+    a=np.fromfile(f,dtype=np.uint32).reshape(H,W,40)
+    e=a[:,:,8:40].view(np.uint8).reshape(H,W,128).astype(np.int32)
+    return a,e
+for f in sys.argv[1:]:
+    a,e=load(f)
+    # group lanes: patch rows 0-1 and 2-3
+    ent=0; ent_steps=0; ordi=0; ordi_steps_distinct=0; ordi_iters=0; ordi2=0
+    ngroups=H*W/8
+    for py in range(0,H,4):
+        for px in range(0,W,4):
+            P=e[py:py+4,px:px+4].reshape(16,128)
+            for g in (P[:8],P[8:]):
+                E=np.maximum(g-1,0)
+                ent+=E.max(0).sum()
+                # ordinal aligned over entries with evals>0 (box-filtered) 
+                seqs=[list(E[l][E[l]>0]) for l in range(8)]
+                objs=[list(np.nonzero(E[l]>0)[0]) for l in range(8)]
+                J=max(len(s) for s in seqs)
+                for j in range(J):
+                    cur=[(seqs[l][j],objs[l][j]) for l in range(8) if j<len(seqs[l])]
+                    m=max(c[0] for c in cur)
+                    ordi+=m
+                    for s in range(1,m+1):
+                        ordi_steps_distinct+=len(set(o for ev,o in cur if ev>=s))
+                # sphere-reached (incl zero) ordinal: iterations count
+                seqs2=[list(E[l][g[l]>0]) for l in range(8)]
+                J2=max(len(s) for s in seqs2)
+                for j in range(J2):
+                    ordi2+=max([seqs2[l][j] for l in range(8) if j<len(seqs2[l])]+[0])
+    print(f,"entry-aligned slots %.2f | ordinal(box-filtered) slots %.2f distinct-obj-steps %.2f | ordinal(sphere) slots %.2f"%(ent/ngroups,ordi/ngroups,ordi_steps_distinct/ngroups,ordi2/ngroups))
