@@ -65,12 +65,13 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
 vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound);
 
 // --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more, with or
-// without a BVH, else the fragment path; untiled compute never wins on lavapipe. Measured there since the list march (README, "Scaling"), tiled / fragment
-// minimum frame time with a box BVH, two runs: 0.65-0.67 at 8 wall objects, 0.34-0.59 at 12-64,
-// 0.64-0.76 on the paper's 4-12-object scenes, and 0.67-1.13 on its one-object scenes (faster
-// close up, 0.97-1.13 at the normal distance); without a BVH, where each ray would otherwise test
-// every object (before the list march): about even on the 4-object Low scene, 0.42-0.56 on
-// Medium, 0.10-0.43 (the shared-memory version) at 16-256 wall objects, 1.5-1.9 slower for one.
+// without a BVH, else the fragment path; untiled compute never wins on lavapipe. Measured there
+// since the list march (README, "Scaling"), tiled / fragment minimum frame time with a box BVH,
+// two runs: 0.65-0.67 at 8 wall objects, 0.34-0.59 at 12-64, 0.64-0.76 on the paper's
+// 4-12-object scenes, and 0.67-1.13 on its one-object scenes (faster close up, 0.97-1.13 at the
+// normal distance); without a BVH, where each ray would otherwise test every object (before the
+// list march): about even on the 4-object Low scene, 0.42-0.56 on Medium, 0.10-0.43 (the
+// shared-memory version) at 16-256 wall objects, 1.5-1.9 slower for one.
 inline constexpr std::size_t kTiledPathMinObjects = 4;
 TracePath chooseTracePath(Traversal traversal, std::size_t objectCount);
 // auto's choice on this device: the fragment path where the device cannot run the compute paths

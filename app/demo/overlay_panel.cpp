@@ -82,7 +82,7 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     combo("BVH", a.bvh, allBvhKinds(), bvhKindName);
     // Without a BVH only ray culling differs from brute force.
     combo("traversal", a.traversal, allBvhTraversals(), traversalName);
-    // "auto" picks by traversal, BVH and object count every frame, as hart render's --path auto,
+    // "auto" picks by traversal and object count every frame, as hart render's --path auto,
     // and says what it picked.
     const std::string autoLabel =
         std::string("auto (") + tracePathName(chooseTracePath(*facts.device, a.traversal, prepared.scene.objects.size())) + ")";
