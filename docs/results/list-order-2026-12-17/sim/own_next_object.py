@@ -1,16 +1,10 @@
-# Reads cost dumps of a counting build (see ../README.md): 600x600 x 40 uint32 per pixel, PixelCost
-# (8 words) then 128 bytes, one per list entry: 0 = its sphere not reached, else 1 + the SDF
-# evaluations the ray spent on it. Prints march slots per 8-lane group (lavapipe: 2x4 pixels of a patch).
+# Reads cost dumps (cost_dump.py). Prints march slots per 8-lane group (lavapipe: 2x4 pixels of a patch).
 import numpy as np, sys
-W=H=600
-def load(f):
-    a=np.fromfile(f,dtype=np.uint32).reshape(H,W,40)
-    e=a[:,:,8:40].view(np.uint8).reshape(H,W,128).astype(np.int32)
-    return a,e
+from cost_dump import load, W, H
 for f in sys.argv[1:]:
     a,e=load(f)
     # group lanes: patch rows 0-1 and 2-3
-    ent=0; ent_steps=0; ordi=0; ordi_steps_distinct=0; ordi_iters=0; ordi2=0
+    ent=0; ordi=0; ordi_steps_distinct=0; ordi2=0
     ngroups=H*W/8
     for py in range(0,H,4):
         for px in range(0,W,4):

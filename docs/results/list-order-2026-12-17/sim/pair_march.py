@@ -1,11 +1,8 @@
-# Reads cost dumps of a counting build (see ../README.md): 600x600 x 40 uint32 per pixel, PixelCost
-# (8 words) then 128 bytes, one per list entry: 0 = its sphere not reached, else 1 + the SDF
-# evaluations the ray spent on it. Prints march slots per 8-lane group (lavapipe: 2x4 pixels of a patch).
+# Reads cost dumps (cost_dump.py). Prints march slots per 8-lane group (lavapipe: 2x4 pixels of a patch).
 import numpy as np, sys
-W=H=600
+from cost_dump import load, W, H
 for f in sys.argv[1:]:
-    a=np.fromfile(f,dtype=np.uint32).reshape(H,W,40)
-    e=a[:,:,8:40].view(np.uint8).reshape(H,W,128).astype(np.int32)
+    a,e=load(f)
     ev=np.maximum(e-1,0)
     # pairs in order (patch, entry, pixel)
     P=ev.reshape(H//4,4,W//4,4,128).transpose(0,2,4,1,3).reshape(-1)
@@ -15,7 +12,6 @@ for f in sys.argv[1:]:
     g=np.concatenate([pr,np.zeros(pad,int)]).reshape(-1,8)
     slots=g.max(1).sum()
     # sorted by evals within chunks of 256 pairs (a workgroup could sort locally)
-    cur=ev.max(2)  # placeholder
     print(f,"pairs/px %.3f evals/pair %.2f | pair-march group slots per 8px %.2f  efficiency %.2f"%(n/(H*W), pr.mean(), slots/(H*W/8), pr.sum()/(slots*8)))
     rs=reached.sum()
     print("   sphere-reached pairs/px %.3f"%(rs/(H*W)))
