@@ -66,7 +66,7 @@ vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayo
 
 // --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more, with or
 // without a BVH, else the fragment path; untiled compute never wins on lavapipe. Measured there
-// since the list march (README, "Scaling"), tiled / fragment minimum frame time with a box BVH,
+// since the list march (docs/scaling-history.md), tiled / fragment by minimum frame with a box BVH,
 // two runs: 0.65-0.67 at 8 wall objects, 0.34-0.59 at 12-64, 0.64-0.76 on the paper's
 // 4-12-object scenes, and 0.67-1.13 on its one-object scenes (faster close up, 0.97-1.13 at the
 // normal distance); without a BVH, where each ray would otherwise test every object (before the

@@ -73,7 +73,7 @@ HART_CONST(uint, kTileListPatchSize, 4u);
 // (tile_lists.comp) lists, and its workgroup in tiles: 32 invocations, a whole SIMD group on most
 // GPUs, four of lavapipe's; smaller groups than the 64 of the earlier per-patch pass, since a
 // tile's invocation does four patches' work and the views that overflow many lists concentrate
-// it in a few workgroups (README, "The list pass per tile").
+// it in a few workgroups (docs/scaling-history.md, "The list pass per tile").
 HART_CONST(uint, kTileListTileSize, 8u);
 HART_CONST(uint, kTileListGroupWidth, 8u);
 HART_CONST(uint, kTileListGroupHeight, 4u);

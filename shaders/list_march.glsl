@@ -7,7 +7,7 @@
 // lane loads its own object's transform and parameters (per-lane gathers on lavapipe) and the
 // group runs several primitives' code. Here every lane of a subgroup that shares a list marches
 // the same object at the same time: its data is loaded once per subgroup and broadcast, and its
-// SDF is the one branch the group takes. Measured in README, "Scaling".
+// SDF is the one branch the group takes. Measured in docs/scaling-history.md ("The list march").
 //
 // The same hits as the union march: that march evaluates each candidate at the points of its own
 // sequence (its entry, then t + its own distance) and stops at the first point, in t, where one

@@ -17,7 +17,7 @@
 // nest, and there a patch may overflow at a leaf that its own walk would have culled higher up.
 // A separate dispatch, not a pre-pass in the trace workgroup's shared memory: the builders run
 // whole SIMD groups instead of 4 of 64 invocations, and the trace shader needs no workgroup
-// barrier, which lavapipe runs as a coroutine switch of every invocation (README, "Scaling").
+// barrier, which lavapipe runs as a coroutine switch of every invocation (docs/scaling-history.md).
 
 #include "gpu_types.h"
 #include "frame_push.glsl"

@@ -64,7 +64,7 @@ void traceListedPixel(uvec2 pixel) {
 // a SIMD group (consecutive invocations: 8 on lavapipe, 32 on most GPUs) trace neighbouring rays
 // of one or two patches, which share their lists and mostly their objects. Measured against one
 // invocation per pixel of an 8x8 tile, whose 8-lane groups are rows of 8 pixels across two patches:
-// 0.84-0.98 of its time on lavapipe, the same image and counters (README, "Scaling").
+// 0.84-0.98 of its time on lavapipe, the same image and counters (docs/scaling-history.md).
 void traceTiled() {
     const uint invocations = kTraceTileSize * kTraceTileSize;
     const uint blockPixels = kTiledBlockSize * kTiledBlockSize;

@@ -1,0 +1,49 @@
+# The README's scaling table (Scaling) from hart bench runs, each a results.json or its folder:
+#   --best   --suite scaling --configs "bvh=box traversal=ray path=fragment,tiled" (one or more runs)
+#   --small  --scenes <walls of 16, 64, 256> --configs "bvh=none traversal=pruned,ray path=fragment,tiled"
+#   --n1024  --scenes <wall of 1024> --configs "bvh=none traversal=pruned path=fragment" --frames 1
+# Main camera only (the suite's). Times: GPU median ms; where several BEST runs are given, per case
+# the lowest of their medians (the quietest run's; machines are shared and their load comes and goes).
+#   /usr/bin/python3 scaling_table.py --best best-run1.json best-run2.json best-run3.json \
+#       --small small-none.json --n1024 n1024-brute.json
+import argparse, json, os
+
+parser = argparse.ArgumentParser()
+parser.add_argument('--best', nargs='+', required=True)
+parser.add_argument('--small', required=True)
+parser.add_argument('--n1024', required=True)
+args = parser.parse_args()
+
+def cases(path):
+    return json.load(open(os.path.join(path, 'results.json') if os.path.isdir(path) else path))['cases']
+
+rows = {}  # objects -> (traversal or 'box', path) -> [case, ...]
+for folder in args.best:
+    for c in cases(folder):
+        rows.setdefault(c['objects'], {}).setdefault(('box', c['path']), []).append(c)
+for folder in (args.small, args.n1024):
+    for c in cases(folder):
+        if c['camera'] == 'main':
+            rows.setdefault(c['objects'], {}).setdefault((c['traversal'], c['path']), []).append(c)
+
+def ms(runs):
+    return min(c['gpu']['median_ms'] for c in runs) if runs else None
+
+def fmt(v):
+    return '—' if v is None else f'{v:.1f}'
+
+print('| objects | hit pixels | brute force | ray, no BVH: fragment | tiled | box BVH, ray: fragment | tiled '
+      '| brute force ÷ best | tiled ÷ tiled at 64 | nodes/px | SDF evals/px | evals/step | lane efficiency (8) | build ms |')
+print('| ' + ' | '.join(['---:'] * 14) + ' |')
+t64 = ms(rows[64][('box', 'tiled')])
+for n in sorted(rows):
+    r = rows[n]
+    tiled = r[('box', 'tiled')]
+    k = tiled[0]['counters']  # counters do not depend on the run
+    brute = ms(r.get(('none', 'fragment')))
+    best = min(ms(v) for key, v in r.items() if key[0] != 'none')
+    build = min(c['bvh_build_ms'] for c in tiled)
+    print(f"| {n} | {k['hit_pixels']} | {fmt(brute)} | {fmt(ms(r.get(('ray', 'fragment'))))} | {fmt(ms(r.get(('ray', 'tiled'))))} "
+          f"| {fmt(ms(r[('box', 'fragment')]))} | {fmt(ms(tiled))} | {'—' if brute is None else f'{brute / best:.0f}×'} "
+          f"| {ms(tiled) / t64:.2f} | {k['bvh_nodes_per_pixel']:.2f} | {k['sdf_evals_per_pixel']:.2f} "
+          f"| {k['sdf_evals_per_pixel'] / k['steps_per_pixel']:.2f} | {k['simd8_step_efficiency']:.2f} | {build:.1f} |")
