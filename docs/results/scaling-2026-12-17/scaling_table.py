@@ -32,18 +32,19 @@ def ms(runs):
 def fmt(v):
     return '—' if v is None else f'{v:.1f}'
 
-print('| objects | hit pixels | brute force | ray, no BVH: fragment | tiled | box BVH, ray: fragment | tiled '
+print('| objects | hit pixels | brute force | its SDF evals/px | ray, no BVH: fragment | tiled | box BVH, ray: fragment | tiled '
       '| brute force ÷ best | tiled ÷ tiled at 64 | nodes/px | SDF evals/px | evals/step | lane efficiency (8) | build ms |')
-print('| ' + ' | '.join(['---:'] * 14) + ' |')
+print('| ' + ' | '.join(['---:'] * 15) + ' |')
 t64 = ms(rows[64][('box', 'tiled')])
 for n in sorted(rows):
     r = rows[n]
     tiled = r[('box', 'tiled')]
     k = tiled[0]['counters']  # counters do not depend on the run
     brute = ms(r.get(('none', 'fragment')))
+    brute_evals = r[('none', 'fragment')][0]['counters']['sdf_evals_per_pixel'] if ('none', 'fragment') in r else None
     best = min(ms(v) for key, v in r.items() if key[0] != 'none')
     build = min(c['bvh_build_ms'] for c in tiled)
-    print(f"| {n} | {k['hit_pixels']} | {fmt(brute)} | {fmt(ms(r.get(('ray', 'fragment'))))} | {fmt(ms(r.get(('ray', 'tiled'))))} "
+    print(f"| {n} | {k['hit_pixels']} | {fmt(brute)} | {'—' if brute_evals is None else f'{brute_evals:.0f}'} | {fmt(ms(r.get(('ray', 'fragment'))))} | {fmt(ms(r.get(('ray', 'tiled'))))} "
           f"| {fmt(ms(r[('box', 'fragment')]))} | {fmt(ms(tiled))} | {'—' if brute is None else f'{brute / best:.0f}×'} "
           f"| {ms(tiled) / t64:.2f} | {k['bvh_nodes_per_pixel']:.2f} | {k['sdf_evals_per_pixel']:.2f} "
           f"| {k['sdf_evals_per_pixel'] / k['steps_per_pixel']:.2f} | {k['simd8_step_efficiency']:.2f} | {build:.1f} |")
