@@ -1,6 +1,11 @@
+# hart_cli_support: what every executable, hart-imgdiff included, needs to write files and report
+# failures (atomic writes, one-line messages), without the renderer's dependencies.
+add_library(hart_cli_support STATIC atomic_file.cpp message_text.cpp)
+target_include_directories(hart_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hart_cli_support PRIVATE hart_warnings)
+
 # hart_core: the renderer library every executable uses. hart: the headless CLI.
 add_library(hart_core STATIC
-  atomic_file.cpp
   bench_results.cpp
   bvh_builder.cpp
   camera.cpp
@@ -50,7 +55,7 @@ target_compile_definitions(hart_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE
   HART_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hart_core
-  PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json hart_shaders
+  PUBLIC hart_cli_support Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json hart_shaders
   PRIVATE hart_warnings PkgConfig::OIIO Threads::Threads)
 
 add_executable(hart hart_main.cpp bench_command.cpp bench_compare.cpp bench_plan.cpp render_command.cpp)

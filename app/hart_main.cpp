@@ -8,13 +8,14 @@
 
 #include "bench_command.h"
 #include "build_info.h"
+#include "message_text.h"
 #include "render_command.h"
 #include "scene_json.h"
 
 namespace {
 
 int fail(const char* what, int code) {
-    std::fprintf(stderr, "hart: %s\n", what);
+    std::fprintf(stderr, "%s\n", hart::printableMessage(std::string("hart: ") + what).c_str());
     return code;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "atomic_file.h"
 #include "build_info.h"
 #include "cost_summary.h"
+#include "float_flag.h"
 #include "gpu_context.h"
 #include "image_io.h"
 #include "renderer.h"
@@ -39,6 +41,16 @@ std::string fileNamePart(const std::string& name) {
     return out;
 }
 
+// The image must be a PNG, and neither output may be the scene or the other output: each would be
+// replaced by what is written last.
+void checkOutputPaths(const RenderCommandOptions& o, const std::filesystem::path& out) {
+    checkPngOutputName("--out", out);
+    if (sameFile(out, o.scenePath)) throw std::runtime_error("--out " + out.string() + ": is the scene file; expected another file name");
+    if (o.stats.empty()) return;
+    if (sameFile(o.stats, o.scenePath)) throw std::runtime_error("--stats " + o.stats + ": is the scene file; expected another file name");
+    if (sameFile(o.stats, out)) throw std::runtime_error("--stats " + o.stats + ": is also the image (--out); expected another file name");
+}
+
 nlohmann::json deviceJson(const DeviceInfo& info) {
     return {{"device", info.name}, {"driver", info.driver}, {"vulkan_api", info.apiVersion}};
 }
@@ -62,7 +74,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
                        "auto (analytic where known, else numerical), analytic or numerical (the paper's sampling, made conservative)")
         ->check(CLI::IsMember({"auto", "analytic", "numerical"}));
     render->add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
-        ->check(CLI::PositiveNumber);
+        ->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
     render->add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
     render->add_option("--bvh-traversal", o.acceleration.bvhTraversal,
                        "pruned (the paper's query, nearest first, branch and bound), paper, nearest (down to the leaves' bounds), "
@@ -72,7 +84,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--bvh-leaf-size", o.acceleration.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
-        ->check(CLI::Range(0.0f, 0.999f));
+        ->check(floatFlag(0.0, 1.0, false, true, "a number in [0, 1)"));
     render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 4 or more objects; else fragment), "
                        "fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
                        "(compute after a pass listing the objects each 4x4 patch's frustum touches; needs --bvh-traversal ray)")
@@ -98,6 +110,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
 
     // A flag combination that cannot run is refused before the device, bounds or BVH cost anything.
+    checkOutputPaths(o, out);
     TracePath path = resolveTracePath(o.path, acceleration.traversal, scene.objects.size(), "--path");
     if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
         throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
@@ -155,16 +168,13 @@ int runRenderCommand(const RenderCommandOptions& o) {
         throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above; nothing written");
     }
 
-    writePng(out, frame.image);
-    if (!statsText.empty()) {
-        try {
-            writeFileAtomically(o.stats, statsText);
-        } catch (...) {
-            std::error_code ignored;
-            std::filesystem::remove(out, ignored); // all or nothing
-            throw;
-        }
-    }
+    // All or nothing: both files are written whole under temporary names before either replaces
+    // what is there, so a statistics path that cannot be written leaves an earlier image in place.
+    PendingFile image(out, [&](const std::filesystem::path& tmp) { writePngFile(tmp, frame.image); });
+    std::optional<PendingFile> statsFile;
+    if (!statsText.empty()) statsFile.emplace(o.stats, statsText);
+    image.commit();
+    if (statsFile) statsFile->commit();
     return 0;
 }
 

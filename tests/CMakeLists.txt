@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(hart_tests
+  atomic_file_test.cpp
   auto_bounds_test.cpp
   bench_compare_test.cpp
   ${PROJECT_SOURCE_DIR}/app/bench_compare.cpp   # part of the hart CLI, not hart_core

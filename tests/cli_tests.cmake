@@ -94,6 +94,13 @@ add_test(NAME cli.scenegen_billion_objects_refused
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set_tests_properties(cli.scenegen_billion_objects_refused PROPERTIES TIMEOUT 60)
 
+# hart render's outputs: all or nothing, never onto the scene or each other, devices and symlinks
+# written through, flag values printed on one line (render_outputs.cmake lists the cases).
+add_test(NAME cli.render_outputs
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/render_outputs.cmake)
+set_tests_properties(cli.render_outputs PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+
 # Determinism: the same scene and settings give the same image bytes and counters whatever the
 # driver's thread count; the Mandelbulb's numerically estimated bound and the BVH included.
 function(hart_add_determinism_test name scene extra_args)

@@ -19,7 +19,7 @@ hart_add_demo_error_test(bad_size "${demo_scene}|--size|160by120" "--size 160by1
 hart_add_demo_error_test(zero_size "${demo_scene}|--size|0x120" "--size 0x120: expected WxH" 1)
 hart_add_demo_error_test(unknown_camera "${demo_scene}|--camera|nosuch" "--camera nosuch: " 1)
 hart_add_demo_error_test(unknown_shading "${demo_scene}|--shading|blob" "--shading: blob not in" 2)
-hart_add_demo_error_test(scale_out_of_range "${demo_scene}|--scale|3" "--scale: Value 3 not in range" 2)
+hart_add_demo_error_test(scale_out_of_range "${demo_scene}|--scale|3" "--scale: expected a number in [0.05, 2], got 3" 2)
 hart_add_demo_error_test(screenshot_needs_a_limit "${demo_scene}|--screenshot|out.png" "--screenshot out.png: needs --frames or --seconds" 1)
 hart_add_demo_error_test(screenshot_not_png "${demo_scene}|--frames|1|--screenshot|out.jpg" "--screenshot out.jpg: expected a .png" 1)
 hart_add_demo_error_test(hidden_needs_a_limit "${demo_scene}|--hidden" "--hidden: needs --frames or --seconds" 1)

@@ -9,7 +9,8 @@
 #include <utility>
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
+
+#include "atomic_file.h"
 
 namespace hart::imgdiff {
 
@@ -83,7 +84,27 @@ float toUnitRange(float value) {
     return value >= 0.0f ? std::min(value, 1.0f) : 0.0f;
 }
 
+// What readImage accepts of a file's header, before it allocates anything: a corrupt or hostile
+// header may claim billions of pixels.
+void checkSpec(const std::filesystem::path& path, const OIIO::ImageSpec& spec) {
+    if (spec.depth != 1) throw readError(path, "volume images are not supported");
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw readError(path, "empty image (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
+                                  std::to_string(spec.nchannels) + " channels)");
+    if (static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height) > kMaxImagePixels)
+        throw readError(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is more than the " +
+                                  std::to_string(kMaxImagePixels) + " pixels hart-imgdiff compares");
+}
+
 } // namespace
+
+ImageSize readImageSize(const std::filesystem::path& path) {
+    if (std::error_code error; !std::filesystem::exists(path, error) && !error) throw readError(path, "no such file");
+    auto input = OIIO::ImageInput::open(path.string());
+    if (!input) throw readError(path, OIIO::geterror());
+    checkSpec(path, input->spec());
+    return {input->spec().width, input->spec().height};
+}
 
 FloatImage readImage(const std::filesystem::path& path) {
     // Without this OIIO premultiplies RGBA files on read, and "drop alpha" would darken them.
@@ -96,11 +117,7 @@ FloatImage readImage(const std::filesystem::path& path) {
     if (!input) throw readError(path, OIIO::geterror());
 
     const OIIO::ImageSpec& spec = input->spec();
-    if (spec.depth != 1) throw readError(path, "volume images are not supported");
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw readError(path, "empty image (" + std::to_string(spec.width) + "x" +
-                                  std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
-                                  " channels)");
+    checkSpec(path, spec);
 
     // Read only RGB (or only grey): alpha and any extra channels never reach memory.
     const int storedChannels = spec.nchannels >= 3 ? 3 : 1;
@@ -122,26 +139,15 @@ FloatImage readImage(const std::filesystem::path& path) {
 
 void writeImage(const std::filesystem::path& path, const FloatImage& image) {
     checkShape(image);
-    std::error_code error;
-    if (path.has_parent_path()) {
-        std::filesystem::create_directories(path.parent_path(), error);
-        if (error) throw writeError(path, "cannot create directory: " + error.message());
-    }
-    // Beside the target so the rename stays on one file system; the pid keeps writers apart.
-    std::filesystem::path temporary = path;
-    temporary += ".tmp" + std::to_string(::getpid());
-
-    auto output = OIIO::ImageOutput::create("png");
-    if (!output) throw writeError(path, OIIO::geterror());
-    const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-    const bool written = output->open(temporary.string(), spec) &&
-                         output->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) && output->close();
-    if (written) std::filesystem::rename(temporary, path, error);
-    if (!written || error) {
-        const std::string why = written ? error.message() : output->geterror();
-        std::filesystem::remove(temporary, error);
-        throw writeError(path, why);
-    }
+    // atomic_file.h: a temporary beside the target renamed onto it (a device such as /dev/null is
+    // written through, not replaced); its messages name path.
+    replaceFileAtomically(path, [&](const std::filesystem::path& temporary) {
+        auto output = OIIO::ImageOutput::create("png");
+        if (!output) throw writeError(temporary, OIIO::geterror());
+        const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+        if (!output->open(temporary.string(), spec) || !output->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) || !output->close())
+            throw writeError(temporary, output->geterror());
+    });
 }
 
 std::optional<DiffMetric> parseMetric(std::string_view name) {

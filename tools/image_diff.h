@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -35,12 +36,27 @@ struct DiffStats {
     std::size_t pixelCount = 0;
 };
 
+// The most pixels an image may have (16384 x 16384, hart's largest render): a header that claims
+// more is refused before anything is allocated for it.
+inline constexpr std::uint64_t kMaxImagePixels = 16384ull * 16384ull;
+
+struct ImageSize {
+    int width = 0;
+    int height = 0;
+    bool operator==(const ImageSize&) const = default;
+};
+
+// Reads only an image's header (the checks readImage makes before reading pixels), so that two
+// images of different sizes are told apart before either is read.
+ImageSize readImageSize(const std::filesystem::path& path);
+
 // Reads any format OpenImageIO knows; drops alpha (RGB kept as stored, not premultiplied),
 // expands grey to RGB, clamps to [0,1]. Throws std::runtime_error "PATH: cannot read image: why".
 FloatImage readImage(const std::filesystem::path& path);
 
-// Writes an 8-bit RGB PNG whatever the extension, through a temporary file renamed onto path,
-// so a reader never sees half an image. Creates missing parent directories.
+// Writes an 8-bit RGB PNG whatever the extension, through a temporary file renamed onto path
+// (atomic_file.h: a device is written through), so a reader never sees half an image. Creates
+// missing parent directories.
 // Throws std::runtime_error "PATH: cannot write image: why" (std::invalid_argument when the
 // FloatImage's buffer does not match its size).
 void writeImage(const std::filesystem::path& path, const FloatImage& image);

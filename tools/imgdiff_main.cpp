@@ -1,6 +1,7 @@
 // hart-imgdiff: compares two images with a named metric and a tolerance, as the golden tests do.
 // Exit status: 0 within tolerance, 1 not, 2 on any error (so a script can tell "differs" from "broken").
 #include "image_diff.h"
+#include "message_text.h"
 
 #include <cmath>
 #include <exception>
@@ -54,28 +55,32 @@ int main(int argc, char** argv) {
                                                                 "' (expected rmse, max_abs or bad_pixels)");
         requireNonNegative("--tolerance", tolerance);
         requireNonNegative("--pixel-threshold", static_cast<double>(pixelThreshold));
+        if (pixelThreshold > 1.0f) throw CLI::ValidationError("--pixel-threshold", "must be in [0, 1], got " + (std::ostringstream{} << pixelThreshold).str());
     } catch (const CLI::Success& helpRequested) {
         return app.exit(helpRequested);
     } catch (const CLI::ParseError& error) {
         // One line, not CLI11's two; and status 2, not CLI11's own codes, for every bad flag.
-        std::cerr << "hart-imgdiff: " << error.what() << "\n";
+        std::cerr << hart::printableMessage(std::string("hart-imgdiff: ") + error.what()) << "\n";
         return kExitError;
     }
 
     try {
-        const FloatImage a = readImage(pathA);
-        const FloatImage b = readImage(pathB);
-        if (a.width != b.width || a.height != b.height) {
-            std::cerr << "hart-imgdiff: " << pathA << " is " << a.width << "x" << a.height << " but " << pathB
-                      << " is " << b.width << "x" << b.height << "\n";
+        // Sizes from the headers first: an image of another size is refused before either is read.
+        const ImageSize sizeA = readImageSize(pathA), sizeB = readImageSize(pathB);
+        if (sizeA != sizeB) {
+            std::cerr << hart::printableMessage("hart-imgdiff: " + pathA + " is " + std::to_string(sizeA.width) + "x" + std::to_string(sizeA.height) +
+                                                " but " + pathB + " is " + std::to_string(sizeB.width) + "x" + std::to_string(sizeB.height))
+                      << "\n";
             return kExitError;
         }
+        const FloatImage a = readImage(pathA);
+        const FloatImage b = readImage(pathB);
         const DiffStats stats = diffImages(a, b, pixelThreshold);
         if (!diffOut.empty()) writeImage(diffOut, diffVisualization(a, b, pixelThreshold));
         std::cout << summaryLine(stats, *metric, tolerance) << "\n";
         return withinTolerance(stats, *metric, tolerance) ? kExitPass : kExitFail;
     } catch (const std::exception& error) {
-        std::cerr << "hart-imgdiff: " << error.what() << "\n";
+        std::cerr << hart::printableMessage(std::string("hart-imgdiff: ") + error.what()) << "\n";
         return kExitError;
     }
 }

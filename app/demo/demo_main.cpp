@@ -8,13 +8,14 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include "build_info.h"
+#include "message_text.h"
 #include "demo_app.h"
 #include "demo_options.h"
 
 namespace {
 
 int fail(const std::string& what, int code) {
-    std::fprintf(stderr, "hart-demo: %s\n", what.c_str());
+    std::fprintf(stderr, "%s\n", hart::printableMessage("hart-demo: " + what).c_str());
     return code;
 }
 

@@ -1,9 +1,12 @@
 #include "demo_options.h"
 
 #include <charconv>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "demo_input.h"
+#include "float_flag.h"
 
 namespace hart {
 namespace {
@@ -15,6 +18,9 @@ std::uint32_t parseSide(std::string_view text) {
     return value;
 }
 
+// 0.05, not to_string's 0.050000.
+std::string scaleText(float value) { return (std::ostringstream{} << value).str(); }
+
 } // namespace
 
 void addDemoOptions(CLI::App& app, DemoOptions& o) {
@@ -22,13 +28,13 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.add_option("--camera", o.camera, "Named camera to start at (default: the scene's first)");
     app.add_option("--size", o.size, "Window size WxH, also the trace size at --scale 1 (default: the scene's image size)");
     app.add_option("--scale", o.scale, "Resolution scale: trace size = window size x this")
-        ->check(CLI::Range(kMinResolutionScale, kMaxResolutionScale));
+        ->check(floatFlag(kMinResolutionScale, kMaxResolutionScale, false, false, "a number in [" + scaleText(kMinResolutionScale) + ", " + scaleText(kMaxResolutionScale) + "]"));
     app.add_option("--shading", o.shading, "paper, lit, steps or evaluations (heatmap of SDF evaluations per pixel)")
         ->check(CLI::IsMember({"paper", "lit", "steps", "evaluations"}));
     app.add_option("--bounds", o.acceleration.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
         ->check(CLI::IsMember({"none", "sphere", "box"}));
     app.add_option("--bound-estimator", o.acceleration.boundEstimator, "auto, analytic or numerical")->check(CLI::IsMember({"auto", "analytic", "numerical"}));
-    app.add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's)")->check(CLI::PositiveNumber);
+    app.add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's)")->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
     app.add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
     app.add_option("--bvh-traversal", o.acceleration.bvhTraversal, "pruned, paper, nearest or ray (ray-versus-bound culling, also without --bvh)")
         ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
@@ -40,7 +46,7 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.add_option("--device", o.device, "Vulkan device: index or part of its name");
     app.add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
     app.add_option("--frames", o.frames, "Exit (status 0) after this many frames")->check(CLI::Range(1u, 100'000'000u));
-    app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")->check(CLI::PositiveNumber);
+    app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
     app.add_option("--screenshot", o.screenshot, "With --frames or --seconds: save the last frame's trace (no overlay) to this PNG");
     app.add_flag("--hidden", o.hidden, "Do not show the window (with --frames or --seconds)");
     app.footer(keyHelpText() +
