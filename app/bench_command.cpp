@@ -1,9 +1,13 @@
 #include "bench_command.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <ctime>
@@ -16,6 +20,7 @@
 #include "bench_results.h"
 #include "build_info.h"
 #include "cost_heatmap.h"
+#include "float_flag.h"
 #include "gpu_context.h"
 #include "image_io.h"
 #include "object_bounds.h"
@@ -27,6 +32,10 @@ namespace hart {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Limits of the options, shared by the command line and a resumed run's settings.
+constexpr double kMinSeconds = 0.01, kMaxSeconds = 3600.0;
+constexpr unsigned kMaxFrames = 1000000, kMaxWarmup = 1000;
 
 // Set by SIGINT and SIGTERM: the run stops after the frame in progress, keeping finished cases.
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -137,51 +146,125 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     return r;
 }
 
-// What makes the plan and its cases, so that --resume can run the rest exactly as asked.
+// What makes the plan and its cases, so that --resume can run the rest exactly as asked. Scene
+// paths are absolute: a resume may start from another working directory.
 nlohmann::json settingsJson(const BenchCommandOptions& o) {
-    return {{"suite", o.suite}, {"scenes", o.scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"frames", o.frames},
+    std::vector<std::string> scenes;
+    for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
+    return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"frames", o.frames},
             {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"device", o.device}, {"validation", o.validation}};
+}
+
+std::string printed(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
 }
 
 [[noreturn]] void badResume(const std::filesystem::path& file, const std::string& what) {
     throw std::runtime_error("--resume: " + file.string() + ": " + what);
 }
 
-// Reads an interrupted run: its settings into `settings` (output folder = the resumed one), its
-// finished cases into `finished`. Returns its "run" record.
+// run.settings of an interrupted run, read field by field: a bad file is refused as one line that
+// names the field, and values the command line would refuse are refused here too.
+class SettingsReader {
+public:
+    SettingsReader(const nlohmann::json& object, std::filesystem::path path) : settings(object), file(std::move(path)) {}
+
+    std::string text(const char* name) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_string()) bad(name, std::string("expected a string, got ") + v.type_name());
+        return v.get<std::string>();
+    }
+
+    std::vector<std::string> texts(const char* name) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_array()) bad(name, std::string("expected an array of strings, got ") + v.type_name());
+        std::vector<std::string> out;
+        for (const nlohmann::json& item : v) {
+            if (!item.is_string()) bad(name, std::string("expected an array of strings, got an element of type ") + item.type_name());
+            out.push_back(item.get<std::string>());
+        }
+        return out;
+    }
+
+    // A whole number in [0, max] (0: the option was not given).
+    unsigned count(const char* name, unsigned max) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
+        if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max) {
+            bad(name, "expected a whole number from 0 to " + std::to_string(max) + ", got " + v.dump());
+        }
+        return v.get<unsigned>();
+    }
+
+    double number(const char* name, double min, double max) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
+        const double d = v.get<double>();
+        if (!(d >= min && d <= max)) bad(name, "expected a number from " + printed(min) + " to " + printed(max) + ", got " + v.dump());
+        return d;
+    }
+
+    bool flag(const char* name) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_boolean()) bad(name, std::string("expected true or false, got ") + v.type_name());
+        return v.get<bool>();
+    }
+
+private:
+    const nlohmann::json& field(const char* name) const {
+        const auto it = settings.find(name);
+        if (it == settings.end()) bad(name, "missing");
+        return *it;
+    }
+
+    [[noreturn]] void bad(const char* name, const std::string& what) const { badResume(file, std::string("run.settings.") + name + ": " + what); }
+
+    const nlohmann::json& settings;
+    std::filesystem::path file;
+};
+
+// Reads an interrupted run's results.json: its settings into `settings` (output folder = the
+// resumed one), its finished cases into `finished`. Returns its "run" record.
 nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOptions& settings, FinishedCases& finished) {
     const std::filesystem::path dir = o.resume;
-    const std::filesystem::path jsonPath = dir / "results.json", csvPath = dir / "results.csv";
+    const std::filesystem::path jsonPath = dir / "results.json";
     nlohmann::json results;
     try {
-        results = nlohmann::json::parse(readTextFile(jsonPath));
-    } catch (const nlohmann::json::exception& e) {
-        badResume(jsonPath, std::string("not JSON (") + e.what() + ")");
+        results = loadJsonFile(jsonPath);
+        parseBenchResults(results, jsonPath.string()); // its cases, checked as --compare checks them
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("--resume: ") + e.what());
     }
-    if (!results.is_object() || !results.contains("run") || !results["run"].contains("settings")) {
-        badResume(jsonPath, "run.settings: missing (not written by a hart bench that can resume)");
-    }
-    try {
-        const nlohmann::json& s = results["run"]["settings"];
-        settings.suite = s.at("suite").get<std::string>();
-        settings.scenes = s.at("scenes").get<std::vector<std::string>>();
-        settings.configs = s.at("configs").get<std::string>();
-        settings.seconds = s.at("seconds").get<double>();
-        settings.frames = s.at("frames").get<unsigned>();
-        settings.warmup = s.at("warmup").get<unsigned>();
-        settings.width = s.at("width").get<unsigned>();
-        settings.height = s.at("height").get<unsigned>();
-        settings.device = s.at("device").get<std::string>();
-        settings.validation = s.at("validation").get<bool>() || o.validation;
-        settings.out = dir.string();
-        for (const nlohmann::json& c : results.at("cases")) {
-            c.at("id").get<std::string>();
-            finished.cases.push_back(c);
-        }
-    } catch (const nlohmann::json::exception& e) {
-        badResume(jsonPath, std::string("run.settings or cases: ") + e.what());
-    }
-    // The CSV rows of the finished cases, in the same order.
+    const auto run = results.find("run");
+    if (run == results.end()) badResume(jsonPath, "run: missing (not written by a hart bench that can resume)");
+    if (!run->is_object()) badResume(jsonPath, std::string("run: expected an object, got ") + run->type_name());
+    const auto s = run->find("settings");
+    if (s == run->end()) badResume(jsonPath, "run.settings: missing (not written by a hart bench that can resume)");
+    if (!s->is_object()) badResume(jsonPath, std::string("run.settings: expected an object, got ") + s->type_name());
+
+    // The limits are the command line's (addBenchCommand).
+    const SettingsReader read(*s, jsonPath);
+    settings.suite = read.text("suite");
+    settings.scenes = read.texts("scenes");
+    settings.configs = read.text("configs");
+    settings.seconds = read.number("seconds", kMinSeconds, kMaxSeconds);
+    settings.frames = read.count("frames", kMaxFrames);
+    settings.warmup = read.count("warmup", kMaxWarmup);
+    settings.width = read.count("width", kMaxImageSide);
+    settings.height = read.count("height", kMaxImageSide);
+    settings.device = read.text("device");
+    settings.validation = read.flag("validation") || o.validation;
+    settings.out = dir.string();
+    for (const nlohmann::json& c : results["cases"]) finished.cases.push_back(c);
+    return *run;
+}
+
+// The results.csv rows of the finished cases, in the same order: read once results.json and the
+// plan made from its settings have passed, so that their errors come first.
+void readFinishedRows(const std::filesystem::path& dir, FinishedCases& finished) {
+    const std::filesystem::path csvPath = dir / "results.csv";
     std::istringstream csv(readTextFile(csvPath));
     std::string header, line;
     std::getline(csv, header);
@@ -193,7 +276,6 @@ nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOpti
         if (row == rows.end()) badResume(csvPath, "no row for case " + c["id"].get<std::string>());
         finished.csvRows.push_back(row->second);
     }
-    return results["run"];
 }
 
 } // namespace
@@ -203,9 +285,9 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(CLI::IsMember({"paper", "quick", "scaling"}));
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
     bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
-    bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(CLI::Range(0.01, 3600.0));
-    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, 1000000u));
-    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, 1000u));
+    bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kMinSeconds, kMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
+    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kMaxFrames));
+    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kMaxWarmup));
     bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)");
@@ -226,10 +308,46 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     }
     resume->excludes(against);
     bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
-        ->check(CLI::Range(0.0, 100.0))->needs(compare);
+        ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare);
     bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
         ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare);
 }
+
+namespace {
+
+// The plan of a fresh run or of a resumed one. A bad request is the user's mistake (exit 2) when
+// typed, but a resumed run's settings come from its results.json, so its errors name that file.
+std::optional<BenchPlan> makePlan(const BenchCommandOptions& settings, const std::string& resume) {
+    const auto make = [&] {
+        return makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
+                              .width = settings.width, .height = settings.height});
+    };
+    if (!resume.empty()) {
+        try {
+            return make();
+        } catch (const std::runtime_error& e) {
+            badResume(std::filesystem::path(resume) / "results.json", std::string("run.settings: ") + e.what());
+        }
+    }
+    try {
+        return make();
+    } catch (const BenchRequestError& e) {
+        std::fprintf(stderr, "hart: %s\n", e.what());
+        return std::nullopt;
+    }
+}
+
+// --compare after a run: every case of the folder, the finished ones first.
+int compareWithOld(const std::optional<BenchResultsFile>& oldRun, const FinishedCases& finished, const std::vector<BenchRecord>& records,
+                   const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance) {
+    if (!oldRun) return 0;
+    nlohmann::json cases = nlohmann::json::array();
+    for (const nlohmann::json& c : finished.cases) cases.push_back(c);
+    for (const BenchRecord& r : records) cases.push_back(toJson(r));
+    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
+}
+
+} // namespace
 
 int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine) {
     // Read the old file first: a typo in its name should not cost a whole run.
@@ -243,12 +361,23 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     nlohmann::json resumedRun;
     if (!o.resume.empty()) resumedRun = readInterruptedRun(o, settings, finished);
 
-    const BenchPlan plan = makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
-                                          .width = settings.width, .height = settings.height});
+    const std::optional<BenchPlan> planned = makePlan(settings, o.resume);
+    if (!planned) return 2;
+    const BenchPlan& plan = *planned;
+    if (!o.resume.empty()) readFinishedRows(o.resume, finished);
+    const std::filesystem::path outDir = settings.out;
+    std::set<std::string> done;
+    for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
+    const std::size_t remaining = static_cast<std::size_t>(
+        std::count_if(plan.cases.begin(), plan.cases.end(), [&](const BenchCase& c) { return !done.count(c.id(plan.scenes)); }));
+    if (!o.resume.empty() && remaining == 0) {
+        std::fprintf(stderr, "hart bench: all %zu case(s) in %s were already done; nothing to run\n", plan.cases.size(), outDir.string().c_str());
+        return compareWithOld(oldRun, finished, {}, outDir, tolerance);
+    }
+
     GpuContext gpu({.deviceSelector = settings.device, .validation = settings.validation});
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    const std::filesystem::path outDir = settings.out;
     nlohmann::json run{{"suite", plan.suite},
                              {"command", commandLine},
                              {"device", gpu.info.name},
@@ -266,8 +395,6 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         run = resumedRun; // the first run's record stands; each resumption is added to it
         run["resumed"].push_back({{"date", utcNow()}, {"command", commandLine}, {"hart_commit", gitCommit()}});
     }
-    std::set<std::string> done;
-    for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
     std::vector<BenchRecord> records;
     std::size_t onDisk = finished.cases.size(); // cases results.json holds: what a resume keeps
     const Progress progress(plan.cases.size());
@@ -286,21 +413,23 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
             progress.caseDone(finished.cases.size() + records.size(), records.back().id, records.back().gpu.median);
         }
     } catch (const Interrupted&) {
-        std::fprintf(stderr, "hart: interrupted: %zu of %zu cases are in %s; continue with: hart bench --resume %s\n",
-                     finished.cases.size() + records.size(), plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
+        // Before the first case of a fresh run there is no results.json, so nothing to resume.
+        if (onDisk == 0 && o.resume.empty()) {
+            std::fprintf(stderr, "hart: interrupted before the first of %zu cases finished; nothing was written to %s\n", plan.cases.size(),
+                         outDir.string().c_str());
+            return kBenchInterruptedStatus;
+        }
+        std::fprintf(stderr, "hart: interrupted: %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", onDisk,
+                     plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return kBenchInterruptedStatus;
     } catch (const std::exception& e) {
         // A case failed (a lost device, a validation message, ...): the finished ones are on disk.
-        if (onDisk == 0) throw; // nothing to resume: the plain error
+        if (onDisk == 0 && o.resume.empty()) throw; // nothing to resume: the plain error
         std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(), onDisk,
                      plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return 1;
     }
-    if (!oldRun) return 0;
-    nlohmann::json cases = nlohmann::json::array();
-    for (const nlohmann::json& c : finished.cases) cases.push_back(c);
-    for (const BenchRecord& r : records) cases.push_back(toJson(r));
-    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
+    return compareWithOld(oldRun, finished, records, outDir, tolerance);
 }
 
 } // namespace hart

@@ -100,21 +100,20 @@ BenchResultsFile parseBenchResults(const Json& document, const std::string& sour
     return out;
 }
 
-BenchResultsFile loadBenchResults(const std::filesystem::path& path) {
-    const std::string source = path.string();
+Json loadJsonFile(const std::filesystem::path& path) {
     const std::string text = readTextFile(path);
-    Json document;
     try {
-        document = Json::parse(text);
+        return Json::parse(text);
     } catch (const Json::exception& error) {
         std::string_view message = error.what();
         if (const auto tagEnd = message.find("] "); message.starts_with("[json.exception.") && tagEnd != std::string_view::npos) {
             message.remove_prefix(tagEnd + 2);
         }
-        throw std::runtime_error(source + ": not valid JSON: " + std::string(message));
+        throw std::runtime_error(path.string() + ": not valid JSON: " + std::string(message));
     }
-    return parseBenchResults(document, source);
 }
+
+BenchResultsFile loadBenchResults(const std::filesystem::path& path) { return parseBenchResults(loadJsonFile(path), path.string()); }
 
 std::size_t BenchComparison::regressions() const {
     std::size_t n = 0;
@@ -196,6 +195,11 @@ int reportComparison(const BenchResultsFile& oldRun, const BenchResultsFile& new
     std::printf("hart bench: comparing %s (new) with %s (old)\n%s", newRun.source.c_str(), oldRun.source.c_str(),
                 formatComparison(comparison, tolerance).c_str());
     std::fflush(stdout);
+    if (comparison.cases.empty()) {
+        std::fprintf(stderr, "hart: no case in common between %s (%zu case(s)) and %s (%zu case(s)): nothing was compared\n",
+                     newRun.source.c_str(), newRun.cases.size(), oldRun.source.c_str(), oldRun.cases.size());
+        return 1;
+    }
     const std::size_t regressions = comparison.regressions();
     if (regressions == 0) return 0;
     std::string first;

@@ -34,6 +34,10 @@ struct BenchResultsFile {
 BenchResultsFile parseBenchResults(const nlohmann::json& document, const std::string& source);
 BenchResultsFile loadBenchResults(const std::filesystem::path& path);
 
+// A JSON file's document; throws std::runtime_error "FILE: not valid JSON: ..." (or the reason it
+// cannot be read) as one line, without nlohmann's exception tag.
+nlohmann::json loadJsonFile(const std::filesystem::path& path);
+
 struct CounterChange {
     std::string name;
     std::optional<double> oldValue;          // absent: a counter the old file lacks (reported, never fails)
@@ -62,7 +66,8 @@ BenchComparison compareBenchResults(const BenchResultsFile& oldRun, const BenchR
 std::string formatComparison(const BenchComparison& comparison, const BenchCompareTolerance& tolerance);
 
 // Prints the report on stdout; with regressions, one line "hart: N counter regression(s) ..." on
-// stderr and returns 3 (the exit status), else 0.
+// stderr and returns 3 (the exit status). With no case in both files nothing was checked, which
+// must not pass for a match: one line "hart: no case ... in common" and 1. Else 0.
 int reportComparison(const BenchResultsFile& oldRun, const BenchResultsFile& newRun, const BenchCompareTolerance& tolerance);
 
 } // namespace hart

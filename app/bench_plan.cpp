@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,6 +25,28 @@ std::vector<std::string> splitList(const std::string& text, char separator) {
         if (!item.empty()) out.push_back(item);
     }
     return out;
+}
+
+// Splits a word's values at every comma, keeping empty ones ("none,,box", ",none", "none,") so
+// that they are refused rather than read as a shorter list.
+std::vector<std::string> splitValues(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1) {
+        out.push_back(text.substr(start, comma - start));
+    }
+    out.push_back(text.substr(start));
+    return out;
+}
+
+[[noreturn]] void badRequest(const std::string& message) { throw BenchRequestError(message); }
+
+// The part of a case id a relaxation gives; two values with the same part would share ids.
+std::string relaxationIdPart(float relaxation) {
+    if (!(relaxation > 0.0f)) return "";
+    char text[32];
+    std::snprintf(text, sizeof text, "-relax%g", static_cast<double>(relaxation));
+    return text;
 }
 
 // Every camera x bounds x BVH configuration. The distance queries (paper, pruned, nearest) need a
@@ -64,7 +88,7 @@ void checkValues(const std::string& word, const std::string& key, const std::vec
         if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
             std::string list;
             for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-            throw std::runtime_error("--configs " + word + ": " + key + " " + v + " is not one of " + list);
+            badRequest("--configs " + word + ": " + key + " " + v + " is not one of " + list);
         }
     }
 }
@@ -80,23 +104,23 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
     const std::string bvhPart = bvh == "none" ? (traversal == "ray" ? "-ray" : "") : "-bvh" + bvh + "-" + traversal;
     const std::string pathPart = path == "fragment" ? "" : "-" + path;
-    std::string relaxPart;
-    if (relaxation > 0.0f) {
-        char text[32];
-        std::snprintf(text, sizeof text, "-relax%g", static_cast<double>(relaxation));
-        relaxPart = text;
-    }
-    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + relaxPart + pathPart + "-" + std::to_string(width) + "x" + std::to_string(height);
+    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + relaxationIdPart(relaxation) + pathPart + "-" + std::to_string(width) + "x" + std::to_string(height);
 }
 
 BenchConfigAxes parseConfigAxes(const std::string& text) {
     BenchConfigAxes axes;
+    std::set<std::string> keys;
     for (const std::string& word : splitList(text, ' ')) {
         const std::size_t eq = word.find('=');
-        if (eq == std::string::npos) throw std::runtime_error("--configs " + word + ": expected key=value,value (e.g. bounds=none,box)");
+        if (eq == std::string::npos) badRequest("--configs " + word + ": expected key=value,value (e.g. bounds=none,box)");
         const std::string key = word.substr(0, eq);
-        const std::vector<std::string> values = splitList(word.substr(eq + 1), ',');
-        if (values.empty()) throw std::runtime_error("--configs " + word + ": no values after '='");
+        if (eq + 1 == word.size()) badRequest("--configs " + word + ": no values after '='");
+        const std::vector<std::string> values = splitValues(word.substr(eq + 1));
+        if (std::find(values.begin(), values.end(), "") != values.end()) {
+            badRequest("--configs " + word + ": an empty value (expected values separated by single commas, e.g. " + key + "=a,b)");
+        }
+        // The last of two words would win silently; one word lists every value of its key.
+        if (!keys.insert(key).second) badRequest("--configs " + key + ": given twice (list all its values once, e.g. " + key + "=a,b)");
         if (key == "bounds") {
             checkValues(word, key, values, {"none", "sphere", "box", "auto", "scene"});
             axes.bounds = values;
@@ -107,11 +131,18 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
             checkValues(word, key, values, kKnownTraversals);
             axes.traversal = values;
         } else if (key == "relaxation") {
-            for (const std::string& v : values) {
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                const std::string& v = values[i];
                 char* end = nullptr;
                 const float w = std::strtof(v.c_str(), &end);
+                // The negated test also refuses nan, which fails every comparison.
                 if (end == v.c_str() || *end != '\0' || !(w >= 0.0f && w < 1.0f)) {
-                    throw std::runtime_error("--configs " + word + ": relaxation " + v + " is not a number in [0, 1)");
+                    badRequest("--configs " + word + ": relaxation " + v + " is not a number in [0, 1)");
+                }
+                for (std::size_t k = 0; k < i; ++k) {
+                    if (relaxationIdPart(axes.relaxation[k]) == relaxationIdPart(w)) {
+                        badRequest("--configs relaxation: " + (values[k] == v ? v + " listed twice" : values[k] + " and " + v + " are the same value"));
+                    }
                 }
                 axes.relaxation.push_back(w);
             }
@@ -119,7 +150,11 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
             checkValues(word, key, values, {"fragment", "compute", "tiled", "auto"});
             axes.path = values;
         } else {
-            throw std::runtime_error("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
+            badRequest("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
+        }
+        // A value twice would run its cases twice, under one id.
+        for (auto v = values.begin(); v != values.end(); ++v) {
+            if (std::find(values.begin(), v, *v) != v) badRequest("--configs " + key + ": " + *v + " listed twice");
         }
     }
     return axes;
@@ -127,17 +162,44 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
 
 namespace {
 
+// Case ids start with the scene's name, so a second scene of one name (the same file twice, or
+// two files naming their scenes alike) would overwrite the first one's images. Checks the last.
+void refuseSameName(const std::vector<std::string>& files, const std::vector<Scene>& scenes) {
+    const std::size_t last = scenes.size() - 1;
+    for (std::size_t i = 0; i < last; ++i) {
+        if (scenes[i].name != scenes[last].name) continue;
+        std::error_code error;
+        if (files[i] == files[last] || std::filesystem::equivalent(files[i], files[last], error)) {
+            badRequest("--scenes: " + files[last] + " listed twice");
+        }
+        badRequest("--scenes: " + files[i] + " and " + files[last] + " are both named \"" + scenes[last].name + "\"");
+    }
+}
+
+// Each case's images are named by its id, so two cases of one id would overwrite each other. The
+// checks above refuse the ways a request can repeat itself; this catches what they cannot, such
+// as scene "a-b" with camera "c" beside scene "a" with camera "b-c".
+void refuseRepeatedIds(const BenchPlan& plan) {
+    std::set<std::string> ids;
+    for (const BenchCase& c : plan.cases) {
+        if (!ids.insert(c.id(plan.scenes)).second) {
+            badRequest("two cases would both be named " + c.id(plan.scenes) + " (rename a scene or a camera)");
+        }
+    }
+}
+
 BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
     BenchPlan plan;
     const auto sized = [&](std::uint32_t w, std::uint32_t h) {
         return std::pair{request.width ? request.width : w, request.height ? request.height : h};
     };
     if (!request.sceneFiles.empty()) {
-        if (!request.suite.empty()) throw std::runtime_error("--suite and --scenes: give one or the other");
+        if (!request.suite.empty()) badRequest("--suite and --scenes: give one or the other");
         plan.suite = "custom";
         for (const std::string& file : request.sceneFiles) {
             plan.scenes.push_back(loadScene(file));
             const Scene& s = plan.scenes.back();
+            refuseSameName(request.sceneFiles, plan.scenes);
             const auto [w, h] = sized(s.width, s.height);
             addCases(plan, plan.scenes.size() - 1, cameraNames(s), orDefault(request.axes.bounds, {"scene"}), orDefault(request.axes.bvh, kNoBvh),
                      orDefault(request.axes.traversal, kAllTraversals), w, h);
@@ -178,7 +240,7 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
                      orDefault(request.axes.traversal, {"pruned", "nearest", "ray"}), w, h);
         }
     } else {
-        throw std::runtime_error("--suite " + plan.suite + ": expected paper, quick or scaling");
+        badRequest("--suite " + plan.suite + ": expected paper, quick or scaling");
     }
     return plan;
 }
@@ -215,6 +277,7 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     BenchPlan plan = makeSuitePlan(request);
     expandVariants(plan, request.axes.relaxation.empty() ? std::vector<float>{0.0f} : request.axes.relaxation,
                    orDefault(request.axes.path, {"fragment"}));
+    refuseRepeatedIds(plan);
     return plan;
 }
 

@@ -2,12 +2,20 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "scene.h"
 
 namespace hart {
+
+// A request that cannot run as asked (a bad --configs word, a scene listed twice, ...): the user's
+// mistake, so hart bench exits 2 for it, before anything is written.
+class BenchRequestError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 struct BenchCase {
     std::size_t scene = 0;      // index into BenchPlan::scenes
@@ -43,7 +51,9 @@ struct BenchConfigAxes {
     std::vector<float> relaxation;
 };
 
-// Parses --configs; throws std::runtime_error naming the offending word.
+// Parses --configs; throws BenchRequestError naming the offending word. A key given twice, a value
+// listed twice and an empty value are refused: each would run a case twice under one id, or
+// silently drop what was asked.
 BenchConfigAxes parseConfigAxes(const std::string& text);
 
 struct BenchPlanRequest {
@@ -56,7 +66,8 @@ struct BenchPlanRequest {
 
 // The paper suite: its six shapes x {none, sphere, box} bounds and Low/Medium/High, each with
 // cameras close and normal, at 600x600. quick: a few 64x64 cases for tests. scaling: random
-// scenes of growing object count. Throws std::runtime_error (or SceneError) on bad requests.
+// scenes of growing object count. Throws BenchRequestError on bad requests (two scenes of one name
+// included: case ids, and so image names, must be unique), SceneError on unreadable scene files.
 BenchPlan makeBenchPlan(const BenchPlanRequest& request);
 
 } // namespace hart

@@ -1,13 +1,17 @@
 // `hart bench --compare` on hand-made results: which counter changes fail, what is only reported,
-// and the one-line errors for a malformed file. No GPU.
+// and the one-line errors for a malformed file; and the bench plan's refusals of requests that
+// would repeat a case. No GPU.
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 #include "bench_compare.h"
+#include "bench_plan.h"
 
 namespace hart {
 namespace {
@@ -168,6 +172,27 @@ TEST(BenchCompare, TheReportListsCasesInOneFileOnly) {
     EXPECT_NE(text.find("0 case(s) compared"), std::string::npos) << text;
 }
 
+// reportComparison's status and its stderr; its report on stdout is dropped.
+std::pair<int, std::string> report(const BenchResultsFile& oldRun, const BenchResultsFile& newRun) {
+    ::testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStderr();
+    const int status = reportComparison(oldRun, newRun, {});
+    ::testing::internal::GetCapturedStdout();
+    return {status, ::testing::internal::GetCapturedStderr()};
+}
+
+TEST(BenchCompare, NoCaseInCommonFailsSinceNothingWasChecked) {
+    const BenchResultsFile gone = results("old.json", {benchCase("gone", 1.0, linkCounters())});
+    const BenchResultsFile added = results("new.json", {benchCase("added", 1.0, linkCounters())});
+    EXPECT_EQ(report(gone, added), std::pair(1, std::string("hart: no case in common between new.json (1 case(s)) and old.json (1 case(s)): "
+                                                            "nothing was compared\n")));
+    EXPECT_EQ(report(results("old.json", Json::array()), results("new.json", Json::array())).first, 1);
+    EXPECT_EQ(report(gone, results("new.json", Json::array())).first, 1);
+    // One case in common is a comparison: the others are only listed.
+    EXPECT_EQ(report(gone, results("new.json", {benchCase("added", 1.0, linkCounters()), benchCase("gone", 1.0, linkCounters())})),
+              std::pair(0, std::string()));
+}
+
 TEST(BenchCompare, MalformedFilesNameTheFileAndTheField) {
     EXPECT_EQ(parseError(Json::array()), "old.json: top level: expected an object, got array");
     EXPECT_EQ(parseError({{"run", Json::object()}}), "old.json: cases: missing");
@@ -214,6 +239,83 @@ TEST(BenchCompare, ARealQuickRunMatchesItselfExactly) {
     const BenchComparison c = compareBenchResults(run, run, {.relative = 0.0, .pixels = 0});
     EXPECT_EQ(c.cases.size(), 4u);
     EXPECT_EQ(c.regressions(), 0u);
+}
+
+std::string configsError(const std::string& configs) {
+    try {
+        parseConfigAxes(configs);
+    } catch (const BenchRequestError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+std::string planError(const std::vector<std::string>& sceneFiles) {
+    BenchPlanRequest request;
+    request.sceneFiles = sceneFiles;
+    try {
+        makeBenchPlan(request);
+    } catch (const BenchRequestError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(BenchPlan, ConfigsThatWouldRepeatACaseAreRefused) {
+    EXPECT_EQ(configsError("bounds=none,none"), "--configs bounds: none listed twice");
+    EXPECT_EQ(configsError("bvh=none,box,box"), "--configs bvh: box listed twice");
+    EXPECT_EQ(configsError("traversal=paper path=compute,fragment,compute"), "--configs path: compute listed twice");
+    EXPECT_EQ(configsError("relaxation=0.5,0.5"), "--configs relaxation: 0.5 listed twice");
+    EXPECT_EQ(configsError("relaxation=0.5,0.50"), "--configs relaxation: 0.5 and 0.50 are the same value");
+    EXPECT_EQ(configsError("relaxation=0,-0"), "--configs relaxation: 0 and -0 are the same value");
+}
+
+TEST(BenchPlan, AKeyGivenTwiceIsRefusedNotOverridden) {
+    EXPECT_EQ(configsError("bounds=none bounds=box"), "--configs bounds: given twice (list all its values once, e.g. bounds=a,b)");
+    EXPECT_EQ(configsError("bvh=box relaxation=0.5 bvh=sphere"), "--configs bvh: given twice (list all its values once, e.g. bvh=a,b)");
+}
+
+TEST(BenchPlan, EmptyConfigValuesAreRefused) {
+    const std::string empty = ": an empty value (expected values separated by single commas, e.g. bounds=a,b)";
+    EXPECT_EQ(configsError("bounds=none,,box"), "--configs bounds=none,,box" + empty);
+    EXPECT_EQ(configsError("bounds=,none"), "--configs bounds=,none" + empty);
+    EXPECT_EQ(configsError("bounds=none,"), "--configs bounds=none," + empty);
+    EXPECT_EQ(configsError("bounds="), "--configs bounds=: no values after '='");
+}
+
+TEST(BenchPlan, RelaxationsThatAreNotNumbersInRangeAreRefused) {
+    EXPECT_EQ(configsError("relaxation=nan"), "--configs relaxation=nan: relaxation nan is not a number in [0, 1)");
+    EXPECT_EQ(configsError("relaxation=0,inf"), "--configs relaxation=0,inf: relaxation inf is not a number in [0, 1)");
+    EXPECT_EQ(configsError("relaxation=-0.5"), "--configs relaxation=-0.5: relaxation -0.5 is not a number in [0, 1)");
+}
+
+TEST(BenchPlan, DistinctConfigsParse) {
+    const BenchConfigAxes axes = parseConfigAxes("bounds=none,box  bvh=none,box traversal=paper,ray relaxation=0,0.5 path=fragment,compute");
+    EXPECT_EQ(axes.bounds, (std::vector<std::string>{"none", "box"}));
+    EXPECT_EQ(axes.bvh, (std::vector<std::string>{"none", "box"}));
+    EXPECT_EQ(axes.traversal, (std::vector<std::string>{"paper", "ray"}));
+    EXPECT_EQ(axes.relaxation, (std::vector<float>{0.0f, 0.5f}));
+    EXPECT_EQ(axes.path, (std::vector<std::string>{"fragment", "compute"}));
+}
+
+TEST(BenchPlan, TwoScenesOfOneNameAreRefused) {
+    const std::string minimal = std::string(HART_TEST_DATA_DIR) + "/scenes/good/minimal.json";
+    const std::string sameName = std::string(HART_TEST_DATA_DIR) + "/bench_same_name.json"; // also named "minimal"
+    EXPECT_EQ(planError({minimal, minimal}), "--scenes: " + minimal + " listed twice");
+    EXPECT_EQ(planError({minimal, sameName}), "--scenes: " + minimal + " and " + sameName + " are both named \"minimal\"");
+    EXPECT_EQ(planError({minimal, std::string(HART_TEST_DATA_DIR) + "/scenes/good/link.json"}), "(no error)");
+}
+
+TEST(BenchPlan, EverySuiteCaseHasItsOwnId) {
+    for (const char* suite : {"paper", "quick"}) {
+        BenchPlanRequest request;
+        request.suite = suite;
+        request.axes = parseConfigAxes("relaxation=0,0.5 path=fragment,compute,auto");
+        const BenchPlan plan = makeBenchPlan(request);
+        std::set<std::string> ids;
+        for (const BenchCase& c : plan.cases) EXPECT_TRUE(ids.insert(c.id(plan.scenes)).second) << suite << ": " << c.id(plan.scenes);
+        EXPECT_FALSE(plan.cases.empty()) << suite;
+    }
 }
 
 } // namespace

@@ -11,10 +11,11 @@ set(quick_results ${bench_out}/bench-quick/results.json)
 set(edited_dir ${bench_out}/bench-compare)
 set(HART_PINNED_COUNTERS ${CMAKE_CURRENT_SOURCE_DIR}/pinned/paper_counters.json)
 
-# Adds test bench.NAME: run_cli.cmake with hart ARGS ('|'-separated) and its other options.
+# Adds test bench.NAME: run_cli.cmake with hart ARGS ('|'-separated) and its other options, run in
+# DIR (default: the build folder).
 function(hart_add_bench_test name)
-  set(options ARGS STATUS STDERR ONE_LINE STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "${options};EDIT;FIXTURE;TIMEOUT" "")
+  set(options ARGS STATUS STDERR PREFIX ONE_LINE ABSENT STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "${options};EDIT;FIXTURE;TIMEOUT;DIR" "")
   set(defines "")
   foreach(option ${options})
     list(APPEND defines "-D${option}=${arg_${option}}")
@@ -22,8 +23,12 @@ function(hart_add_bench_test name)
   if(arg_EDIT) # a copy of the quick run's results.json, edited as EDIT_* say
     list(APPEND defines -DEDIT_FROM=${quick_results} -DEDIT_TO=${edited_dir}/${arg_EDIT})
   endif()
+  if(NOT arg_DIR)
+    set(arg_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
   add_test(NAME bench.${name}
-           COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+           COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake
+           WORKING_DIRECTORY ${arg_DIR})
   if(NOT arg_TIMEOUT)
     set(arg_TIMEOUT 60)
   endif()
@@ -89,6 +94,85 @@ hart_add_bench_test(compare.malformed_old FIXTURE bench_quick
 hart_add_bench_test(compare.against_runs_nothing
   ARGS "bench|--compare|a.json|--against|b.json|--suite|quick" STATUS 2 ONE_LINE ON STDERR "--suite excludes --against")
 
+# Nothing to compare is not a match: no case in common fails (a pinned check must check something).
+hart_add_bench_test(compare.no_case_in_common FIXTURE bench_quick
+  EDIT no_cases.json EDIT_FIELD "cases" EDIT_VALUE "[]"
+  ARGS "bench|--compare|${edited_dir}/no_cases.json|--against|${quick_results}" STATUS 1 ONE_LINE ON
+  STDERR "no case in common between ${quick_results}")
+hart_add_bench_test(compare.counter_tolerance_nan FIXTURE bench_quick
+  ARGS "bench|--compare|${quick_results}|--against|${quick_results}|--counter-tolerance|nan" STATUS 2 ONE_LINE ON
+  STDERR "--counter-tolerance: expected a percentage in [0, 100], got nan")
+
+# Requests that would run a case twice under one id (its images overwritten, its results.json
+# refused by --compare), or that are not numbers: refused up front, exit 2, nothing written.
+set(refused ${bench_out}/bench-refused)
+set(tiny "--frames|1|--warmup|0|--width|16|--height|16")
+set(minimal_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json)
+foreach(refusal
+    "value_twice|bounds=none,none|--configs bounds: none listed twice"
+    "bvh_twice|bvh=box,box|--configs bvh: box listed twice"
+    "key_twice|bounds=none bounds=box|--configs bounds: given twice"
+    "empty_value|bounds=none,,box|--configs bounds=none,,box: an empty value"
+    "leading_empty_value|bounds=,none|--configs bounds=,none: an empty value"
+    "trailing_empty_value|bounds=none,|--configs bounds=none,: an empty value"
+    "relaxation_nan|relaxation=0,nan|relaxation nan is not a number in")
+  string(REPLACE "|" ";" refusal "${refusal}")
+  list(GET refusal 0 test)
+  list(GET refusal 1 configs)
+  list(GET refusal 2 message)
+  hart_add_bench_test(refused.configs_${test} CLEAN_DIR ${refused}/${test}
+    ARGS "bench|--suite|quick|--configs|${configs}|${tiny}|--out|${refused}/${test}" STATUS 2 ONE_LINE ON
+    STDERR "${message}" ABSENT ${refused}/${test})
+endforeach()
+hart_add_bench_test(refused.scene_twice CLEAN_DIR ${refused}/scene_twice
+  ARGS "bench|--scenes|${minimal_scene}|${minimal_scene}|${tiny}|--out|${refused}/scene_twice" STATUS 2 ONE_LINE ON
+  STDERR "--scenes: ${minimal_scene} listed twice" ABSENT ${refused}/scene_twice)
+hart_add_bench_test(refused.scenes_of_one_name CLEAN_DIR ${refused}/scenes_of_one_name
+  ARGS "bench|--scenes|${minimal_scene}|${CMAKE_CURRENT_SOURCE_DIR}/bench_same_name.json|${tiny}|--out|${refused}/scenes_of_one_name"
+  STATUS 2 ONE_LINE ON STDERR "bench_same_name.json are both named" ABSENT ${refused}/scenes_of_one_name)
+hart_add_bench_test(refused.seconds_nan CLEAN_DIR ${refused}/seconds_nan
+  ARGS "bench|--suite|quick|--seconds|nan|--out|${refused}/seconds_nan" STATUS 2 ONE_LINE ON
+  STDERR "--seconds: expected a number of seconds in [0.01, 3600], got nan" ABSENT ${refused}/seconds_nan)
+hart_add_bench_test(refused.seconds_inf CLEAN_DIR ${refused}/seconds_inf
+  ARGS "bench|--suite|quick|--seconds|inf|--out|${refused}/seconds_inf" STATUS 2 ONE_LINE ON
+  STDERR "--seconds: expected a number of seconds in [0.01, 3600], got inf" ABSENT ${refused}/seconds_inf)
+
+# --resume: a malformed results.json is one line naming the file and the field, as --compare's;
+# settings it holds that the command line would refuse are refused naming it, not a flag.
+hart_add_bench_test(resume.null_frames FIXTURE bench_quick
+  EDIT resume-null-frames/results.json EDIT_FIELD "run|settings|frames" EDIT_VALUE null
+  ARGS "bench|--resume|${edited_dir}/resume-null-frames" STATUS 1 ONE_LINE ON
+  STDERR "--resume: ${edited_dir}/resume-null-frames/results.json: run.settings.frames: expected a number, got null")
+hart_add_bench_test(resume.case_not_an_object FIXTURE bench_quick
+  EDIT resume-case-number/results.json EDIT_FIELD "cases|0" EDIT_VALUE 7
+  ARGS "bench|--resume|${edited_dir}/resume-case-number" STATUS 1 ONE_LINE ON
+  STDERR "--resume: ${edited_dir}/resume-case-number/results.json: cases[0]: expected an object, got number")
+hart_add_bench_test(resume.settings_not_an_object FIXTURE bench_quick
+  EDIT resume-settings-number/results.json EDIT_FIELD "run|settings" EDIT_VALUE 7
+  ARGS "bench|--resume|${edited_dir}/resume-settings-number" STATUS 1 ONE_LINE ON
+  STDERR "resume-settings-number/results.json: run.settings: expected an object, got number")
+hart_add_bench_test(resume.size_out_of_range FIXTURE bench_quick
+  EDIT resume-width/results.json EDIT_FIELD "run|settings|width" EDIT_VALUE 99999
+  ARGS "bench|--resume|${edited_dir}/resume-width" STATUS 1 ONE_LINE ON
+  STDERR "resume-width/results.json: run.settings.width: expected a whole number from 0 to 16384, got 99999")
+hart_add_bench_test(resume.configs_repeat FIXTURE bench_quick
+  EDIT resume-configs/results.json EDIT_FIELD "run|settings|configs" EDIT_VALUE [["bounds=none,none"]]
+  ARGS "bench|--resume|${edited_dir}/resume-configs" STATUS 1 ONE_LINE ON
+  STDERR "resume-configs/results.json: run.settings: --configs bounds: none listed twice")
+hart_add_bench_test(resume.unknown_suite FIXTURE bench_quick
+  EDIT resume-suite/results.json EDIT_FIELD "run|settings|suite" EDIT_VALUE [["fast"]]
+  ARGS "bench|--resume|${edited_dir}/resume-suite" STATUS 1 ONE_LINE ON
+  STDERR "resume-suite/results.json: run.settings: --suite fast: expected paper, quick or scaling")
+
+# Scene paths are recorded absolute: a run given a relative one resumes from another folder. Its
+# cases all done, the resume says so in one line and runs nothing.
+hart_add_bench_test(resume.relative_scene.run DIR ${CMAKE_CURRENT_SOURCE_DIR} CLEAN_DIR ${bench_out}/bench-relative-scene
+  ARGS "bench|--scenes|scenes/good/minimal.json|${tiny}|--out|${bench_out}/bench-relative-scene")
+set_tests_properties(bench.resume.relative_scene.run PROPERTIES FIXTURES_SETUP bench_relative_scene)
+hart_add_bench_test(resume.relative_scene.from_elsewhere FIXTURE bench_relative_scene DIR ${bench_out}
+  ARGS "bench|--resume|${bench_out}/bench-relative-scene" PREFIX "hart bench: " ONE_LINE ON
+  STDERR "all 2 case(s) in ${bench_out}/bench-relative-scene were already done; nothing to run")
+
 # Pinned counters (tests/pinned/, tools/update-pinned-counters.sh): hit counts within a few pixels
 # and evaluations per pixel within 0.1% of the file's, the same cases on both sides, run with the
 # arguments the file was recorded with. bench.pinned_paper_counters: the paper's scenes;
@@ -126,6 +210,11 @@ add_test(NAME bench.interrupted_run_resumes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
                  --work ${bench_out}/bench-resume)
 set_tests_properties(bench.interrupted_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
+# SIGINT before the first case finishes: exit 130 and no resume hint, since nothing was written.
+add_test(NAME bench.interrupted_before_a_case
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
+                 --work ${bench_out}/bench-early-interrupt --fault early-interrupt)
+set_tests_properties(bench.interrupted_before_a_case PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
 # The same when the device is lost mid-run: the error, how to resume, and the finished cases kept.
 add_test(NAME bench.device_lost_run_resumes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_resume_test.py --hart $<TARGET_FILE:hart>
