@@ -1,12 +1,16 @@
 // hart-scenegen: writes the paper's scenes, or a random scene, as scene files.
 #include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
+#include "message_text.h"
 #include "paper_scenes.h"
 #include "random_scene.h"
 #include "scene_json.h"
@@ -14,14 +18,20 @@
 namespace {
 
 constexpr const char* kProgram = "hart-scenegen";
+constexpr std::string_view kSeedRange = "0 .. 18446744073709551615";
+static_assert(std::numeric_limits<std::uint64_t>::max() == 18446744073709551615u);
 
 void writePaperScenes(const std::filesystem::path& outDir) {
-    std::filesystem::create_directories(outDir);
-    for (const hart::Scene& scene : hart::paperScenes()) {
-        const std::filesystem::path path = outDir / (scene.name + ".json");
-        hart::saveScene(scene, path);
-        std::printf("%s\n", path.string().c_str());
-    }
+    for (const std::filesystem::path& path : hart::writePaperScenes(outDir)) std::printf("%s\n", path.string().c_str());
+}
+
+// A seed is any integer 0 .. 2^64-1. CLI11's own conversion wraps -1 to 2^64-1 and saturates
+// 2^64 and beyond to it, so distinct flags would silently give the same scene.
+std::string seedError(const std::string& text) {
+    std::uint64_t seed = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (error == std::errc() && end == text.data() + text.size()) return {};
+    return "expected an integer in " + std::string(kSeedRange) + ", got " + text;
 }
 
 int run(int argc, char** argv) {
@@ -50,7 +60,9 @@ int run(int argc, char** argv) {
         countRange);
     CLI::App* random = app.add_subcommand("random", "write a random scene of mixed primitives");
     random->add_option("--count", options.count, "number of objects")->required()->check(countCheck);
-    random->add_option("--seed", options.seed, "random seed; the same seed gives the same file")->capture_default_str();
+    random->add_option("--seed", options.seed, "random seed; the same seed gives the same file")
+        ->check(CLI::Validator(seedError, std::string(kSeedRange)))
+        ->capture_default_str();
     random->add_option("--layout", layout, "where objects go")
         ->check(CLI::IsMember({"grid", "uniform", "clustered", "wall"}))
         ->capture_default_str();
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
     try {
         return run(argc, argv);
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "%s: %s\n", kProgram, error.what());
+        std::fprintf(stderr, "%s\n", hart::printableMessage(std::string(kProgram) + ": " + error.what()).c_str());
         return 1;
     }
 }

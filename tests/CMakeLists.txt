@@ -72,3 +72,4 @@ foreach(test IN ITEMS plots_from_fixed_results malformed_input_fails)
   set_tests_properties(report.${test} PROPERTIES TIMEOUT 120
     ENVIRONMENT "MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/report_out/matplotlib")
 endforeach()
+include(scenegen_cli_tests.cmake)

@@ -119,7 +119,11 @@ const ErrorCase kErrorCases[] = {
      "march.epsilon: unknown field (expected one of: hit_epsilon, max_distance, max_steps, bound_threshold, relaxation)"},
     {"UnknownFieldBeforeMissingOne", [](Json& s) { s["objects"][0] = {{"tpye", "sphere"}, {"params", {1}}}; },
      "objects[0].tpye: unknown field " + kObjectFieldList},
-    {"UnknownFieldNameIsSanitized", [](Json& s) { s["objects"][0]["a\nb"] = 1; }, "objects[0].a?b: unknown field " + kObjectFieldList},
+    {"UnknownFieldNameIsSanitized", [](Json& s) { s["objects"][0]["a\nb"] = 1; }, "objects[0].a\\x0Ab: unknown field " + kObjectFieldList},
+    {"UnknownFieldNameKeepsUtf8", [](Json& s) { s["objects"][0]["colo\u00e9r"] = 1; },
+     "objects[0].colo\u00e9r: unknown field " + kObjectFieldList},
+    {"UnknownFieldNameEscapesC1Controls", [](Json& s) { s["objects"][0]["a\u0085b"] = 1; },
+     "objects[0].a\\xC2\\x85b: unknown field " + kObjectFieldList},
     {"UnknownFieldNameIsTruncated", [](Json& s) { s["objects"][0][std::string(100, 'k')] = 1; },
      "objects[0]." + std::string(40, 'k') + "...: unknown field " + kObjectFieldList},
     // missing required fields
@@ -168,7 +172,7 @@ const ErrorCase kErrorCases[] = {
      "objects[0].rotation[2]: expected a number within float range, got -3.5e+38"},
     {"RadiusOverflowsFloat", [](Json& s) { s["objects"][0]["params"] = {1e300}; },
      "objects[0].params[0]: expected radius > 0 within float range, got 1e+300"},
-    {"RadiusUnderflowsToZero", [](Json& s) { s["objects"][0]["params"] = {1e-50}; }, "objects[0].params[0]: expected radius > 0, got 1e-50"},
+    {"RadiusUnderflowsToZero", [](Json& s) { s["objects"][0]["params"] = {1e-50}; }, "objects[0].params[0]: expected radius > 0, got 1e-50, which is 0 in float"},
     // out of range
     {"UnknownType", [](Json& s) { s["objects"][0]["type"] = "blob"; },
      "objects[0].type: unknown primitive type \"blob\" (expected one of: sphere, box, round_box, box_frame, torus, link, "
@@ -200,7 +204,7 @@ const ErrorCase kErrorCases[] = {
     {"RelaxationNegative", [](Json& s) { s["march"] = {{"relaxation", -0.1}}; },
      "march.relaxation: expected a number in [0, 1), got -0.1"},
     {"BoundThresholdUnderflowsToZero", [](Json& s) { s["march"] = {{"bound_threshold", 1e-50}}; },
-     "march.bound_threshold: expected a number > 0, got 1e-50"},
+     "march.bound_threshold: expected a number > 0, got 1e-50, which is 0 in float"},
     // bounds
     {"BoundUnknownName",
      [](Json& s) {
@@ -260,6 +264,20 @@ const ErrorCase kErrorCases[] = {
     {"FovZero", [](Json& s) { s["cameras"][0]["fov_y"] = 0; }, "cameras[0].fov_y: expected a number in (0, 180), got 0"},
     {"FovNegative", [](Json& s) { s["cameras"][0]["fov_y"] = -30; }, "cameras[0].fov_y: expected a number in (0, 180), got -30"},
     {"FovString", [](Json& s) { s["cameras"][0]["fov_y"] = "60"; }, "cameras[0].fov_y: expected a number in (0, 180), got \"60\""},
+    // sizes and places that overflow float, which bounds and BVHs are computed in
+    {"ExtentTimesScaleOverflowsFloat", [](Json& s) { s["objects"][0] = {{"type", "sphere"}, {"params", {3e38}}, {"scale", 3e38}}; },
+     "objects[0]: extent 1.8e+77 (2 x bounding radius x scale) is not finite in float"},
+    {"TwiceTheRadiusOverflowsFloat", [](Json& s) { s["objects"][0]["params"] = {2e38}; },
+     "objects[0]: extent 4e+38 (2 x bounding radius x scale) is not finite in float"},
+    {"ObjectSpaceExtentOverflowsFloat", [](Json& s) { s["objects"][0] = {{"type", "torus"}, {"params", {3e38, 3e38}}}; },
+     "objects[0].params: extent is not finite in float (torus takes major_radius, minor_radius)"},
+    {"BoxDiagonalOverflowsFloat", [](Json& s) { s["objects"][0] = {{"type", "box"}, {"params", {1e20, 1e20, 1e20}}}; },
+     "objects[0].params: extent is not finite in float (box takes half_x, half_y, half_z)"},
+    {"PositionPlusExtentOverflowsFloat", [](Json& s) { s["objects"][0]["params"] = {1e38}; s["objects"][0]["position"] = {0, 0, -3e38}; },
+     "objects[0].position[2]: position plus extent 5e+38 is not finite in float"},
+    // a number the file gives as positive that float rounds to 0 (also RadiusUnderflowsToZero)
+    {"ScaleUnderflowsFloat", [](Json& s) { s["objects"][0]["scale"] = 1e-50; },
+     "objects[0].scale: expected a number > 0, got 1e-50, which is 0 in float"},
     // user strings echoed back are shortened
     {"LongTypeIsTruncated", [](Json& s) { s["objects"][0]["type"] = std::string(1000, 'x'); },
      "objects[0].type: unknown primitive type \"" + std::string(40, 'x') + "...\" (expected one of: sphere, box, round_box, "
@@ -316,8 +334,74 @@ TEST(SceneText, TopLevelMustBeAnObject) {
 }
 
 TEST(SceneText, SourceNameWithNewlineStaysOneLine) {
-    EXPECT_EQ(errorForText("[]", "odd\nname.json"), "odd?name.json: top level: expected an object, got an array of 0 values");
+    EXPECT_EQ(errorForText("[]", "odd\nname.json"), "odd\\x0Aname.json: top level: expected an object, got an array of 0 values");
     EXPECT_EQ(errorForText("{", "odd\nname.json").find('\n'), std::string::npos);
+}
+
+TEST(SceneText, SourceNameThatIsNotUtf8IsEscaped) {
+    EXPECT_EQ(errorForText("[]", "odd\xFFname.json"), "odd\\xFFname.json: top level: expected an object, got an array of 0 values");
+}
+
+// nlohmann's parser quotes the bytes it stopped at; a file that is not UTF-8 must not put them,
+// raw, into the message (a terminal would print garbage, a log would not be UTF-8).
+TEST(SceneText, ParserMessageEscapesBytesThatAreNotUtf8) {
+    EXPECT_EQ(errorForText("{\"name\": \"a\xFF\"}"),
+              "t.json: not valid JSON: parse error at line 1, column 12: syntax error while parsing value - "
+              "invalid string: ill-formed UTF-8 byte; last read: '\"a\\xFF'");
+    // An overlong encoding and a lone lead byte: each escaped byte by byte.
+    for (const std::string bad : {"\xC0\xAF", "\xE2\x82", "\xED\xA0\x80", "\xF4\x90\x80\x80"}) {
+        const std::string message = errorForText("{\"name\": \"" + bad + "\"}");
+        EXPECT_TRUE(message.find("last read: '\"\\x") != std::string::npos) << message;
+        for (char c : message) EXPECT_LT(static_cast<unsigned char>(c), 0x80) << message;
+    }
+}
+
+// nlohmann's parser takes a NUL byte for the end of the input: without a check the rest of the
+// file would be ignored, or a NUL inside a value read as "unexpected end of input".
+TEST(SceneText, NulByteIsRefusedWithItsOffset) {
+    const std::string valid = minimalScene().dump();
+    EXPECT_NO_THROW(parseScene(valid, "t.json"));
+    EXPECT_EQ(errorForText(valid + std::string(1, '\0') + "garbage{{{"),
+              "t.json: byte offset " + std::to_string(valid.size()) + ": NUL byte (expected JSON text)");
+    EXPECT_EQ(errorForText(std::string("{\"na\0me\": 1}", 13)), "t.json: byte offset 4: NUL byte (expected JSON text)");
+    EXPECT_EQ(errorForText(valid + std::string(1, '\0')),
+              "t.json: byte offset " + std::to_string(valid.size()) + ": NUL byte (expected JSON text)");
+}
+
+// A key given twice would otherwise keep one value silently, as a misspelt field would vanish.
+TEST(SceneText, KeyGivenTwiceIsRefused) {
+    EXPECT_EQ(errorForText(R"({"objects": [], "objects": []})"), "t.json: objects: field given twice");
+    Json scene = minimalScene();
+    std::string text = scene.dump();
+    const std::string params = R"("params":[1])";
+    text.replace(text.find(params), params.size(), params + R"(,"scale":1,"color":[1,1,1],"scale":2)");
+    EXPECT_EQ(errorForText(text), "t.json: objects[0].scale: field given twice");
+    EXPECT_EQ(errorForText(R"({"image": {"width": 1, "height": 2, "height": 3, "width": 4}})"), "t.json: image.height: field given twice");
+    EXPECT_EQ(errorForText(R"({"cameras": [{}, {"a": {"b": 1, "b": 2}}]})"), "t.json: cameras[1].a.b: field given twice");
+}
+
+// Objects of more than a few keys are checked by sorting; still the first repeat in file order.
+TEST(SceneText, KeyGivenTwiceInALargeObjectNamesTheFirstRepeat) {
+    std::string text = "{";
+    for (int i = 0; i < 100; ++i) text += "\"k" + std::to_string(i) + "\": 0, ";
+    text += R"("k70": 1, "k3": 1, "k70": 2})";
+    EXPECT_EQ(errorForText(text), "t.json: k70: field given twice");
+}
+
+// A million distinct keys: nlohmann's ordered_json parser searched the keys so far for each new
+// one (0.5 s for 25k keys, 9.8 s for 100k, a quarter of an hour for these), so a 10 MB file
+// hung the loader. Now it is read in about a second; this test hangs if the search returns.
+TEST(SceneText, MillionKeysAreReadInLinearTime) {
+    constexpr int kKeys = 1'000'000;
+    std::string text = "{";
+    text.reserve(std::size_t{kKeys} * 12);
+    for (int i = 0; i < kKeys; ++i) text += "\"k" + std::to_string(i) + "\":0,";
+    text.back() = '}';
+    EXPECT_EQ(errorForText(text),
+              "t.json: k0: unknown field (expected one of: name, image, march, background, cameras, objects)");
+    text.back() = ',';
+    text += R"("k999998":1})";
+    EXPECT_EQ(errorForText(text), "t.json: k999998: field given twice");
 }
 
 // The count is checked before any element: element 0 here would fail as "expected an object".
@@ -455,6 +539,17 @@ TEST(SceneValues, FloatRangeEndsWhereRoundingReachesInfinity) {
               glm::vec3(std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), 0.0f));
     document["objects"][0]["position"] = {0x1.ffffffp127, 0, 0};
     EXPECT_EQ(errorFor(document), "t.json: objects[0].position[0]: expected a number within float range, got 3.4028235677973366e+38");
+}
+
+// The extent check refuses only what overflows: the largest objects that fit load and write back.
+TEST(SceneValues, LargestObjectsThatFitInFloatLoad) {
+    Json document = minimalScene();
+    document["objects"][0] = {{"type", "sphere"}, {"params", {1e38}}, {"position", {1.4e38, -1.4e38, 0}}};
+    document["objects"].push_back({{"type", "torus"}, {"params", {1e37, 1e37}}, {"scale", 8.5}});
+    document["objects"].push_back({{"type", "sphere"}, {"params", {1}}, {"scale", 1.7e38}});
+    const Scene scene = parsed(document);
+    EXPECT_EQ(scene.objects[0].params[0], 1e38f);
+    expectSameScene(parseScene(sceneToJson(scene), "t.json"), scene);
 }
 
 TEST(SceneValues, MandelbulbMayOmitParams) {

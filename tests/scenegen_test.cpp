@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -282,6 +285,70 @@ TEST(PaperScenes, SurviveTheSceneFileRoundTrip) {
         EXPECT_EQ(parsed.findCamera("normal")->forward, glm::vec3(-0.35f, -0.2f, -1.0f));
         EXPECT_EQ(sceneToJson(parsed), json);
     }
+}
+
+// A fresh folder under the system's temporary one, removed with its contents afterwards.
+class TemporaryFolder {
+public:
+    explicit TemporaryFolder(const std::string& name)
+        : path_(std::filesystem::temp_directory_path() / ("hart_scenegen_test_" + name + "_" + std::to_string(std::random_device{}()))) {
+        std::filesystem::create_directories(path_);
+    }
+    TemporaryFolder(const TemporaryFolder&) = delete;
+    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+    ~TemporaryFolder() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path_, ignored);
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+std::vector<std::string> entriesOf(const std::filesystem::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+TEST(PaperScenes, WriteAllNineThatLoadBack) {
+    const TemporaryFolder folder("all_nine");
+    const std::filesystem::path out = folder.path() / "new" / "paper";
+    const std::vector<std::filesystem::path> written = writePaperScenes(out);
+    const std::vector<Scene> scenes = paperScenes();
+    ASSERT_EQ(written.size(), scenes.size());
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        EXPECT_EQ(written[i], out / (scenes[i].name + ".json"));
+        EXPECT_EQ(loadScene(written[i]).objects.size(), scenes[i].objects.size());
+    }
+    EXPECT_EQ(entriesOf(out).size(), scenes.size()) << "no staging folder is left behind";
+}
+
+// The ninth target is a folder: before, the first eight were written and the ninth failed.
+TEST(PaperScenes, WriteNothingWhenOneTargetCannotBeWritten) {
+    const TemporaryFolder folder("ninth_fails");
+    std::filesystem::create_directories(folder.path() / "high.json");
+    saveScene(paperScenes().front(), folder.path() / "link.json"); // an earlier file stays as it was
+    const std::string before = sceneToJson(loadScene(folder.path() / "link.json"));
+    try {
+        writePaperScenes(folder.path());
+        ADD_FAILURE() << "wrote the paper scenes over a folder";
+    } catch (const std::runtime_error& error) {
+        EXPECT_EQ(std::string(error.what()), (folder.path() / "high.json").string() + ": is a directory, expected a file name");
+    }
+    EXPECT_EQ(entriesOf(folder.path()), (std::vector<std::string>{"high.json", "link.json"}));
+    EXPECT_EQ(sceneToJson(loadScene(folder.path() / "link.json")), before);
+}
+
+// A failed write (here: the folder cannot hold the files because a file stands where it goes)
+// leaves nothing behind either.
+TEST(PaperScenes, WriteNothingWhenTheFolderCannotBeMade) {
+    const TemporaryFolder folder("not_a_folder");
+    saveScene(paperScenes().front(), folder.path() / "file");
+    EXPECT_THROW(writePaperScenes(folder.path() / "file" / "out"), std::runtime_error);
+    EXPECT_EQ(entriesOf(folder.path()), (std::vector<std::string>{"file"}));
 }
 
 // ---- random scenes ----

@@ -11,7 +11,10 @@ add_executable(hart_scene_fuzzer
   ${PROJECT_SOURCE_DIR}/app/scene.cpp
   ${PROJECT_SOURCE_DIR}/app/primitive_table.cpp
   ${PROJECT_SOURCE_DIR}/app/text_file.cpp
-  ${PROJECT_SOURCE_DIR}/app/atomic_file.cpp)
+  ${PROJECT_SOURCE_DIR}/app/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/message_text.cpp
+  ${PROJECT_SOURCE_DIR}/app/object_transform.cpp  # the reader checks each object's extent
+  ${PROJECT_SOURCE_DIR}/app/primitive_extent.cpp)
 target_include_directories(hart_scene_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/shaders)
 target_compile_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
 target_link_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
