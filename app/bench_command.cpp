@@ -20,7 +20,7 @@
 #include "bench_results.h"
 #include "build_info.h"
 #include "cost_heatmap.h"
-#include "float_flag.h"
+#include "flag_checks.h"
 #include "gpu_context.h"
 #include "image_io.h"
 #include "object_bounds.h"
@@ -285,13 +285,13 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(CLI::IsMember({"paper", "quick", "scaling"}));
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
     bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
-    bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kMinSeconds, kMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
-    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kMaxFrames));
+    CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kMinSeconds, kMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
+    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kMaxFrames))->excludes(seconds);
     bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kMaxWarmup));
     bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)");
-    bench->add_option("--device", o.device, "Vulkan device: index or part of its name");
+    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)")->check(nonEmptyFlag("a folder name"));
+    bench->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
     bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
     // Every option above is about running; --against runs nothing, so it refuses them.
     const std::vector<CLI::Option*> runOptions = bench->get_options([&](CLI::Option* option) { return option != bench->get_help_ptr(); });

@@ -12,7 +12,7 @@
 #include "atomic_file.h"
 #include "build_info.h"
 #include "cost_summary.h"
-#include "float_flag.h"
+#include "flag_checks.h"
 #include "gpu_context.h"
 #include "image_io.h"
 #include "renderer.h"
@@ -60,12 +60,12 @@ nlohmann::json deviceJson(const DeviceInfo& info) {
 void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     CLI::App* render = app.add_subcommand("render", "Render one scene from one camera to a PNG");
     render->add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md)")->required();
-    render->add_option("--camera", o.camera, "Named camera (default: the scene's first)");
+    render->add_option("--camera", o.camera, "Named camera (default: the scene's first)")->check(nonEmptyFlag("a camera name"));
     render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
-    render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)");
-    render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device");
+    render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)")->check(nonEmptyFlag("a file name"));
+    render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device")->check(nonEmptyFlag("a file name"));
     render->add_option("--bounds", o.acceleration.bounds,
                        "Early-out bound for every object: none, sphere, box, or auto (per primitive type, by a cost model on small counting "
                        "renders of this view) (default: each object's)")
@@ -89,7 +89,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
                        "fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
                        "(compute after a pass listing the objects each 4x4 patch's frustum touches; needs --bvh-traversal ray)")
         ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
-    render->add_option("--device", o.device, "Vulkan device: index or part of its name");
+    render->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
     render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
 }

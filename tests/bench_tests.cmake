@@ -136,6 +136,10 @@ hart_add_bench_test(refused.seconds_nan CLEAN_DIR ${refused}/seconds_nan
 hart_add_bench_test(refused.seconds_inf CLEAN_DIR ${refused}/seconds_inf
   ARGS "bench|--suite|quick|--seconds|inf|--out|${refused}/seconds_inf" STATUS 2 ONE_LINE ON
   STDERR "--seconds: expected a number of seconds in [0.01, 3600], got inf" ABSENT ${refused}/seconds_inf)
+# --frames used to win silently over --seconds.
+hart_add_bench_test(refused.frames_and_seconds CLEAN_DIR ${refused}/frames_and_seconds
+  ARGS "bench|--suite|quick|--frames|2|--seconds|1|--out|${refused}/frames_and_seconds" STATUS 2 ONE_LINE ON
+  STDERR "--seconds excludes --frames" ABSENT ${refused}/frames_and_seconds)
 
 # --resume: a malformed results.json is one line naming the file and the field, as --compare's;
 # settings it holds that the command line would refuse are refused naming it, not a flag.

@@ -74,6 +74,18 @@ render_case(camera_name_with_newline 1 "--camera a\\x0Ab:" scene.json --camera "
 render_case(relaxation_nan 2 "--relaxation: expected a number in [0, 1), got nan" scene.json --relaxation nan)
 render_case(bound_threshold_beyond_float 2 "--bound-threshold: expected a number > 0 that a float holds, got 1e40" scene.json --bound-threshold 1e40)
 
+# An empty value used to mean the default (--out "": <scene>_<camera>.png in the working folder).
+foreach(flag IN ITEMS --out --stats --camera --device)
+  fresh_out_dir()
+  execute_process(COMMAND "${HART}" render scene.json --width 8 --height 8 ${flag} ""
+    WORKING_DIRECTORY "${OUT_DIR}" RESULT_VARIABLE status ERROR_VARIABLE stderr)
+  file(GLOB written "${OUT_DIR}/*.png")
+  list(REMOVE_ITEM written "${OUT_DIR}/keep.png")
+  if(NOT status EQUAL 2 OR NOT stderr MATCHES "^hart: ${flag}: expected [a-z ]+, got an empty value\n$" OR written)
+    string(APPEND failures "\n  empty ${flag}: exit ${status}, written: ${written}\n    ${stderr}")
+  endif()
+endforeach()
+
 # A symlinked statistics file: the link stays, its target gets the statistics.
 fresh_out_dir()
 file(WRITE "${OUT_DIR}/target.json" "old")

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "demo_input.h"
-#include "float_flag.h"
+#include "flag_checks.h"
 
 namespace hart {
 namespace {

@@ -1,7 +1,7 @@
-// The one check for a command line's floating-point flags (hart render, hart bench, hart-demo).
-// CLI11's Range and PositiveNumber let NaN through (every comparison with NaN is false), accept
-// values a float turns into 0 or infinity (1e-50, 1e40), and word their refusal with every digit
-// of DBL_MAX.
+// Checks for command-line values that CLI11's own validators let through (hart render, hart
+// bench, hart-demo). CLI11's Range and PositiveNumber let NaN through (every comparison with NaN
+// is false), accept values a float turns into 0 or infinity (1e-50, 1e40), and word their
+// refusal with every digit of DBL_MAX; and an empty value would silently mean the default.
 #pragma once
 
 #include <charconv>
@@ -33,6 +33,13 @@ inline CLI::Validator floatFlag(double low, double high, bool lowOpen, bool high
             return "expected " + what + (floatRange ? " that a float holds" : "") + ", got " + text;
         },
         what);
+}
+
+// Refuses an empty value ("expected <what>, got an empty value"): --out "" would otherwise
+// mean the default name, --camera "" the first camera, --device "" the default device.
+inline CLI::Validator nonEmptyFlag(const std::string& what) {
+    return CLI::Validator([=](std::string& text) -> std::string { return text.empty() ? "expected " + what + ", got an empty value" : ""; },
+                          what);
 }
 
 } // namespace hart
