@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <optional>
 #include <set>
@@ -315,25 +313,19 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
 
 namespace {
 
-// The plan of a fresh run or of a resumed one. A bad request is the user's mistake (exit 2) when
-// typed, but a resumed run's settings come from its results.json, so its errors name that file.
-std::optional<BenchPlan> makePlan(const BenchCommandOptions& settings, const std::string& resume) {
+// The plan of a fresh run or of a resumed one. A bad request typed on the command line throws
+// BenchRequestError, the user's mistake (exit 2, hart_main.cpp); a resumed run's settings come from
+// its results.json, so their errors name that file instead.
+BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resume) {
     const auto make = [&] {
         return makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
                               .width = settings.width, .height = settings.height});
     };
-    if (!resume.empty()) {
-        try {
-            return make();
-        } catch (const std::runtime_error& e) {
-            badResume(std::filesystem::path(resume) / "results.json", std::string("run.settings: ") + e.what());
-        }
-    }
+    if (resume.empty()) return make();
     try {
         return make();
-    } catch (const BenchRequestError& e) {
-        std::fprintf(stderr, "hart: %s\n", e.what());
-        return std::nullopt;
+    } catch (const std::runtime_error& e) {
+        badResume(std::filesystem::path(resume) / "results.json", std::string("run.settings: ") + e.what());
     }
 }
 
@@ -361,9 +353,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     nlohmann::json resumedRun;
     if (!o.resume.empty()) resumedRun = readInterruptedRun(o, settings, finished);
 
-    const std::optional<BenchPlan> planned = makePlan(settings, o.resume);
-    if (!planned) return 2;
-    const BenchPlan& plan = *planned;
+    const BenchPlan plan = makePlan(settings, o.resume);
     if (!o.resume.empty()) readFinishedRows(o.resume, finished);
     const std::filesystem::path outDir = settings.out;
     std::set<std::string> done;

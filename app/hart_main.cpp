@@ -7,6 +7,7 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include "bench_command.h"
+#include "bench_plan.h"
 #include "build_info.h"
 #include "message_text.h"
 #include "render_command.h"
@@ -49,6 +50,8 @@ int main(int argc, char** argv) {
             for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
             return hart::runBenchCommand(bench, commandLine);
         }
+    } catch (const hart::BenchRequestError& e) {
+        return fail(e.what(), 2); // a request that cannot run as asked: a usage error, as a bad flag
     } catch (const hart::SceneError& e) {
         return fail(e.what(), 1);
     } catch (const vk::SystemError& e) {
