@@ -1,46 +1,15 @@
 #include "paper_scenes.h"
 
 #include <array>
-#include <cerrno>
-#include <cstring>
+#include <deque>
 #include <initializer_list>
-#include <stdexcept>
 #include <string>
-#include <system_error>
 
-#include <stdlib.h> // mkdtemp
-
+#include "atomic_file.h"
 #include "scene_json.h"
 
 namespace hart {
 namespace {
-
-namespace fs = std::filesystem;
-
-// A fresh, uniquely named folder inside dir, removed with whatever it still holds when destroyed.
-// Files are written into it and then renamed out: a rename within one file system is atomic and
-// does not run out of space, so the writes that can fail all happen before any target changes.
-class StagingFolder {
-public:
-    explicit StagingFolder(const fs::path& dir) {
-        std::string name = (dir / ".hart-scenegen-XXXXXX").string();
-        if (mkdtemp(name.data()) == nullptr) {
-            throw std::runtime_error(dir.string() + ": cannot write into this folder: " + std::strerror(errno));
-        }
-        path_ = name;
-    }
-    StagingFolder(const StagingFolder&) = delete;
-    StagingFolder& operator=(const StagingFolder&) = delete;
-    ~StagingFolder() {
-        std::error_code ignored; // cleanup only; an error is already on its way, or the folder is empty
-        fs::remove_all(path_, ignored);
-    }
-
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
 
 // The paper's camera origins O_k = (3, 2, 8) + (2 - k) * 3 * F, written out.
 constexpr std::array<glm::vec3, 4> kOrigins{{{0.9f, 0.8f, 2.0f}, {1.95f, 1.4f, 5.0f}, {3.0f, 2.0f, 8.0f}, {4.05f, 2.6f, 11.0f}}};
@@ -119,19 +88,16 @@ std::vector<Scene> paperScenes() {
     return scenes;
 }
 
-std::vector<fs::path> writePaperScenes(const fs::path& outDir) {
-    const std::vector<Scene> scenes = paperScenes();
-    std::vector<fs::path> targets;
-    for (const Scene& scene : scenes) {
+std::vector<std::filesystem::path> writePaperScenes(const std::filesystem::path& outDir) {
+    // Every file is written whole beside its target before any target changes (a target that is a
+    // folder is refused there); a deque, since PendingFile does not move.
+    std::vector<std::filesystem::path> targets;
+    std::deque<PendingFile> pending;
+    for (const Scene& scene : paperScenes()) {
         targets.push_back(outDir / (scene.name + ".json"));
-        // The one target a rename cannot replace; found before anything is written.
-        std::error_code ec;
-        if (fs::is_directory(targets.back(), ec)) throw std::runtime_error(targets.back().string() + ": is a directory, expected a file name");
+        pending.emplace_back(targets.back(), sceneToJson(scene));
     }
-    fs::create_directories(outDir);
-    const StagingFolder staging(outDir);
-    for (std::size_t i = 0; i < scenes.size(); ++i) saveScene(scenes[i], staging.path() / targets[i].filename());
-    for (std::size_t i = 0; i < scenes.size(); ++i) fs::rename(staging.path() / targets[i].filename(), targets[i]);
+    for (PendingFile& file : pending) file.commit();
     return targets;
 }
 

@@ -14,8 +14,8 @@ namespace hart {
 std::vector<Scene> paperScenes();
 
 // Writes paperScenes() as outDir/<name>.json (outDir created if missing) and returns those paths.
-// All or nothing: a target that is a folder, or a failed write, throws before any target changes.
-// Throws std::runtime_error (std::filesystem::filesystem_error included) naming the path.
+// All or nothing: a target that is a folder, or a failed write, throws before any target changes
+// (atomic_file.h's PendingFile). Throws std::runtime_error naming the path.
 std::vector<std::filesystem::path> writePaperScenes(const std::filesystem::path& outDir);
 
 // The paper scene called name, or nullptr.

@@ -5,11 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,6 +17,7 @@
 #include "primitive_extent.h"
 #include "random_scene.h"
 #include "scene_json.h"
+#include "temporary_directory.h"
 
 namespace hart {
 namespace {
@@ -287,25 +286,6 @@ TEST(PaperScenes, SurviveTheSceneFileRoundTrip) {
     }
 }
 
-// A fresh folder under the system's temporary one, removed with its contents afterwards.
-class TemporaryFolder {
-public:
-    explicit TemporaryFolder(const std::string& name)
-        : path_(std::filesystem::temp_directory_path() / ("hart_scenegen_test_" + name + "_" + std::to_string(std::random_device{}()))) {
-        std::filesystem::create_directories(path_);
-    }
-    TemporaryFolder(const TemporaryFolder&) = delete;
-    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-    ~TemporaryFolder() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path_, ignored);
-    }
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    std::filesystem::path path_;
-};
-
 std::vector<std::string> entriesOf(const std::filesystem::path& dir) {
     std::vector<std::string> names;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
@@ -314,7 +294,7 @@ std::vector<std::string> entriesOf(const std::filesystem::path& dir) {
 }
 
 TEST(PaperScenes, WriteAllNineThatLoadBack) {
-    const TemporaryFolder folder("all_nine");
+    const TemporaryDirectory folder("paper_scenes_all_nine");
     const std::filesystem::path out = folder.path() / "new" / "paper";
     const std::vector<std::filesystem::path> written = writePaperScenes(out);
     const std::vector<Scene> scenes = paperScenes();
@@ -328,7 +308,7 @@ TEST(PaperScenes, WriteAllNineThatLoadBack) {
 
 // The ninth target is a folder: before, the first eight were written and the ninth failed.
 TEST(PaperScenes, WriteNothingWhenOneTargetCannotBeWritten) {
-    const TemporaryFolder folder("ninth_fails");
+    const TemporaryDirectory folder("paper_scenes_ninth_fails");
     std::filesystem::create_directories(folder.path() / "high.json");
     saveScene(paperScenes().front(), folder.path() / "link.json"); // an earlier file stays as it was
     const std::string before = sceneToJson(loadScene(folder.path() / "link.json"));
@@ -345,7 +325,7 @@ TEST(PaperScenes, WriteNothingWhenOneTargetCannotBeWritten) {
 // A failed write (here: the folder cannot hold the files because a file stands where it goes)
 // leaves nothing behind either.
 TEST(PaperScenes, WriteNothingWhenTheFolderCannotBeMade) {
-    const TemporaryFolder folder("not_a_folder");
+    const TemporaryDirectory folder("paper_scenes_not_a_folder");
     saveScene(paperScenes().front(), folder.path() / "file");
     EXPECT_THROW(writePaperScenes(folder.path() / "file" / "out"), std::runtime_error);
     EXPECT_EQ(entriesOf(folder.path()), (std::vector<std::string>{"file"}));
