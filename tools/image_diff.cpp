@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -84,9 +85,17 @@ float toUnitRange(float value) {
     return value >= 0.0f ? std::min(value, 1.0f) : 0.0f;
 }
 
-// What readImage accepts of a file's header, before it allocates anything: a corrupt or hostile
-// header may claim billions of pixels.
-void checkSpec(const std::filesystem::path& path, const OIIO::ImageSpec& spec) {
+// Opens an image and checks its header, before anything is allocated for its pixels: a corrupt or
+// hostile header may claim billions of them.
+std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path) {
+    // OIIO's own message for a missing file repeats the path and gives no reason.
+    if (std::error_code error; !std::filesystem::exists(path, error) && !error) throw readError(path, "no such file");
+    // Without this OIIO premultiplies RGBA files on read, and "drop alpha" would darken them.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path.string(), &config);
+    if (!input) throw readError(path, OIIO::geterror());
+    const OIIO::ImageSpec& spec = input->spec();
     if (spec.depth != 1) throw readError(path, "volume images are not supported");
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw readError(path, "empty image (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
@@ -94,30 +103,19 @@ void checkSpec(const std::filesystem::path& path, const OIIO::ImageSpec& spec) {
     if (static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height) > kMaxImagePixels)
         throw readError(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is more than the " +
                                   std::to_string(kMaxImagePixels) + " pixels hart-imgdiff compares");
+    return input;
 }
 
 } // namespace
 
 ImageSize readImageSize(const std::filesystem::path& path) {
-    if (std::error_code error; !std::filesystem::exists(path, error) && !error) throw readError(path, "no such file");
-    auto input = OIIO::ImageInput::open(path.string());
-    if (!input) throw readError(path, OIIO::geterror());
-    checkSpec(path, input->spec());
+    const auto input = openImage(path);
     return {input->spec().width, input->spec().height};
 }
 
 FloatImage readImage(const std::filesystem::path& path) {
-    // Without this OIIO premultiplies RGBA files on read, and "drop alpha" would darken them.
-    // OIIO's own message for this one repeats the path and gives no reason.
-    if (std::error_code error; !std::filesystem::exists(path, error) && !error)
-        throw readError(path, "no such file");
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path.string(), &config);
-    if (!input) throw readError(path, OIIO::geterror());
-
+    const auto input = openImage(path);
     const OIIO::ImageSpec& spec = input->spec();
-    checkSpec(path, spec);
 
     // Read only RGB (or only grey): alpha and any extra channels never reach memory.
     const int storedChannels = spec.nchannels >= 3 ? 3 : 1;
