@@ -29,15 +29,20 @@ def fail(message):
     sys.exit(1)
 
 
+def wait_until(process, condition, seconds, poll, what):
+    """Polls condition() every poll seconds; fails, killing the process, if it ends or seconds pass first."""
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if process.poll() is not None or time.monotonic() > deadline:
+            process.kill()
+            fail(f"the run ended or stalled before {what}")
+        time.sleep(poll)
+
+
 def interrupt(run, resumed, total):
     """SIGINT once two cases are on disk: exit 130, a hint to resume, the finished cases kept."""
     process = subprocess.Popen(run + ["--out", str(resumed)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    while len(cases(resumed)) < 2:
-        if process.poll() is not None or time.monotonic() > deadline:
-            process.kill()
-            fail("the run ended or stalled before two cases were written")
-        time.sleep(0.05)
+    wait_until(process, lambda: len(cases(resumed)) >= 2, 120, 0.05, "two cases were written")
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=120)
     if process.returncode != 130:
@@ -64,12 +69,7 @@ def interrupt_first_case(run, out):
     """SIGINT once hart catches it, during a first case of a minute: exit 130, a line saying nothing
     was finished, and neither results.json nor a hint to resume a folder that does not exist."""
     process = subprocess.Popen(run + ["--out", str(out)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 60
-    while not catches_sigint(process.pid):
-        if process.poll() is not None or time.monotonic() > deadline:
-            process.kill()
-            fail("the run ended or stalled before it caught SIGINT")
-        time.sleep(0.02)
+    wait_until(process, lambda: catches_sigint(process.pid), 60, 0.02, "it caught SIGINT")
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=60)
     lines = stderr.strip().splitlines()
