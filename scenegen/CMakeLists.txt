@@ -1,7 +1,7 @@
 # hart-scenegen: writes the paper's scenes and random scenes as scene files.
 add_library(hart_scenegen STATIC paper_scenes.cpp random_scene.cpp)
-target_include_directories(hart_scenegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hart_scenegen PUBLIC hart_core PRIVATE hart_warnings)
+
+target_link_libraries(hart_scenegen PUBLIC hart_scene PRIVATE hart_warnings)
 
 add_executable(hart-scenegen scenegen_main.cpp)
 target_link_libraries(hart-scenegen PRIVATE hart_scenegen CLI11::CLI11 hart_warnings)

@@ -1,12 +1,12 @@
-#include "paper_scenes.h"
+#include "scenegen/paper_scenes.h"
 
 #include <array>
 #include <deque>
 #include <initializer_list>
 #include <string>
 
-#include "atomic_file.h"
-#include "scene_json.h"
+#include "util/atomic_file.h"
+#include "scene/scene_json.h"
 
 namespace hart {
 namespace {

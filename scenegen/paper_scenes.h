@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace hart {
 

@@ -1,4 +1,4 @@
-#include "random_scene.h"
+#include "scenegen/random_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "primitive_extent.h"
+#include "scene/primitive_extent.h"
 
 namespace hart {
 namespace {

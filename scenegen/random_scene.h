@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace hart {
 

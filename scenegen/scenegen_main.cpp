@@ -10,10 +10,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "message_text.h"
-#include "paper_scenes.h"
-#include "random_scene.h"
-#include "scene_json.h"
+#include "util/message_text.h"
+#include "scenegen/paper_scenes.h"
+#include "scenegen/random_scene.h"
+#include "scene/scene_json.h"
 
 namespace {
 

@@ -3,29 +3,26 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(hart_tests
-  atomic_file_test.cpp
-  auto_bounds_test.cpp
-  bench_compare_test.cpp
-  ${PROJECT_SOURCE_DIR}/app/bench_compare.cpp   # part of the hart CLI, not hart_core
-  ${PROJECT_SOURCE_DIR}/app/bench_plan.cpp      # likewise
-  ${PROJECT_SOURCE_DIR}/app/render_command.cpp  # likewise
-  bvh_builder_test.cpp
-  bvh_traversal_test.cpp
-  camera_test.cpp
-  cost_summary_test.cpp
-  demo_controls_test.cpp
-  distance_probe_test.cpp
-  frame_statistics_test.cpp
-  image_diff_test.cpp
-  object_bounds_test.cpp
-  ray_cull_test.cpp
-  render_test.cpp
-  scene_json_test.cpp
-  scenegen_test.cpp
-  tile_bands_test.cpp
-  trace_path_test.cpp
+  unit/atomic_file_test.cpp
+  unit/auto_bounds_test.cpp
+  unit/bench_compare_test.cpp
+  unit/bvh_builder_test.cpp
+  unit/bvh_traversal_test.cpp
+  unit/camera_test.cpp
+  unit/cost_summary_test.cpp
+  unit/demo_controls_test.cpp
+  unit/distance_probe_test.cpp
+  unit/frame_statistics_test.cpp
+  unit/image_diff_test.cpp
+  unit/object_bounds_test.cpp
+  unit/ray_cull_test.cpp
+  unit/render_test.cpp
+  unit/scene_json_test.cpp
+  unit/scenegen_test.cpp
+  unit/tile_bands_test.cpp
+  unit/trace_path_test.cpp
 )
-target_link_libraries(hart_tests PRIVATE hart_core hart_demo_headless hart_scenegen hart_image_diff GTest::gtest_main hart_warnings)
+target_link_libraries(hart_tests PRIVATE hart_cli hart_demo_headless hart_scenegen hart_image_diff GTest::gtest_main hart_warnings)
 target_compile_definitions(hart_tests PRIVATE
   HART_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HART_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -37,12 +34,17 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 gtest_discover_tests(hart_tests PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
-  include(cli_tests.cmake)
-endif()
-include(golden_tests.cmake)
-include(bench_tests.cmake)
-include(demo_tests.cmake)
+# Each face's tests in a folder of its own: cli/ (hart render, hart-scenegen, goldens), bench/
+# (hart bench and its tools), demo/ (hart-demo under Xvfb); unit/ is the gtest binary above.
+include(cli/cli_tests.cmake)
+include(cli/golden_tests.cmake)
+include(cli/scenegen_cli_tests.cmake)
+include(bench/bench_tests.cmake)
+include(demo/demo_tests.cmake)
+
+# The layering: no file includes a header of a layer above its own (the check, and the check's own test).
+add_test(NAME layering.includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_check.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_check.py --self-test)
 
 # tools/bench_report.py: plots and report.md from a fixed results file (tests/data/bench_report/),
 # and a one-line failure that writes nothing on malformed ones. Both run on copies in the build tree.
@@ -66,10 +68,9 @@ if(NOT hart_report_python)
 endif()
 foreach(test IN ITEMS plots_from_fixed_results malformed_input_fails)
   add_test(NAME report.${test}
-    COMMAND "${hart_report_python}" ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_report.py ${test}
+    COMMAND "${hart_report_python}" ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_report_test.py ${test}
       --script ${PROJECT_SOURCE_DIR}/tools/bench_report.py --data ${CMAKE_CURRENT_SOURCE_DIR}/data/bench_report
       --work ${CMAKE_CURRENT_BINARY_DIR}/report_out/${test})
   set_tests_properties(report.${test} PROPERTIES TIMEOUT 120
     ENVIRONMENT "MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/report_out/matplotlib")
 endforeach()
-include(scenegen_cli_tests.cmake)

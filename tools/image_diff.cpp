@@ -1,4 +1,4 @@
-#include "image_diff.h"
+#include "tools/image_diff.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +11,7 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "atomic_file.h"
+#include "util/atomic_file.h"
 
 namespace hart::imgdiff {
 

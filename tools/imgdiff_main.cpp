@@ -1,7 +1,7 @@
 // hart-imgdiff: compares two images with a named metric and a tolerance, as the golden tests do.
 // Exit status: 0 within tolerance, 1 not, 2 on any error (so a script can tell "differs" from "broken").
-#include "image_diff.h"
-#include "message_text.h"
+#include "tools/image_diff.h"
+#include "util/message_text.h"
 
 #include <cmath>
 #include <exception>

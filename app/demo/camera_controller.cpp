@@ -1,9 +1,9 @@
-#include "camera_controller.h"
+#include "demo/camera_controller.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "camera.h"
+#include "render/camera.h"
 
 namespace hart {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace hart {
 

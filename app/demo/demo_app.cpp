@@ -1,4 +1,4 @@
-#include "demo_app.h"
+#include "demo/demo_app.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,19 +9,19 @@
 #include <optional>
 #include <vector>
 
-#include "camera_controller.h"
-#include "cost_heatmap.h"
-#include "demo_input.h"
-#include "file_watch.h"
-#include "frame_presenter.h"
-#include "image_io.h"
-#include "overlay.h"
-#include "overlay_panel.h"
-#include "renderer.h"
-#include "scene_builder.h"
-#include "scene_json.h"
-#include "uploaded_image.h"
-#include "window.h"
+#include "demo/camera_controller.h"
+#include "measure/cost_heatmap.h"
+#include "demo/demo_input.h"
+#include "demo/file_watch.h"
+#include "demo/frame_presenter.h"
+#include "util/image_io.h"
+#include "demo/overlay.h"
+#include "demo/overlay_panel.h"
+#include "render/renderer.h"
+#include "demo/scene_builder.h"
+#include "scene/scene_json.h"
+#include "demo/uploaded_image.h"
+#include "demo/window.h"
 
 namespace hart {
 namespace {

@@ -3,7 +3,7 @@
 // thread; the frame only swaps in what it finished.
 #pragma once
 
-#include "demo_options.h"
+#include "demo/demo_options.h"
 
 namespace hart {
 

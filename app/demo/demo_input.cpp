@@ -1,4 +1,4 @@
-#include "demo_input.h"
+#include "demo/demo_input.h"
 
 #include <array>
 

@@ -5,8 +5,8 @@
 #include <span>
 #include <string>
 
-#include "camera_controller.h"
-#include "window.h"
+#include "demo/camera_controller.h"
+#include "demo/window.h"
 
 namespace hart {
 

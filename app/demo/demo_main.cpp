@@ -7,10 +7,10 @@
 #include <CLI/CLI.hpp>
 #include <vulkan/vulkan_raii.hpp>
 
-#include "build_info.h"
-#include "message_text.h"
-#include "demo_app.h"
-#include "demo_options.h"
+#include "util/build_info.h"
+#include "util/message_text.h"
+#include "demo/demo_app.h"
+#include "demo/demo_options.h"
 
 namespace {
 

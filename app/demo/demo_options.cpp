@@ -1,12 +1,12 @@
-#include "demo_options.h"
+#include "demo/demo_options.h"
 
 #include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include "demo_input.h"
-#include "flag_checks.h"
+#include "demo/demo_input.h"
+#include "util/flag_checks.h"
 
 namespace hart {
 namespace {

@@ -8,9 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "demo_settings.h"
-#include "scene.h"
-#include "scene_setup.h"
+#include "demo/demo_settings.h"
+#include "scene/scene.h"
+#include "render/scene_setup.h"
 
 namespace hart {
 

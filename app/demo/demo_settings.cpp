@@ -1,4 +1,4 @@
-#include "demo_settings.h"
+#include "demo/demo_settings.h"
 
 #include <cstring>
 #include <stdexcept>

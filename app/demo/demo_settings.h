@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scene_setup.h"
-#include "trace_pipeline.h"
+#include "render/scene_setup.h"
+#include "render/trace_pipeline.h"
 
 namespace hart {
 

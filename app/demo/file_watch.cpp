@@ -1,4 +1,4 @@
-#include "file_watch.h"
+#include "demo/file_watch.h"
 
 #include <system_error>
 #include <utility>

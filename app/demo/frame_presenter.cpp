@@ -1,9 +1,9 @@
-#include "frame_presenter.h"
+#include "demo/frame_presenter.h"
 
 #include <stdexcept>
 
-#include "image_barrier.h"
-#include "window.h"
+#include "gpu/image_barrier.h"
+#include "demo/window.h"
 
 namespace hart {
 namespace {

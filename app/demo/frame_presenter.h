@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "gpu_context.h"
-#include "swapchain.h"
+#include "gpu/gpu_context.h"
+#include "demo/swapchain.h"
 
 namespace hart {
 

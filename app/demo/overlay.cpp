@@ -1,4 +1,4 @@
-#include "overlay.h"
+#include "demo/overlay.h"
 
 #include <stdexcept>
 #include <string>
@@ -7,7 +7,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
 
-#include "window.h"
+#include "demo/window.h"
 
 namespace hart {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "gpu_context.h"
+#include "gpu/gpu_context.h"
 
 namespace hart {
 

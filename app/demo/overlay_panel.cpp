@@ -1,4 +1,4 @@
-#include "overlay_panel.h"
+#include "demo/overlay_panel.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include <imgui.h>
 
-#include "demo_input.h"
+#include "demo/demo_input.h"
 
 namespace hart {
 namespace {

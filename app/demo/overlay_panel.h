@@ -9,9 +9,9 @@
 
 #include <vulkan/vulkan.hpp>
 
-#include "demo_settings.h"
-#include "gpu_context.h"
-#include "scene_setup.h"
+#include "demo/demo_settings.h"
+#include "gpu/gpu_context.h"
+#include "render/scene_setup.h"
 
 namespace hart {
 

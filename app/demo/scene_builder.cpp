@@ -1,11 +1,11 @@
-#include "scene_builder.h"
+#include "demo/scene_builder.h"
 
 #include <chrono>
 #include <exception>
 #include <utility>
 
-#include "demo_settings.h"
-#include "scene_json.h"
+#include "demo/demo_settings.h"
+#include "scene/scene_json.h"
 
 namespace hart {
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <thread>
 
-#include "gpu_context.h"
-#include "scene.h"
-#include "scene_setup.h"
+#include "gpu/gpu_context.h"
+#include "scene/scene.h"
+#include "render/scene_setup.h"
 
 namespace hart {
 

@@ -1,4 +1,4 @@
-#include "swapchain.h"
+#include "demo/swapchain.h"
 
 #include <algorithm>
 #include <limits>

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gpu_context.h"
+#include "gpu/gpu_context.h"
 
 namespace hart {
 

@@ -1,9 +1,9 @@
-#include "uploaded_image.h"
+#include "demo/uploaded_image.h"
 
 #include <cstring>
 
-#include "image_barrier.h"
-#include "render_target.h"
+#include "gpu/image_barrier.h"
+#include "gpu/render_target.h"
 
 namespace hart {
 

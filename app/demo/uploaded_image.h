@@ -4,9 +4,9 @@
 
 #include <memory>
 
-#include "frame_presenter.h"
-#include "gpu_buffer.h"
-#include "image_io.h"
+#include "demo/frame_presenter.h"
+#include "gpu/gpu_buffer.h"
+#include "util/image_io.h"
 
 namespace hart {
 

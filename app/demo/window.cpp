@@ -1,4 +1,4 @@
-#include "window.h"
+#include "demo/window.h"
 
 #include <stdexcept>
 #include <utility>

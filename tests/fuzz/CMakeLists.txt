@@ -6,16 +6,16 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 add_executable(hart_scene_fuzzer
   scene_fuzzer.cpp
-  ${PROJECT_SOURCE_DIR}/app/scene_json_read.cpp
-  ${PROJECT_SOURCE_DIR}/app/scene_json_write.cpp
-  ${PROJECT_SOURCE_DIR}/app/scene.cpp
-  ${PROJECT_SOURCE_DIR}/app/primitive_table.cpp
-  ${PROJECT_SOURCE_DIR}/app/text_file.cpp
-  ${PROJECT_SOURCE_DIR}/app/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/app/message_text.cpp
-  ${PROJECT_SOURCE_DIR}/app/object_transform.cpp  # the reader checks each object's extent
-  ${PROJECT_SOURCE_DIR}/app/primitive_extent.cpp)
-target_include_directories(hart_scene_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/shaders)
+  ${PROJECT_SOURCE_DIR}/app/scene/scene_json_read.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/scene_json_write.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/scene.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/primitive_table.cpp
+  ${PROJECT_SOURCE_DIR}/app/util/text_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/util/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/util/message_text.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/object_transform.cpp  # the reader checks each object's extent
+  ${PROJECT_SOURCE_DIR}/app/scene/primitive_extent.cpp)
+target_include_directories(hart_scene_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR})
 target_compile_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
 target_link_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(hart_scene_fuzzer PRIVATE glm::glm nlohmann_json::nlohmann_json hart_warnings)

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "scene_json.h"
+#include "scene/scene_json.h"
 
 namespace {
 

@@ -1,0 +1,70 @@
+#include "accel/object_bounds.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+#include "accel/distance_probe.h"
+#include "accel/numerical_bounds.h"
+#include "scene/primitive_extent.h"
+
+namespace hart {
+
+bool hasAnalyticBound(PrimitiveType type) { return type != PrimitiveType::Mandelbulb; }
+
+ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
+    if (!hasAnalyticBound(type)) {
+        throw std::invalid_argument(std::string(primitiveInfo(type).name) + " has no analytic bound (use the numerical estimator)");
+    }
+    const Aabb box = primitiveObjectAabb(type, params);
+    ObjectBound bound{.boxMin = box.min, .boxMax = box.max};
+    const float originRadius = primitiveBoundingRadius(type, params);
+    const glm::vec3 centre = 0.5f * (box.min + box.max);
+    const float boxRadius = glm::length(0.5f * (box.max - box.min));
+    if (boxRadius < originRadius) {
+        bound.sphereCentre = centre;  // e.g. the pyramid: its box's centre sits halfway up
+        bound.sphereRadius = boxRadius;
+    } else {
+        bound.sphereCentre = glm::vec3(0.0f);
+        bound.sphereRadius = originRadius;
+    }
+    return bound;
+}
+
+std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
+                                             bool allObjects) {
+    using ShapeKey = std::pair<PrimitiveType, std::vector<float>>;
+    std::map<ShapeKey, ObjectBound> byShape;
+    std::unique_ptr<DistanceProbe> probe;
+    std::vector<ObjectBound> bounds;
+    bounds.reserve(scene.objects.size());
+    for (const SceneObject& object : scene.objects) {
+        if (object.bound == BoundKind::None && !allObjects) { // nothing to estimate
+            bounds.emplace_back();
+            continue;
+        }
+        ShapeKey key{object.type, object.params};
+        auto it = byShape.find(key);
+        if (it == byShape.end()) {
+            ObjectBound bound;
+            const bool numerical = estimator == BoundEstimator::Numerical ||
+                                   (estimator == BoundEstimator::Auto && !hasAnalyticBound(object.type));
+            if (numerical) {
+                if (!probe) probe = std::make_unique<DistanceProbe>(gpu);
+                // Start well outside the shape (the paper starts at its scene boundary, 10).
+                NumericalBoundOptions options;
+                options.initialRadius = std::max(options.initialRadius, 2.0f * primitiveBoundingRadius(object.type, object.params));
+                bound = estimateBound(*probe, object.type, object.params, options);
+            } else {
+                bound = analyticBound(object.type, object.params);
+            }
+            it = byShape.emplace(std::move(key), bound).first;
+        }
+        bounds.push_back(it->second);
+    }
+    return bounds;
+}
+
+} // namespace hart

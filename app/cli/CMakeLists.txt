@@ -1,0 +1,7 @@
+# hart_cli: the hart command's subcommands (render, bench), a library so the tests call them too.
+add_library(hart_cli STATIC bench_command.cpp bench_compare.cpp bench_plan.cpp render_command.cpp)
+target_link_libraries(hart_cli PUBLIC hart_render hart_measure hart_scenegen CLI11::CLI11 PRIVATE hart_warnings Threads::Threads)
+
+add_executable(hart hart_main.cpp)
+target_link_libraries(hart PRIVATE hart_cli hart_warnings)
+set_target_properties(hart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

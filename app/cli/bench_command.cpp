@@ -1,0 +1,425 @@
+#include "cli/bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <ctime>
+#include <thread>
+
+#include <unistd.h>
+
+#include "cli/bench_compare.h"
+#include "cli/bench_plan.h"
+#include "measure/bench_results.h"
+#include "util/build_info.h"
+#include "measure/cost_heatmap.h"
+#include "util/flag_checks.h"
+#include "gpu/gpu_context.h"
+#include "util/image_io.h"
+#include "accel/object_bounds.h"
+#include "render/scene_setup.h"
+#include "render/renderer.h"
+#include "util/text_file.h"
+
+namespace hart {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Limits of the options, shared by the command line and a resumed run's settings.
+constexpr double kMinSeconds = 0.01, kMaxSeconds = 3600.0;
+constexpr unsigned kMaxFrames = 1000000, kMaxWarmup = 1000;
+
+// Set by SIGINT and SIGTERM: the run stops after the frame in progress, keeping finished cases.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onInterrupt(int) { g_interrupted = 1; }
+
+struct Interrupted {};
+
+void stopIfInterrupted() {
+    if (g_interrupted) throw Interrupted{};
+}
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string utcNow() {
+    const std::time_t now = std::time(nullptr);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    return buffer;
+}
+
+// One line per case; on a terminal it rewrites itself and estimates the time left.
+class Progress {
+public:
+    explicit Progress(std::size_t caseCount) : total(caseCount), terminal(::isatty(STDERR_FILENO) != 0) {}
+
+    void caseDone(std::size_t done, const std::string& id, double medianMs) const {
+        const double elapsed = secondsSince(start);
+        const double remaining = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+        if (terminal) {
+            std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %.2f ms  elapsed %.0f s, about %.0f s left", done, total, id.c_str(),
+                         medianMs, elapsed, remaining);
+            if (done == total) std::fprintf(stderr, "\n");
+        } else {
+            std::fprintf(stderr, "hart bench: [%zu/%zu] %s median %.3f ms (%.0f s elapsed)\n", done, total, id.c_str(), medianMs, elapsed);
+        }
+    }
+
+private:
+    std::size_t total;
+    bool terminal;
+    Clock::time_point start = Clock::now();
+};
+
+BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
+                    const std::filesystem::path& outDir) {
+    AccelerationOptions acceleration;
+    if (c.bounds == "auto") acceleration.autoBounds = true;
+    else if (c.bounds != "scene") acceleration.bounds = parseBoundKind(c.bounds, "--configs bounds");
+    acceleration.bvh = parseBvhKind(c.bvh, "--configs bvh");
+    if (acceleration.bvh != BvhKind::None || c.traversal == "ray") {
+        acceleration.traversal = parseTraversal(c.traversal, "--configs traversal");
+        // The paper's variant is its builder with its query; hart's are binned SAH with pruning.
+        acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
+    }
+    acceleration.relaxation = c.relaxation;
+    const Camera* planCamera = plan.scenes[c.scene].findCamera(c.camera);
+    if (!planCamera) throw std::runtime_error(plan.scenes[c.scene].name + ": no camera named " + c.camera);
+    const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu, {.camera = planCamera, .width = c.width, .height = c.height});
+    const Scene& scene = prepared.scene;
+    const Camera* camera = scene.findCamera(c.camera);
+
+    BenchRecord r;
+    r.id = c.id(plan.scenes);
+    r.scene = scene.name;
+    r.camera = c.camera;
+    r.bounds = c.bounds;
+    r.bvh = c.bvh;
+    r.traversal = c.traversal;
+    r.path = c.path;
+    r.relaxation = c.relaxation;
+    if (prepared.bvh) {
+        r.bvhNodes = static_cast<std::uint32_t>(prepared.bvh->nodes.size());
+        r.bvhBuildMs = prepared.bvh->buildMs;
+    }
+    r.width = c.width;
+    r.height = c.height;
+    r.objects = scene.objects.size();
+    r.warmupFrames = o.warmup;
+
+    r.boundsMs = prepared.boundsMs;
+    if (prepared.autoBounds) {
+        r.autoBounds = toJson(*prepared.autoBounds);
+        r.autoBoundsMs = prepared.autoBoundsMs;
+    }
+    Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
+
+    const TracePath path = parseTracePath(c.path, "--configs path");
+    const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
+    renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
+    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
+    const Clock::time_point start = Clock::now();
+    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
+        stopIfInterrupted();
+        const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
+        r.gpuMs.push_back(f.gpuMs);
+        r.wallMs.push_back(f.wallMs);
+    }
+    r.gpu = frameStatistics(r.gpuMs);
+    r.wall = frameStatistics(r.wallMs);
+
+    // The counting pass: never timed, so counters cannot perturb the frames above.
+    const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal, .path = path});
+    r.cost = summarizeCosts(counted.costs, c.width);
+    r.image = "images/" + r.id + ".png";
+    r.heatmap = "heatmaps/" + r.id + ".png";
+    writePng(outDir / r.image, counted.image);
+    writePng(outDir / r.heatmap, evaluationHeatmap(counted.costs, c.width, c.height));
+    return r;
+}
+
+// What makes the plan and its cases, so that --resume can run the rest exactly as asked. Scene
+// paths are absolute: a resume may start from another working directory.
+nlohmann::json settingsJson(const BenchCommandOptions& o) {
+    std::vector<std::string> scenes;
+    for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
+    return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"frames", o.frames},
+            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"device", o.device}, {"validation", o.validation}};
+}
+
+std::string printed(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+[[noreturn]] void badResume(const std::filesystem::path& file, const std::string& what) {
+    throw std::runtime_error("--resume: " + file.string() + ": " + what);
+}
+
+// run.settings of an interrupted run, read field by field: a bad file is refused as one line that
+// names the field, and values the command line would refuse are refused here too.
+class SettingsReader {
+public:
+    SettingsReader(const nlohmann::json& object, std::filesystem::path path) : settings(object), file(std::move(path)) {}
+
+    std::string text(const char* name) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_string()) bad(name, std::string("expected a string, got ") + v.type_name());
+        return v.get<std::string>();
+    }
+
+    std::vector<std::string> texts(const char* name) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_array()) bad(name, std::string("expected an array of strings, got ") + v.type_name());
+        std::vector<std::string> out;
+        for (const nlohmann::json& item : v) {
+            if (!item.is_string()) bad(name, std::string("expected an array of strings, got an element of type ") + item.type_name());
+            out.push_back(item.get<std::string>());
+        }
+        return out;
+    }
+
+    // A whole number in [0, max] (0: the option was not given).
+    unsigned count(const char* name, unsigned max) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
+        if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max) {
+            bad(name, "expected a whole number from 0 to " + std::to_string(max) + ", got " + v.dump());
+        }
+        return v.get<unsigned>();
+    }
+
+    double number(const char* name, double min, double max) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
+        const double d = v.get<double>();
+        if (!(d >= min && d <= max)) bad(name, "expected a number from " + printed(min) + " to " + printed(max) + ", got " + v.dump());
+        return d;
+    }
+
+    bool flag(const char* name) const {
+        const nlohmann::json& v = field(name);
+        if (!v.is_boolean()) bad(name, std::string("expected true or false, got ") + v.type_name());
+        return v.get<bool>();
+    }
+
+private:
+    const nlohmann::json& field(const char* name) const {
+        const auto it = settings.find(name);
+        if (it == settings.end()) bad(name, "missing");
+        return *it;
+    }
+
+    [[noreturn]] void bad(const char* name, const std::string& what) const { badResume(file, std::string("run.settings.") + name + ": " + what); }
+
+    const nlohmann::json& settings;
+    std::filesystem::path file;
+};
+
+// Reads an interrupted run's results.json: its settings into `settings` (output folder = the
+// resumed one), its finished cases into `finished`. Returns its "run" record.
+nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOptions& settings, FinishedCases& finished) {
+    const std::filesystem::path dir = o.resume;
+    const std::filesystem::path jsonPath = dir / "results.json";
+    nlohmann::json results;
+    try {
+        results = loadJsonFile(jsonPath);
+        parseBenchResults(results, jsonPath.string()); // its cases, checked as --compare checks them
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("--resume: ") + e.what());
+    }
+    const auto run = results.find("run");
+    if (run == results.end()) badResume(jsonPath, "run: missing (not written by a hart bench that can resume)");
+    if (!run->is_object()) badResume(jsonPath, std::string("run: expected an object, got ") + run->type_name());
+    const auto s = run->find("settings");
+    if (s == run->end()) badResume(jsonPath, "run.settings: missing (not written by a hart bench that can resume)");
+    if (!s->is_object()) badResume(jsonPath, std::string("run.settings: expected an object, got ") + s->type_name());
+
+    // The limits are the command line's (addBenchCommand).
+    const SettingsReader read(*s, jsonPath);
+    settings.suite = read.text("suite");
+    settings.scenes = read.texts("scenes");
+    settings.configs = read.text("configs");
+    settings.seconds = read.number("seconds", kMinSeconds, kMaxSeconds);
+    settings.frames = read.count("frames", kMaxFrames);
+    settings.warmup = read.count("warmup", kMaxWarmup);
+    settings.width = read.count("width", kMaxImageSide);
+    settings.height = read.count("height", kMaxImageSide);
+    settings.device = read.text("device");
+    settings.validation = read.flag("validation") || o.validation;
+    settings.out = dir.string();
+    for (const nlohmann::json& c : results["cases"]) finished.cases.push_back(c);
+    return *run;
+}
+
+// The results.csv rows of the finished cases, in the same order: read once results.json and the
+// plan made from its settings have passed, so that their errors come first.
+void readFinishedRows(const std::filesystem::path& dir, FinishedCases& finished) {
+    const std::filesystem::path csvPath = dir / "results.csv";
+    std::istringstream csv(readTextFile(csvPath));
+    std::string header, line;
+    std::getline(csv, header);
+    if (header + "\n" != benchCsvHeader()) badResume(csvPath, "its columns are not this hart's");
+    std::map<std::string, std::string> rows;
+    while (std::getline(csv, line)) rows[line.substr(0, line.find(','))] = line + "\n";
+    for (const nlohmann::json& c : finished.cases) {
+        const auto row = rows.find(c["id"].get<std::string>());
+        if (row == rows.end()) badResume(csvPath, "no row for case " + c["id"].get<std::string>());
+        finished.csvRows.push_back(row->second);
+    }
+}
+
+} // namespace
+
+void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
+    CLI::App* bench = app.add_subcommand("bench", "Time a matrix of scenes and configurations with GPU timestamps");
+    bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(CLI::IsMember({"paper", "quick", "scaling"}));
+    bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
+    bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
+    CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kMinSeconds, kMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
+    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kMaxFrames))->excludes(seconds);
+    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kMaxWarmup));
+    bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)")->check(nonEmptyFlag("a folder name"));
+    bench->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
+    bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
+    // Every option above is about running; --against runs nothing, so it refuses them.
+    const std::vector<CLI::Option*> runOptions = bench->get_options([&](CLI::Option* option) { return option != bench->get_help_ptr(); });
+    CLI::Option* compare = bench->add_option("--compare", o.compare,
+        "An earlier results.json: after the run, report time ratios and counter changes per case; exit 3 when a counter "
+        "changed beyond tolerance");
+    CLI::Option* against = bench->add_option("--against", o.against, "With --compare: a results.json to compare, running nothing")
+                               ->needs(compare);
+    for (CLI::Option* option : runOptions) against->excludes(option);
+    CLI::Option* resume = bench->add_option("--resume", o.resume,
+        "An interrupted run's --out folder: run the cases it has not finished, with its settings, into it");
+    for (CLI::Option* option : runOptions) {
+        if (option->get_name() != "--validation") resume->excludes(option);
+    }
+    resume->excludes(against);
+    bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
+        ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare);
+    bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
+        ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare);
+}
+
+namespace {
+
+// The plan of a fresh run or of a resumed one. A bad request typed on the command line throws
+// BenchRequestError, the user's mistake (exit 2, hart_main.cpp); a resumed run's settings come from
+// its results.json, so their errors name that file instead.
+BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resume) {
+    const auto make = [&] {
+        return makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
+                              .width = settings.width, .height = settings.height});
+    };
+    if (resume.empty()) return make();
+    try {
+        return make();
+    } catch (const std::runtime_error& e) {
+        badResume(std::filesystem::path(resume) / "results.json", std::string("run.settings: ") + e.what());
+    }
+}
+
+// --compare after a run: every case of the folder, the finished ones first.
+int compareWithOld(const std::optional<BenchResultsFile>& oldRun, const FinishedCases& finished, const std::vector<BenchRecord>& records,
+                   const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance) {
+    if (!oldRun) return 0;
+    nlohmann::json cases = nlohmann::json::array();
+    for (const nlohmann::json& c : finished.cases) cases.push_back(c);
+    for (const BenchRecord& r : records) cases.push_back(toJson(r));
+    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
+}
+
+} // namespace
+
+int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine) {
+    // Read the old file first: a typo in its name should not cost a whole run.
+    const std::optional<BenchResultsFile> oldRun = o.compare.empty() ? std::nullopt : std::optional(loadBenchResults(o.compare));
+    const BenchCompareTolerance tolerance{.relative = o.counterTolerance / 100.0, .pixels = o.hitTolerance};
+    if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance);
+
+    // A resumed run takes every setting from the interrupted run's results.json.
+    BenchCommandOptions settings = o;
+    FinishedCases finished;
+    nlohmann::json resumedRun;
+    if (!o.resume.empty()) resumedRun = readInterruptedRun(o, settings, finished);
+
+    const BenchPlan plan = makePlan(settings, o.resume);
+    if (!o.resume.empty()) readFinishedRows(o.resume, finished);
+    const std::filesystem::path outDir = settings.out;
+    std::set<std::string> done;
+    for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
+    const std::size_t remaining = static_cast<std::size_t>(
+        std::count_if(plan.cases.begin(), plan.cases.end(), [&](const BenchCase& c) { return !done.count(c.id(plan.scenes)); }));
+    if (!o.resume.empty() && remaining == 0) {
+        std::fprintf(stderr, "hart bench: all %zu case(s) in %s were already done; nothing to run\n", plan.cases.size(), outDir.string().c_str());
+        return compareWithOld(oldRun, finished, {}, outDir, tolerance);
+    }
+
+    GpuContext gpu({.deviceSelector = settings.device, .validation = settings.validation});
+    if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
+
+    nlohmann::json run{{"suite", plan.suite},
+                             {"command", commandLine},
+                             {"device", gpu.info.name},
+                             {"driver", gpu.info.driver},
+                             {"vulkan_api", gpu.info.apiVersion},
+                             {"cpu_count", std::thread::hardware_concurrency()},
+                             {"hart_version", HART_VERSION},
+                             {"hart_commit", gitCommit()},
+                             {"date", utcNow()},
+                             {"seconds_per_case", o.frames ? 0.0 : o.seconds},
+                             {"frames_per_case", o.frames},
+                             {"warmup_frames", settings.warmup},
+                             {"settings", settingsJson(settings)}};
+    if (!resumedRun.is_null()) {
+        run = resumedRun; // the first run's record stands; each resumption is added to it
+        run["resumed"].push_back({{"date", utcNow()}, {"command", commandLine}, {"hart_commit", gitCommit()}});
+    }
+    std::vector<BenchRecord> records;
+    std::size_t onDisk = finished.cases.size(); // cases results.json holds: what a resume keeps
+    const Progress progress(plan.cases.size());
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    try {
+        for (const BenchCase& c : plan.cases) {
+            if (done.count(c.id(plan.scenes))) continue;
+            stopIfInterrupted();
+            records.push_back(runCase(gpu, plan, c, settings, outDir));
+            if (gpu.validationMessages() > 0) {
+                throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
+            }
+            writeBenchResults(outDir, run, finished, records);
+            onDisk = finished.cases.size() + records.size();
+            progress.caseDone(finished.cases.size() + records.size(), records.back().id, records.back().gpu.median);
+        }
+    } catch (const Interrupted&) {
+        // Before the first case of a fresh run there is no results.json, so nothing to resume.
+        if (onDisk == 0 && o.resume.empty()) {
+            std::fprintf(stderr, "hart: interrupted before the first of %zu cases finished; nothing was written to %s\n", plan.cases.size(),
+                         outDir.string().c_str());
+            return kBenchInterruptedStatus;
+        }
+        std::fprintf(stderr, "hart: interrupted: %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", onDisk,
+                     plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
+        return kBenchInterruptedStatus;
+    } catch (const std::exception& e) {
+        // A case failed (a lost device, a validation message, ...): the finished ones are on disk.
+        if (onDisk == 0 && o.resume.empty()) throw; // nothing to resume: the plain error
+        std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(), onDisk,
+                     plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
+        return 1;
+    }
+    return compareWithOld(oldRun, finished, records, outDir, tolerance);
+}
+
+} // namespace hart

@@ -1,0 +1,73 @@
+// What `hart bench` runs: the scenes, and the cases (scene x camera x configuration x size).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace hart {
+
+// A request that cannot run as asked (a bad --configs word, a scene listed twice, ...): the user's
+// mistake, so hart bench exits 2 for it, before anything is written.
+class BenchRequestError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct BenchCase {
+    std::size_t scene = 0;      // index into BenchPlan::scenes
+    std::string camera;
+    std::string bounds;         // none, sphere, box, or "scene" (each object's own)
+    std::string bvh = "none";   // none, sphere, box
+    std::string traversal = "none"; // with a BVH: paper (the paper's builder and query), pruned or nearest (binned SAH,
+                                    // branch and bound); ray (ray-versus-bound culling) with or without one
+    std::uint32_t width = 600;
+    std::uint32_t height = 600;
+    std::string path = "fragment"; // fragment, compute or tiled (the trace pipeline; path=auto is resolved to one)
+    float relaxation = 0.0f;       // over-relaxation of the march (0: the plain march)
+
+    // A file-name-safe identifier, unique within a run:
+    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>][-relax<w>][-compute]-<W>x<H>.
+    std::string id(const std::vector<Scene>& scenes) const;
+};
+
+struct BenchPlan {
+    std::string suite;          // the named suite, or "custom"
+    std::vector<Scene> scenes;
+    std::vector<BenchCase> cases;
+};
+
+// Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned path=fragment,compute
+// relaxation=0,0.5".
+// An empty axis: the suite's own.
+struct BenchConfigAxes {
+    std::vector<std::string> bounds;
+    std::vector<std::string> bvh;
+    std::vector<std::string> traversal;
+    std::vector<std::string> path;
+    std::vector<float> relaxation;
+};
+
+// Parses --configs; throws BenchRequestError naming the offending word. A key given twice, a value
+// listed twice and an empty value are refused: each would run a case twice under one id, or
+// silently drop what was asked.
+BenchConfigAxes parseConfigAxes(const std::string& text);
+
+struct BenchPlanRequest {
+    std::string suite;                    // paper, scaling, quick; empty with scene files
+    std::vector<std::string> sceneFiles;
+    BenchConfigAxes axes;
+    std::uint32_t width = 0;              // 0: the suite's or scene's own
+    std::uint32_t height = 0;
+};
+
+// The paper suite: its six shapes x {none, sphere, box} bounds and Low/Medium/High, each with
+// cameras close and normal, at 600x600. quick: a few 64x64 cases for tests. scaling: random
+// scenes of growing object count. Throws BenchRequestError on bad requests (two scenes of one name
+// included: case ids, and so image names, must be unique), SceneError on unreadable scene files.
+BenchPlan makeBenchPlan(const BenchPlanRequest& request);
+
+} // namespace hart

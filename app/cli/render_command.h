@@ -1,0 +1,34 @@
+// `hart render`: one scene, one camera, one PNG and optionally a stats file.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "render/scene_setup.h"
+
+namespace hart {
+
+struct RenderCommandOptions {
+    std::string scenePath;
+    std::string camera;     // empty: the scene's first camera
+    unsigned width = 0;     // 0: the scene's
+    unsigned height = 0;
+    std::string shading = "paper";
+    std::string out;        // empty: <scene>_<camera>.png
+    std::string stats;      // empty: no stats file
+    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
+    std::string path = "auto";
+    std::optional<float> relaxation;
+    std::string device;
+    bool validation = false;
+    unsigned warmup = 1;    // untimed frames first: the first draw pays for the shader JIT
+};
+
+void addRenderCommand(CLI::App& app, RenderCommandOptions& options);
+
+// Returns the process exit code; throws on errors (the caller prints them).
+int runRenderCommand(const RenderCommandOptions& options);
+
+} // namespace hart

@@ -1,0 +1,30 @@
+// The scene on the device: objects (in BVH leaf order when there is a BVH) and BVH nodes, as
+// the trace pass and the scene probe both bind them.
+#pragma once
+
+#include <span>
+
+#include "accel/bvh_builder.h"
+#include "gpu/gpu_buffer.h"
+#include "accel/object_bounds.h"
+#include "scene/scene.h"
+
+namespace hart {
+
+struct SceneBuffers {
+    GpuBuffer objects;
+    GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
+    bool hasBvh = false;
+    std::uint32_t bvhNodeBound = gpu::kBvhNone; // kBvhNone without a BVH
+    std::uint32_t objectCount = 0;
+};
+
+// Throws std::runtime_error naming the limit when a buffer exceeds maxStorageBufferRange or the
+// BVH is deeper than the traversal stack.
+SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
+
+// Rewrites the object buffer in place from the scene's current objects (same count, same BVH):
+// for `--bounds auto`, which tries bound kinds without rebuilding anything. No frame may be in flight.
+void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
+
+} // namespace hart

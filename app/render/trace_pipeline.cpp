@@ -1,0 +1,151 @@
+#include "render/trace_pipeline.h"
+
+#include <array>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "shaders/fullscreen_vert.spv.h"
+#include "shaders/trace_comp.spv.h"
+#include "shaders/tile_lists_comp.spv.h"
+#include "shaders/trace_frag.spv.h"
+
+namespace hart {
+namespace {
+
+vk::raii::ShaderModule shaderModule(const GpuContext& gpu, std::span<const std::uint32_t> spirv) {
+    return vk::raii::ShaderModule(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
+}
+
+} // namespace
+
+TraceLayout::TraceLayout(const GpuContext& gpu) {
+    const std::array bindings{
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingObjects, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingPixelCosts, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingBvhNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTraceImage, .descriptorType = vk::DescriptorType::eStorageImage,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTileLists, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
+    };
+    setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
+        .bindingCount = static_cast<std::uint32_t>(bindings.size()), .pBindings = bindings.data()});
+    const vk::PushConstantRange push{.stageFlags = kTraceStages, .offset = 0, .size = sizeof(gpu::FrameParams)};
+    const vk::DescriptorSetLayout setLayouts[] = {*setLayout};
+    pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
+        .setLayoutCount = 1, .pSetLayouts = setLayouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
+}
+
+vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
+                                       const TraceVariant& variant) {
+    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl; 4 in trace.comp.
+    struct SpecData {
+        std::uint32_t shading;
+        vk::Bool32 recordCost;
+        std::uint32_t traversal;
+        std::uint32_t bvhNodeBound;
+        vk::Bool32 tileCull;
+    } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
+                     static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound,
+                     usesTileLists(variant) ? VK_TRUE : VK_FALSE};
+    const std::array specEntries{
+        vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
+        vk::SpecializationMapEntry{.constantID = 2, .offset = offsetof(SpecData, traversal), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = 3, .offset = offsetof(SpecData, bvhNodeBound), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = 4, .offset = offsetof(SpecData, tileCull), .size = sizeof(vk::Bool32)},
+    };
+    const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
+                                          .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
+    if (isComputePath(variant.path)) {
+        if (!gpu.info.computeSubgroupBallotVote) {
+            throw std::runtime_error("--path " + std::string(tracePathName(variant.path)) + ": " + gpu.info.name +
+                                     " lacks subgroup ballot and vote in compute shaders, which the compute paths use; use --path fragment");
+        }
+        const vk::raii::ShaderModule compute = shaderModule(gpu, trace_comp_spv);
+        return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
+            .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
+            .layout = *layout.pipelineLayout});
+    }
+    const vk::raii::ShaderModule vertex = shaderModule(gpu, fullscreen_vert_spv);
+    const vk::raii::ShaderModule fragment = shaderModule(gpu, trace_frag_spv);
+    const std::array stages{
+        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vertex, .pName = "main"},
+        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fragment, .pName = "main",
+                                          .pSpecializationInfo = &specInfo},
+    };
+
+    const vk::PipelineVertexInputStateCreateInfo vertexInput{};
+    const vk::PipelineInputAssemblyStateCreateInfo inputAssembly{.topology = vk::PrimitiveTopology::eTriangleList};
+    const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
+    const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill, .cullMode = vk::CullModeFlagBits::eNone,
+                                                          .frontFace = vk::FrontFace::eCounterClockwise, .lineWidth = 1.0f};
+    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = vk::SampleCountFlagBits::e1};
+    const vk::PipelineColorBlendAttachmentState blendAttachment{
+        .colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB |
+                          vk::ColorComponentFlagBits::eA};
+    const vk::PipelineColorBlendStateCreateInfo blend{.attachmentCount = 1, .pAttachments = &blendAttachment};
+    const std::array dynamicStates{vk::DynamicState::eViewport, vk::DynamicState::eScissor};
+    const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = static_cast<std::uint32_t>(dynamicStates.size()),
+                                                     .pDynamicStates = dynamicStates.data()};
+    const vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = 1, .pColorAttachmentFormats = &colorFormat};
+
+    return vk::raii::Pipeline(gpu.device, nullptr, vk::GraphicsPipelineCreateInfo{
+        .pNext = &rendering,
+        .stageCount = static_cast<std::uint32_t>(stages.size()),
+        .pStages = stages.data(),
+        .pVertexInputState = &vertexInput,
+        .pInputAssemblyState = &inputAssembly,
+        .pViewportState = &viewport,
+        .pRasterizationState = &raster,
+        .pMultisampleState = &multisample,
+        .pColorBlendState = &blend,
+        .pDynamicState = &dynamic,
+        .layout = *layout.pipelineLayout});
+}
+
+vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound) {
+    // constant_id 3 (bvh_traversal.glsl), as in the trace pipelines.
+    const vk::SpecializationMapEntry entry{.constantID = 3, .offset = 0, .size = sizeof(std::uint32_t)};
+    const vk::SpecializationInfo specInfo{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(bvhNodeBound), .pData = &bvhNodeBound};
+    const vk::raii::ShaderModule compute = shaderModule(gpu, tile_lists_comp_spv);
+    return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
+        .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
+        .layout = *layout.pipelineLayout});
+}
+
+const char* tracePathName(TracePath path) {
+    switch (path) {
+    case TracePath::Fragment: return "fragment";
+    case TracePath::Compute: return "compute";
+    case TracePath::Tiled: return "tiled";
+    }
+    return "?";
+}
+
+TracePath parseTracePath(const std::string& name, const std::string& flag) {
+    if (name == "fragment") return TracePath::Fragment;
+    if (name == "compute") return TracePath::Compute;
+    if (name == "tiled") return TracePath::Tiled;
+    throw std::runtime_error(flag + " " + name + ": expected fragment, compute or tiled");
+}
+
+TracePath chooseTracePath(Traversal traversal, std::size_t objectCount) {
+    return traversal == Traversal::Ray && objectCount >= kTiledPathMinObjects ? TracePath::Tiled : TracePath::Fragment;
+}
+
+TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, std::size_t objectCount) {
+    const TracePath path = chooseTracePath(traversal, objectCount);
+    return isComputePath(path) && !device.computeSubgroupBallotVote ? TracePath::Fragment : path;
+}
+
+TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag) {
+    if (name == "auto") return chooseTracePath(traversal, objectCount);
+    return parseTracePath(name, flag);
+}
+
+} // namespace hart

@@ -1,0 +1,32 @@
+// Closed-form object-space extents of every primitive, from its scene-file parameters.
+// These are the analytic bounds early-out volumes are built from; the distance formulas
+// themselves live only in shaders/sdf_primitives.glsl.
+#pragma once
+
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "scene/primitive_table.h"
+#include "scene/scene.h"
+
+namespace hart {
+
+struct Aabb {
+    glm::vec3 min;
+    glm::vec3 max;
+};
+
+// The tightest axis-aligned box around the surface in object space (conservative, not tight,
+// for the Mandelbulb). Throws std::invalid_argument when params has the wrong count.
+Aabb primitiveObjectAabb(PrimitiveType type, std::span<const float> params);
+
+// Radius of the tightest sphere centred at the object-space origin that holds the surface
+// (conservative for the Mandelbulb). Throws std::invalid_argument when params has the wrong count.
+float primitiveBoundingRadius(PrimitiveType type, std::span<const float> params);
+
+// The object's box in world space: its object-space box rotated (objectRotation), scaled and
+// translated, then re-boxed. Contains the surface; looser than the surface's own tight box.
+Aabb worldAabb(const SceneObject& object);
+
+} // namespace hart

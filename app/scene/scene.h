@@ -1,0 +1,66 @@
+// The scene model: what a scene file describes, independent of JSON and of the GPU.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/primitive_table.h"
+
+namespace hart {
+
+// Largest object count a scene may claim; beyond it loading is refused before allocating.
+inline constexpr std::size_t kMaxSceneObjects = 2'000'000;
+// Largest scene file read: hart-scenegen writes ~200 bytes per object, so kMaxSceneObjects fit
+// in ~400 MiB; a file claiming far more objects is refused by its size, before it is read.
+inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{1} << 30;
+// Largest image side a scene or flag may ask for (lavapipe's maxImageDimension2D; the device's own
+// limit is checked again when the target is created).
+inline constexpr std::uint32_t kMaxImageSide = 16384;
+
+// The early out around an object (the paper's section 6.2): outside the bound by at least the
+// threshold, the bound's distance stands in for the object's.
+enum class BoundKind : std::uint32_t { None = gpu::kBoundNone, Sphere = gpu::kBoundSphere, Box = gpu::kBoundBox };
+
+struct SceneObject {
+    PrimitiveType type = PrimitiveType::Sphere;
+    BoundKind bound = BoundKind::None;      // scene-file field "bound": none, sphere or box
+    std::vector<float> params;              // as in the file; count and ranges per primitive_table
+    glm::vec3 position{0.0f};
+    glm::vec3 rotationDegrees{0.0f};        // Euler angles, applied X, then Y, then Z (R = Rz*Ry*Rx)
+    float scale = 1.0f;                     // uniform
+    glm::vec3 color{1.0f};
+};
+
+struct Camera {
+    std::string name;
+    glm::vec3 position{0.0f};
+    glm::vec3 forward{0.0f, 0.0f, -1.0f};   // not necessarily unit length: the paper's F is not
+    glm::vec3 up{0.0f, 1.0f, 0.0f};         // world up used to build the basis
+    float fovYDegrees = 90.0f;              // of the image plane at |forward| = 1, as in the paper
+};
+
+struct MarchSettings {
+    float hitEpsilon = 0.001f;
+    float maxDistance = 1000.0f;
+    std::uint32_t maxSteps = 100000;
+    float boundThreshold = 0.001f;          // the paper's early-out threshold, world units
+    float relaxation = 0.0f;                // over-relaxation w in [0, 1): steps of (1 + w) d (Keinert et al. 2014)
+};
+
+struct Scene {
+    std::string name;                       // file stem by default
+    std::uint32_t width = 600;
+    std::uint32_t height = 600;
+    MarchSettings march;
+    glm::vec3 background{1.0f};
+    std::vector<Camera> cameras;            // at least one
+    std::vector<SceneObject> objects;       // at least one
+
+    const Camera* findCamera(const std::string& cameraName) const;
+};
+
+} // namespace hart

@@ -1,0 +1,122 @@
+// Scene files: the writer, whose output parseScene reads back as exactly the scene written.
+#include "scene/scene_json.h"
+
+#include <charconv>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "util/atomic_file.h"
+#include "scene/scene_json_detail.h"
+
+namespace hart {
+namespace {
+
+// Text is appended directly rather than through a json DOM: scenes reach millions of objects.
+
+// Appends the shortest text that the reader (decimal -> double -> float) turns back into value.
+// That double rounding can miss: an exhaustive search over all floats found +-7.038531e-26
+// (0x1.5c87fap-84), whose shortest form reads back as a neighbour. Those are written as the
+// float's exact double value, which always reads back.
+void appendNumber(std::string& out, float value) {
+    if (!std::isfinite(value)) {
+        out += "null"; // JSON has no NaN or infinity; the reader then names the field
+        return;
+    }
+    if (value == 0.0f && std::signbit(value)) {
+        out += "-0.0"; // "-0" would read back as the integer 0 and lose the sign
+        return;
+    }
+    char text[32];
+    auto end = std::to_chars(text, text + sizeof text, value).ptr;
+    double readBack = 0.0;
+    std::from_chars(text, end, readBack);
+    if (static_cast<float>(readBack) != value) end = std::to_chars(text, text + sizeof text, double{value}).ptr;
+    out.append(text, end);
+}
+
+void appendVec3(std::string& out, const glm::vec3& v) {
+    out += '[';
+    appendNumber(out, v.x);
+    out += ", ";
+    appendNumber(out, v.y);
+    out += ", ";
+    appendNumber(out, v.z);
+    out += ']';
+}
+
+void appendString(std::string& out, const std::string& text) {
+    out += nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+void appendCamera(std::string& out, const Camera& camera) {
+    out += "{\"name\": ";
+    appendString(out, camera.name);
+    out += ", \"position\": ";
+    appendVec3(out, camera.position);
+    out += ", \"forward\": ";
+    appendVec3(out, camera.forward);
+    out += ", \"up\": ";
+    appendVec3(out, camera.up);
+    out += ", \"fov_y\": ";
+    appendNumber(out, camera.fovYDegrees);
+    out += '}';
+}
+
+void appendObject(std::string& out, const SceneObject& object) {
+    out += "{\"type\": \"";
+    out += primitiveInfo(object.type).name; // identifiers from primitive_table: nothing to escape
+    out += "\", \"params\": [";
+    for (std::size_t i = 0; i < object.params.size(); ++i) {
+        if (i > 0) out += ", ";
+        appendNumber(out, object.params[i]);
+    }
+    out += "], \"position\": ";
+    appendVec3(out, object.position);
+    out += ", \"rotation\": ";
+    appendVec3(out, object.rotationDegrees);
+    out += ", \"scale\": ";
+    appendNumber(out, object.scale);
+    out += ", \"color\": ";
+    appendVec3(out, object.color);
+    out += ", \"bound\": \"";
+    out += scene_json_detail::kBoundNames.at(static_cast<std::size_t>(object.bound)); // identifiers: nothing to escape
+    out += "\"}";
+}
+
+} // namespace
+
+// One camera and one object per line: readable, and diffs of generated scenes stay small.
+std::string sceneToJson(const Scene& scene) {
+    std::string out = "{\n  \"name\": ";
+    appendString(out, scene.name);
+    out += ",\n  \"image\": {\"width\": " + std::to_string(scene.width) + ", \"height\": " + std::to_string(scene.height) + "}";
+    out += ",\n  \"march\": {\"hit_epsilon\": ";
+    appendNumber(out, scene.march.hitEpsilon);
+    out += ", \"max_distance\": ";
+    appendNumber(out, scene.march.maxDistance);
+    out += ", \"max_steps\": " + std::to_string(scene.march.maxSteps);
+    out += ", \"bound_threshold\": ";
+    appendNumber(out, scene.march.boundThreshold);
+    out += ", \"relaxation\": ";
+    appendNumber(out, scene.march.relaxation);
+    out += '}';
+    out += ",\n  \"background\": ";
+    appendVec3(out, scene.background);
+    out += ",\n  \"cameras\": [";
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+        out += i == 0 ? "\n    " : ",\n    ";
+        appendCamera(out, scene.cameras[i]);
+    }
+    out += "\n  ],\n  \"objects\": [";
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        out += i == 0 ? "\n    " : ",\n    ";
+        appendObject(out, scene.objects[i]);
+    }
+    out += "\n  ]\n}\n";
+    return out;
+}
+
+void saveScene(const Scene& scene, const std::filesystem::path& path) { writeFileAtomically(path, sceneToJson(scene)); }
+
+} // namespace hart

@@ -1,0 +1,241 @@
+# `hart bench` end to end, validation on: the quick suite's outputs checked field by field,
+# `--compare` on real results, and the paper suite's counters against tests/pinned/, which change
+# only through `cmake --build build --target update-pinned-counters` (tools/update-pinned-counters.sh).
+find_package(Python3 COMPONENTS Interpreter) # check_bench_results.py needs only its standard library
+if(NOT Python3_Interpreter_FOUND)
+  message(WARNING "No python3: bench.quick.results will fail. Run tools/install-deps.sh.")
+  set(Python3_EXECUTABLE python3)
+endif()
+set(bench_out ${CMAKE_BINARY_DIR}/test-output)
+set(quick_results ${bench_out}/bench-quick/results.json)
+set(edited_dir ${bench_out}/bench-compare)
+set(HART_PINNED_COUNTERS ${CMAKE_CURRENT_SOURCE_DIR}/pinned/paper_counters.json)
+
+# Adds test bench.NAME: run_cli.cmake with hart ARGS ('|'-separated) and its other options, run in
+# DIR (default: the build folder).
+function(hart_add_bench_test name)
+  set(options ARGS STATUS STDERR PREFIX ONE_LINE ABSENT STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "${options};EDIT;FIXTURE;TIMEOUT;DIR" "")
+  set(defines "")
+  foreach(option ${options})
+    list(APPEND defines "-D${option}=${arg_${option}}")
+  endforeach()
+  if(arg_EDIT) # a copy of the quick run's results.json, edited as EDIT_* say
+    list(APPEND defines -DEDIT_FROM=${quick_results} -DEDIT_TO=${edited_dir}/${arg_EDIT})
+  endif()
+  if(NOT arg_DIR)
+    set(arg_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+  add_test(NAME bench.${name}
+           COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake
+           WORKING_DIRECTORY ${arg_DIR})
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 60)
+  endif()
+  set_tests_properties(bench.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT ${arg_TIMEOUT})
+  if(arg_FIXTURE)
+    set_tests_properties(bench.${name} PROPERTIES FIXTURES_REQUIRED ${arg_FIXTURE})
+  endif()
+endfunction()
+
+hart_add_bench_test(quick.run CLEAN_DIR ${bench_out}/bench-quick
+  ARGS "bench|--suite|quick|--frames|5|--warmup|1|--out|${bench_out}/bench-quick" TIMEOUT 120)
+set_tests_properties(bench.quick.run PROPERTIES FIXTURES_SETUP bench_quick)
+add_test(NAME bench.quick.results
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-quick
+                 --frames 5 --suite quick)
+set_tests_properties(bench.quick.results PROPERTIES FIXTURES_REQUIRED bench_quick)
+# Both trace paths side by side: every case once per path, the compute one named so.
+hart_add_bench_test(quick.both_paths CLEAN_DIR ${bench_out}/bench-quick-paths
+  ARGS "bench|--suite|quick|--configs|path=fragment,compute|--frames|1|--warmup|0|--out|${bench_out}/bench-quick-paths"
+  TIMEOUT 120)
+set_tests_properties(bench.quick.both_paths PROPERTIES FIXTURES_SETUP bench_quick_paths)
+add_test(NAME bench.quick.both_paths.results
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-quick-paths
+                 --frames 1 --suite quick --paths fragment,compute)
+set_tests_properties(bench.quick.both_paths.results PROPERTIES FIXTURES_REQUIRED bench_quick_paths)
+
+# --compare: counters that match pass, a changed counter fails with status 3, time never fails.
+set(compared "[1-9][0-9]* case.s. compared")
+hart_add_bench_test(compare.itself FIXTURE bench_quick
+  ARGS "bench|--compare|${quick_results}|--against|${quick_results}" STDOUT "${compared}, 0 counter regression")
+hart_add_bench_test(compare.edited_evals FIXTURE bench_quick
+  EDIT evals.json EDIT_FIELD "cases|0|counters|sdf_evals_per_pixel" EDIT_VALUE 1000
+  ARGS "bench|--compare|${edited_dir}/evals.json|--against|${quick_results}" STATUS 3 ONE_LINE ON
+  STDERR "hart: 1 counter regression(s) beyond tolerance" STDOUT "BEYOND TOLERANCE")
+hart_add_bench_test(compare.counter_tolerance_option FIXTURE bench_quick
+  EDIT evals_zero.json EDIT_FIELD "cases|0|counters|sdf_evals_per_pixel" EDIT_VALUE 0
+  ARGS "bench|--compare|${quick_results}|--against|${edited_dir}/evals_zero.json|--counter-tolerance|100"
+  STDOUT "${compared}, 0 counter regression")
+hart_add_bench_test(compare.hits_within_tolerance FIXTURE bench_quick
+  EDIT hits_plus_8.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 8
+  ARGS "bench|--compare|${edited_dir}/hits_plus_8.json|--against|${quick_results}" STDOUT "${compared}, 0 counter regression")
+hart_add_bench_test(compare.hits_beyond_tolerance FIXTURE bench_quick
+  EDIT hits_plus_9.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 9
+  ARGS "bench|--compare|${edited_dir}/hits_plus_9.json|--against|${quick_results}" STATUS 3 ONE_LINE ON
+  STDERR "hart: 1 counter regression(s) beyond tolerance")
+hart_add_bench_test(compare.hit_tolerance_option FIXTURE bench_quick
+  EDIT hits_plus_9_allowed.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 9
+  ARGS "bench|--compare|${edited_dir}/hits_plus_9_allowed.json|--against|${quick_results}|--hit-tolerance|9"
+  STDOUT "${compared}, 0 counter regression")
+hart_add_bench_test(compare.after_a_run FIXTURE bench_quick CLEAN_DIR ${bench_out}/bench-quick-again
+  EDIT evals_after_run.json EDIT_FIELD "cases|0|counters|sdf_evals_per_pixel" EDIT_VALUE 1000
+  ARGS "bench|--suite|quick|--frames|1|--warmup|0|--out|${bench_out}/bench-quick-again|--compare|${edited_dir}/evals_after_run.json"
+  STATUS 3 STDERR "hart: 1 counter regression(s) beyond tolerance" STDOUT "${compared}" TIMEOUT 120)
+
+# A bad old file: one line naming the file and the field, exit 1, before anything runs.
+hart_add_bench_test(compare.missing_old
+  ARGS "bench|--compare|${edited_dir}/no_such_results.json|--suite|quick|--out|${edited_dir}/never-written" STATUS 1 ONE_LINE ON
+  STDERR "no_such_results.json: cannot read file: No such file or directory")
+hart_add_bench_test(compare.malformed_old FIXTURE bench_quick
+  EDIT no_id.json EDIT_FIELD "cases|1|id" EDIT_REMOVE ON
+  ARGS "bench|--compare|${edited_dir}/no_id.json|--against|${quick_results}" STATUS 1 ONE_LINE ON
+  STDERR "no_id.json: cases[1].id: missing")
+hart_add_bench_test(compare.against_runs_nothing
+  ARGS "bench|--compare|a.json|--against|b.json|--suite|quick" STATUS 2 ONE_LINE ON STDERR "--suite excludes --against")
+
+# Nothing to compare is not a match: no case in common fails (a pinned check must check something).
+hart_add_bench_test(compare.no_case_in_common FIXTURE bench_quick
+  EDIT no_cases.json EDIT_FIELD "cases" EDIT_VALUE "[]"
+  ARGS "bench|--compare|${edited_dir}/no_cases.json|--against|${quick_results}" STATUS 1 ONE_LINE ON
+  STDERR "no case in common between ${quick_results}")
+hart_add_bench_test(compare.counter_tolerance_nan FIXTURE bench_quick
+  ARGS "bench|--compare|${quick_results}|--against|${quick_results}|--counter-tolerance|nan" STATUS 2 ONE_LINE ON
+  STDERR "--counter-tolerance: expected a percentage in [0, 100], got nan")
+
+# Requests that would run a case twice under one id (its images overwritten, its results.json
+# refused by --compare), or that are not numbers: refused up front, exit 2, nothing written.
+set(refused ${bench_out}/bench-refused)
+set(tiny "--frames|1|--warmup|0|--width|16|--height|16")
+set(minimal_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json)
+foreach(refusal
+    "value_twice|bounds=none,none|--configs bounds: none listed twice"
+    "bvh_twice|bvh=box,box|--configs bvh: box listed twice"
+    "key_twice|bounds=none bounds=box|--configs bounds: given twice"
+    "empty_value|bounds=none,,box|--configs bounds=none,,box: an empty value"
+    "leading_empty_value|bounds=,none|--configs bounds=,none: an empty value"
+    "trailing_empty_value|bounds=none,|--configs bounds=none,: an empty value"
+    "relaxation_nan|relaxation=0,nan|relaxation nan is not a number in")
+  string(REPLACE "|" ";" refusal "${refusal}")
+  list(GET refusal 0 test)
+  list(GET refusal 1 configs)
+  list(GET refusal 2 message)
+  hart_add_bench_test(refused.configs_${test} CLEAN_DIR ${refused}/${test}
+    ARGS "bench|--suite|quick|--configs|${configs}|${tiny}|--out|${refused}/${test}" STATUS 2 ONE_LINE ON
+    STDERR "${message}" ABSENT ${refused}/${test})
+endforeach()
+hart_add_bench_test(refused.scene_twice CLEAN_DIR ${refused}/scene_twice
+  ARGS "bench|--scenes|${minimal_scene}|${minimal_scene}|${tiny}|--out|${refused}/scene_twice" STATUS 2 ONE_LINE ON
+  STDERR "--scenes: ${minimal_scene} listed twice" ABSENT ${refused}/scene_twice)
+hart_add_bench_test(refused.scenes_of_one_name CLEAN_DIR ${refused}/scenes_of_one_name
+  ARGS "bench|--scenes|${minimal_scene}|${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_same_name.json|${tiny}|--out|${refused}/scenes_of_one_name"
+  STATUS 2 ONE_LINE ON STDERR "bench_same_name.json are both named" ABSENT ${refused}/scenes_of_one_name)
+hart_add_bench_test(refused.seconds_nan CLEAN_DIR ${refused}/seconds_nan
+  ARGS "bench|--suite|quick|--seconds|nan|--out|${refused}/seconds_nan" STATUS 2 ONE_LINE ON
+  STDERR "--seconds: expected a number of seconds in [0.01, 3600], got nan" ABSENT ${refused}/seconds_nan)
+hart_add_bench_test(refused.seconds_inf CLEAN_DIR ${refused}/seconds_inf
+  ARGS "bench|--suite|quick|--seconds|inf|--out|${refused}/seconds_inf" STATUS 2 ONE_LINE ON
+  STDERR "--seconds: expected a number of seconds in [0.01, 3600], got inf" ABSENT ${refused}/seconds_inf)
+# --frames used to win silently over --seconds.
+hart_add_bench_test(refused.frames_and_seconds CLEAN_DIR ${refused}/frames_and_seconds
+  ARGS "bench|--suite|quick|--frames|2|--seconds|1|--out|${refused}/frames_and_seconds" STATUS 2 ONE_LINE ON
+  STDERR "--seconds excludes --frames" ABSENT ${refused}/frames_and_seconds)
+
+# --resume: a malformed results.json is one line naming the file and the field, as --compare's;
+# settings it holds that the command line would refuse are refused naming it, not a flag.
+hart_add_bench_test(resume.null_frames FIXTURE bench_quick
+  EDIT resume-null-frames/results.json EDIT_FIELD "run|settings|frames" EDIT_VALUE null
+  ARGS "bench|--resume|${edited_dir}/resume-null-frames" STATUS 1 ONE_LINE ON
+  STDERR "--resume: ${edited_dir}/resume-null-frames/results.json: run.settings.frames: expected a number, got null")
+hart_add_bench_test(resume.case_not_an_object FIXTURE bench_quick
+  EDIT resume-case-number/results.json EDIT_FIELD "cases|0" EDIT_VALUE 7
+  ARGS "bench|--resume|${edited_dir}/resume-case-number" STATUS 1 ONE_LINE ON
+  STDERR "--resume: ${edited_dir}/resume-case-number/results.json: cases[0]: expected an object, got number")
+hart_add_bench_test(resume.settings_not_an_object FIXTURE bench_quick
+  EDIT resume-settings-number/results.json EDIT_FIELD "run|settings" EDIT_VALUE 7
+  ARGS "bench|--resume|${edited_dir}/resume-settings-number" STATUS 1 ONE_LINE ON
+  STDERR "resume-settings-number/results.json: run.settings: expected an object, got number")
+hart_add_bench_test(resume.size_out_of_range FIXTURE bench_quick
+  EDIT resume-width/results.json EDIT_FIELD "run|settings|width" EDIT_VALUE 99999
+  ARGS "bench|--resume|${edited_dir}/resume-width" STATUS 1 ONE_LINE ON
+  STDERR "resume-width/results.json: run.settings.width: expected a whole number from 0 to 16384, got 99999")
+hart_add_bench_test(resume.configs_repeat FIXTURE bench_quick
+  EDIT resume-configs/results.json EDIT_FIELD "run|settings|configs" EDIT_VALUE [["bounds=none,none"]]
+  ARGS "bench|--resume|${edited_dir}/resume-configs" STATUS 1 ONE_LINE ON
+  STDERR "resume-configs/results.json: run.settings: --configs bounds: none listed twice")
+hart_add_bench_test(resume.unknown_suite FIXTURE bench_quick
+  EDIT resume-suite/results.json EDIT_FIELD "run|settings|suite" EDIT_VALUE [["fast"]]
+  ARGS "bench|--resume|${edited_dir}/resume-suite" STATUS 1 ONE_LINE ON
+  STDERR "resume-suite/results.json: run.settings: --suite fast: expected paper, quick or scaling")
+
+# Scene paths are recorded absolute: a run given a relative one resumes from another folder. Its
+# cases all done, the resume says so in one line and runs nothing.
+hart_add_bench_test(resume.relative_scene.run DIR ${CMAKE_CURRENT_SOURCE_DIR} CLEAN_DIR ${bench_out}/bench-relative-scene
+  ARGS "bench|--scenes|scenes/good/minimal.json|${tiny}|--out|${bench_out}/bench-relative-scene")
+set_tests_properties(bench.resume.relative_scene.run PROPERTIES FIXTURES_SETUP bench_relative_scene)
+hart_add_bench_test(resume.relative_scene.from_elsewhere FIXTURE bench_relative_scene DIR ${bench_out}
+  ARGS "bench|--resume|${bench_out}/bench-relative-scene" PREFIX "hart bench: " ONE_LINE ON
+  STDERR "all 2 case(s) in ${bench_out}/bench-relative-scene were already done; nothing to run")
+
+# Pinned counters (tests/pinned/, tools/update-pinned-counters.sh): hit counts within a few pixels
+# and evaluations per pixel within 0.1% of the file's, the same cases on both sides, run with the
+# arguments the file was recorded with. bench.pinned_paper_counters: the paper's scenes;
+# bench.pinned_tiled_counters: the scaling walls on the tiled path (its list pass and rays).
+function(hart_add_pinned_counters_test name file)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  if(NOT EXISTS ${file})
+    message(WARNING "${file} is missing: create it with the update-pinned-counters target")
+    return()
+  endif()
+  file(READ ${file} pinned_json)
+  string(JSON last LENGTH "${pinned_json}" run bench_args)
+  math(EXPR last "${last} - 1")
+  set(pinned_args "")
+  foreach(i RANGE ${last})
+    string(JSON arg GET "${pinned_json}" run bench_args ${i})
+    string(APPEND pinned_args "|${arg}")
+  endforeach()
+  hart_add_bench_test(pinned_${name}_counters CLEAN_DIR ${bench_out}/bench-pinned-${name}
+    ARGS "bench${pinned_args}|--out|${bench_out}/bench-pinned-${name}|--compare|${file}"
+    STDOUT "${compared}, 0 counter regression.*, 0 case.s. only in old, 0 only in new" TIMEOUT 300)
+endfunction()
+hart_add_pinned_counters_test(paper ${HART_PINNED_COUNTERS})
+hart_add_pinned_counters_test(tiled ${CMAKE_CURRENT_SOURCE_DIR}/pinned/tiled_counters.json)
+
+add_custom_target(update-pinned-counters
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/update-pinned-counters.sh ${CMAKE_BINARY_DIR}
+  DEPENDS hart
+  COMMENT "Re-recording tests/pinned/paper_counters.json (commit it with a message saying why the work changed)"
+  VERBATIM USES_TERMINAL)
+
+# Faults lose nothing: SIGINT stops a run after the frame in progress, keeping its finished cases,
+# and --resume completes it to the same cases and counters as an uninterrupted run.
+add_test(NAME bench.interrupted_run_resumes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_resume_test.py --hart $<TARGET_FILE:hart>
+                 --work ${bench_out}/bench-resume)
+set_tests_properties(bench.interrupted_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
+# SIGINT before the first case finishes: exit 130 and no resume hint, since nothing was written.
+add_test(NAME bench.interrupted_before_a_case
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_resume_test.py --hart $<TARGET_FILE:hart>
+                 --work ${bench_out}/bench-early-interrupt --fault early-interrupt)
+set_tests_properties(bench.interrupted_before_a_case PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+# The same when the device is lost mid-run: the error, how to resume, and the finished cases kept.
+add_test(NAME bench.device_lost_run_resumes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_resume_test.py --hart $<TARGET_FILE:hart>
+                 --work ${bench_out}/bench-device-lost --fault device-lost)
+set_tests_properties(bench.device_lost_run_resumes PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
+
+# tools/interleaved_bench.py: one build against itself, alternately, agrees on every counter
+# (exit 0; it exits 3 where counters differ); a missing binary is one line and exit 2.
+set(interleaved ${CMAKE_CURRENT_SOURCE_DIR}/../tools/interleaved_bench.py)
+add_test(NAME bench.interleaved_same_build
+         COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}
+                 "-DARGS=${interleaved}|--a|$<TARGET_FILE:hart>|--b|$<TARGET_FILE:hart>|--rounds|2|--out|${bench_out}/interleaved|--|--suite|quick|--frames|1|--warmup|0"
+                 -DCLEAN_DIR=${bench_out}/interleaved "-DSTDOUT=[1-9][0-9]* case.s.; B/A median [0-9.]+, range [0-9.]+-[0-9.]+; counters: [1-9][0-9]* case.s. compared, 0 counter regression.s. beyond tolerance .0% relative"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+add_test(NAME bench.interleaved_missing_binary
+         COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}
+                 "-DARGS=${interleaved}|--a|${bench_out}/no-such-hart|--b|$<TARGET_FILE:hart>|--out|${bench_out}/interleaved-refused|--|--suite|quick"
+                 -DSTATUS=2 "-DPREFIX=interleaved_bench.py: " "-DSTDERR=not an executable file" -DONE_LINE=ON
+                 -DABSENT=${bench_out}/interleaved-refused -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+set_tests_properties(bench.interleaved_same_build bench.interleaved_missing_binary PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)

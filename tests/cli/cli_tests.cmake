@@ -1,0 +1,122 @@
+# CLI refusals: `hart render` on every bad scene must fail with one line naming the problem and
+# write nothing. The expected messages live in scenes/bad/expected_errors.txt, shared with
+# scene_json_test.cpp; a bad scene without a line there gets a test that fails and says so.
+set(HART_BAD_SCENES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad)
+set(HART_EXPECTED_ERRORS ${HART_BAD_SCENES_DIR}/expected_errors.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HART_EXPECTED_ERRORS})
+
+file(STRINGS ${HART_EXPECTED_ERRORS} hart_expected_lines REGEX "^[^#]")
+file(GLOB hart_bad_scenes CONFIGURE_DEPENDS ${HART_BAD_SCENES_DIR}/*.json)
+
+# Adds test cli.NAME: hart render SCENE must fail with a stderr line containing EXPECTED.
+# Optional further arguments: EXTRA_ARGS (a|b|c, more flags for hart render), STATUS (expected exit).
+function(hart_add_cli_error_test name scene expected)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "EXTRA_ARGS;STATUS" "")
+  if(NOT arg_STATUS)
+    set(arg_STATUS 1)
+  endif()
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DHART=$<TARGET_FILE:hart>
+      "-DSCENE=${scene}"
+      "-DEXPECTED=${expected}"
+      "-DEXTRA_ARGS=${arg_EXTRA_ARGS}"
+      -DEXPECTED_STATUS=${arg_STATUS}
+      -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/${name}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_cli_error.cmake)
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)
+endfunction()
+
+foreach(scene IN LISTS hart_bad_scenes)
+  get_filename_component(file_name ${scene} NAME)
+  get_filename_component(stem ${scene} NAME_WE)
+  set(expected "")
+  foreach(line IN LISTS hart_expected_lines)
+    string(FIND "${line}" "${file_name} " at)
+    if(at EQUAL 0)
+      string(LENGTH "${file_name} " skip)
+      string(SUBSTRING "${line}" ${skip} -1 expected)
+      string(REGEX REPLACE "\\.\\.\\.$" "" expected "${expected}") # "..." marks a prefix
+    endif()
+  endforeach()
+  hart_add_cli_error_test(bad_scene.${stem} ${scene} "${expected}")
+endforeach()
+
+hart_add_cli_error_test(missing_scene_file ${CMAKE_CURRENT_BINARY_DIR}/cli_out/no_such_scene.json
+  "no_such_scene.json: cannot read file: No such file or directory")
+
+# Flags and devices a user can get wrong, on a valid scene.
+set(good_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json)
+hart_add_cli_error_test(width_zero ${good_scene} "--width: Value 0 not in range" EXTRA_ARGS "--width|0" STATUS 2)
+hart_add_cli_error_test(height_too_large ${good_scene} "--height: Value 16385 not in range" EXTRA_ARGS "--height|16385" STATUS 2)
+hart_add_cli_error_test(tiled_path_without_ray_culling ${good_scene} "--path tiled: expected --bvh-traversal ray" EXTRA_ARGS "--path|tiled")
+hart_add_cli_error_test(unknown_shading ${good_scene} "--shading: blob not in" EXTRA_ARGS "--shading|blob" STATUS 2)
+hart_add_cli_error_test(unknown_flag ${good_scene} "--colour" EXTRA_ARGS "--colour|red" STATUS 2)
+hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: " EXTRA_ARGS "--camera|nosuch")
+hart_add_cli_error_test(device_index_out_of_range ${good_scene} "--device 99: no device with that index" EXTRA_ARGS "--device|99")
+hart_add_cli_error_test(device_name_unknown ${good_scene} "--device no-such-gpu: no device name contains it" EXTRA_ARGS "--device|no-such-gpu")
+# Out of device memory at each allocation a render makes (objects, BVH nodes, cost buffers, colour
+# target, readback): one line naming what was being allocated, exit 1, no output file.
+foreach(n RANGE 1 6)
+  hart_add_cli_error_test(out_of_device_memory_at_allocation_${n} ${good_scene} "out of device memory allocating ")
+  set_property(TEST cli.out_of_device_memory_at_allocation_${n} APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_ALLOCATION=${n}")
+endforeach()
+# A device lost at each queue submission of a render (warm-up frame, frame, counting pass), and in
+# the bound estimator's probe: one line saying the device was lost and during what, exit 1, no output.
+foreach(n RANGE 1 3)
+  hart_add_cli_error_test(device_lost_at_submission_${n} ${good_scene} "the Vulkan device was lost during a frame")
+  set_property(TEST cli.device_lost_at_submission_${n} APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_LOST=${n}")
+endforeach()
+hart_add_cli_error_test(device_lost_in_bound_probe ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json
+  "the Vulkan device was lost during a distance probe" EXTRA_ARGS "--width|64|--height|64|--bounds|sphere")
+set_property(TEST cli.device_lost_in_bound_probe APPEND PROPERTY ENVIRONMENT "HART_FAIL_DEVICE_LOST=1")
+# A device without subgroup ballot and vote in compute shaders: the compute paths say so and
+# name the fragment path, instead of failing in pipeline creation.
+foreach(path compute tiled)
+  hart_add_cli_error_test(no_subgroup_ops_${path} ${good_scene} "lacks subgroup ballot and vote in compute shaders" EXTRA_ARGS "--path|${path}|--bvh-traversal|ray")
+  set_property(TEST cli.no_subgroup_ops_${path} APPEND PROPERTY ENVIRONMENT "HART_FAIL_SUBGROUP_OPS=1")
+endforeach()
+# No Vulkan driver at all: one line saying what to install, not a crash.
+hart_add_cli_error_test(no_vulkan_driver ${good_scene} "no Vulkan" )
+set_property(TEST cli.no_vulkan_driver APPEND PROPERTY ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json" "VK_ICD_FILENAMES=/nonexistent/icd.json")
+
+# Limits (issue 8): a statistics pass whose per-pixel cost buffer would exceed the device's
+# maxStorageBufferRange is refused, naming the limit, before anything renders or is written.
+hart_add_cli_error_test(stats_buffer_beyond_device_limit ${good_scene} "more than this device's maxStorageBufferRange"
+  EXTRA_ARGS "--width|8192|--height|8192")
+# hart-scenegen asked for a billion objects refuses the count (exit 2, as for every bad flag)
+# instead of being killed for memory, and writes no file.
+add_test(NAME cli.scenegen_billion_objects_refused
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart-scenegen>
+    "-DARGS=random|--count|1000000000|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/billion.json"
+    -DSTATUS=2 -DPREFIX=hart-scenegen: -DONE_LINE=ON "-DSTDERR=--count: expected an object count in 1 .. 2000000"
+    -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/cli_out/billion.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+set_tests_properties(cli.scenegen_billion_objects_refused PROPERTIES TIMEOUT 60)
+
+# hart render's outputs: all or nothing, never onto the scene or each other, devices and symlinks
+# written through, flag values printed on one line (render_outputs.cmake lists the cases).
+add_test(NAME cli.render_outputs
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_outputs.cmake)
+set_tests_properties(cli.render_outputs PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+
+# Determinism: the same scene and settings give the same image bytes and counters whatever the
+# driver's thread count; the Mandelbulb's numerically estimated bound and the BVH included.
+function(hart_add_determinism_test name scene extra_args)
+  add_test(NAME determinism.${name}
+    COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${scene} "-DEXTRA_ARGS=${extra_args}"
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_check.cmake)
+  set_tests_properties(determinism.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+endfunction()
+set(every_primitive ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json)
+hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--height|96|--bounds|sphere|--bvh|box")
+hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--height|96|--bounds|box|--bvh|sphere|--bvh-traversal|ray|--path|compute")
+
+# --version names the commit the tree is at (taken at build time, cmake/write_git_commit.cmake).
+foreach(exe hart hart-demo)
+  add_test(NAME cli.version_names_commit.${exe}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_check.cmake)
+  set_tests_properties(cli.version_names_commit.${exe} PROPERTIES TIMEOUT 30)
+endforeach()

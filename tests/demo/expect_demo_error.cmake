@@ -1,0 +1,27 @@
+# Runs hart-demo with ARGS and checks that it refuses them the way the CLI contract says: exit
+# status EXPECTED_STATUS, exactly one line on stderr, "hart-demo: " then a message holding EXPECTED.
+#   cmake -DDEMO=<exe> -DARGS=a|b|c -DEXPECTED=<fragment> -DEXPECTED_STATUS=N -P expect_demo_error.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/../cli/require_defines.cmake)
+hart_require_defines(NON_EMPTY DEMO ARGS EXPECTED EXPECTED_STATUS)
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND "${DEMO}" ${args} RESULT_VARIABLE status OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr TIMEOUT 50)
+
+set(failures "")
+if(NOT status STREQUAL "${EXPECTED_STATUS}")
+  string(APPEND failures "\n  exit status is '${status}', expected ${EXPECTED_STATUS}")
+endif()
+string(REGEX REPLACE "\n$" "" line "${stderr}")
+string(FIND "${line}" "\n" newlineAt)
+if(line STREQUAL "" OR NOT newlineAt EQUAL -1 OR line STREQUAL stderr)
+  string(APPEND failures "\n  stderr is not exactly one newline-terminated line")
+endif()
+if(NOT line MATCHES "^hart-demo: ")
+  string(APPEND failures "\n  stderr does not start with 'hart-demo: '")
+endif()
+string(FIND "${line}" "${EXPECTED}" expectedAt)
+if(expectedAt EQUAL -1)
+  string(APPEND failures "\n  stderr does not contain: ${EXPECTED}")
+endif()
+if(failures)
+  message(FATAL_ERROR "hart-demo ${ARGS}:${failures}\n--- stderr ---\n${stderr}--- stdout ---\n${stdout}")
+endif()

@@ -1,0 +1,183 @@
+// hart-demo's window-free parts: the camera controller, the reload watch, the settings' lists.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "render/camera.h"
+#include "demo/camera_controller.h"
+#include "demo/demo_settings.h"
+#include "demo/file_watch.h"
+
+namespace hart {
+namespace {
+
+Camera paperCamera() {
+    return Camera{.name = "close", .position = {0.9f, 0.8f, 2.0f}, .forward = {-0.35f, -0.2f, -1.0f}, .up = {0.0f, 1.0f, 0.0f},
+                  .fovYDegrees = 90.0f};
+}
+
+void expectNear(glm::vec3 a, glm::vec3 b, float tolerance = 1e-4f) {
+    EXPECT_NEAR(a.x, b.x, tolerance);
+    EXPECT_NEAR(a.y, b.y, tolerance);
+    EXPECT_NEAR(a.z, b.z, tolerance);
+}
+
+TEST(DemoCameraController, UntouchedGivesTheStartCameraBitForBit) {
+    const Camera start = paperCamera();
+    const CameraController controller(start, 2.0f);
+    EXPECT_FALSE(controller.moved());
+    EXPECT_EQ(controller.camera().position, start.position);
+    EXPECT_EQ(controller.camera().forward, start.forward); // |F| = 1.075 sets the paper's field of view
+    EXPECT_EQ(controller.camera().up, start.up);
+    EXPECT_EQ(controller.camera().fovYDegrees, start.fovYDegrees);
+}
+
+TEST(DemoCameraController, OrbitKeepsThePivotItsDistanceAndTheFieldOfView) {
+    const Camera start = paperCamera();
+    CameraController controller(start, 3.0f);
+    const glm::vec3 pivot = start.position + glm::normalize(start.forward) * 3.0f;
+    controller.orbit({0.7f, 0.3f});
+    const Camera& c = controller.camera();
+    EXPECT_TRUE(controller.moved());
+    EXPECT_NEAR(glm::length(c.forward), glm::length(start.forward), 1e-5f);
+    EXPECT_NEAR(glm::distance(c.position, pivot), 3.0f, 1e-4f);
+    expectNear(c.position + glm::normalize(c.forward) * 3.0f, pivot);
+    EXPECT_GT(glm::distance(c.position, start.position), 0.5f);
+}
+
+TEST(DemoCameraController, TurningRightAndUpFollowsTheImage) {
+    CameraController controller(paperCamera(), 2.0f);
+    const CameraBasis before = cameraBasis(controller.camera());
+    const glm::vec3 d0 = glm::normalize(before.forward);
+    controller.look({0.1f, 0.0f});
+    EXPECT_GT(glm::dot(glm::normalize(controller.camera().forward) - d0, before.right), 0.0f); // the image's right
+    const glm::vec3 d1 = glm::normalize(controller.camera().forward);
+    const CameraBasis mid = cameraBasis(controller.camera());
+    controller.look({0.0f, 0.1f});
+    EXPECT_GT(glm::dot(glm::normalize(controller.camera().forward) - d1, mid.up), 0.0f); // the image's top
+    expectNear(controller.camera().position, paperCamera().position); // look turns in place
+}
+
+TEST(DemoCameraController, PitchStopsShortOfTheUpAxis) {
+    CameraController controller(paperCamera(), 2.0f);
+    for (int i = 0; i < 100; ++i) controller.orbit({0.0f, 0.5f});
+    const glm::vec3 d = glm::normalize(controller.camera().forward);
+    EXPECT_LT(glm::dot(d, glm::vec3(0.0f, 1.0f, 0.0f)), std::sin(glm::radians(88.5f)));
+    const CameraBasis basis = cameraBasis(controller.camera());
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_TRUE(std::isfinite(basis.right[k]));
+        EXPECT_TRUE(std::isfinite(basis.up[k]));
+    }
+}
+
+TEST(DemoCameraController, ZoomMovesAlongTheViewTowardsThePivot) {
+    const Camera start = paperCamera();
+    CameraController controller(start, 4.0f);
+    controller.zoom(2.0f);
+    EXPECT_NEAR(controller.pivotDistance(), 4.0f * 0.85f * 0.85f, 1e-4f);
+    EXPECT_EQ(controller.camera().forward, start.forward);
+    const glm::vec3 moved = controller.camera().position - start.position;
+    EXPECT_NEAR(glm::length(moved), 4.0f * (1.0f - 0.85f * 0.85f), 1e-4f);
+    EXPECT_NEAR(glm::dot(glm::normalize(moved), glm::normalize(start.forward)), 1.0f, 1e-5f);
+}
+
+TEST(DemoCameraController, PanMovesThePointAtThePivotWithTheCursor) {
+    const Camera start = paperCamera();
+    CameraController controller(start, 2.0f);
+    const CameraBasis basis = cameraBasis(start);
+    controller.pan({100.0f, 0.0f}, 200.0f); // half the view's height to the right
+    EXPECT_EQ(controller.camera().forward, start.forward);
+    // The view is 2 * tan(45 deg) / |F| high at unit distance: 100 of 200 pixels at distance 2 is 2 / |F|.
+    const glm::vec3 moved = controller.camera().position - start.position;
+    expectNear(moved, -basis.right * (2.0f / glm::length(start.forward)));
+}
+
+TEST(DemoCameraController, FlyMovesInPivotDistancesPerSecond) {
+    const Camera start = paperCamera();
+    CameraController controller(start, 2.0f);
+    controller.fly({0.0f, 0.0f, 1.0f}, 0.5f);
+    expectNear(controller.camera().position, start.position + glm::normalize(start.forward) * 1.0f);
+    controller.fly({0.0f, 1.0f, 0.0f}, 1.0f);
+    expectNear(controller.camera().position, start.position + glm::normalize(start.forward) + glm::vec3(0.0f, 2.0f, 0.0f));
+}
+
+TEST(DemoCameraController, DefaultPivotIsTheObjectsCentroidAhead) {
+    Scene scene;
+    scene.objects.resize(2);
+    scene.objects[0].position = {0.0f, 0.0f, -4.0f};
+    scene.objects[1].position = {0.0f, 0.0f, -6.0f};
+    const Camera camera{.name = "c", .position = {0.0f, 0.0f, 0.0f}, .forward = {0.0f, 0.0f, -2.0f}};
+    EXPECT_NEAR(defaultPivotDistance(scene, camera), 5.0f, 1e-5f);
+    const Camera behind{.name = "b", .position = {0.0f, 0.0f, -10.0f}, .forward = {0.0f, 0.0f, -1.0f}};
+    EXPECT_NEAR(defaultPivotDistance(scene, behind), 5.0f, 1e-5f); // behind: its distance
+}
+
+TEST(DemoFileWatch, SeesEachChangeOnceAndNothingElse) {
+    const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "hart_demo_file_watch";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path file = dir / "scene.json";
+    std::ofstream(file) << "{}";
+    using namespace std::chrono_literals;
+    FileWatch watch(file, 250ms);
+    auto now = FileWatch::Clock::now();
+    EXPECT_FALSE(watch.changed(now + 1s)); // unchanged
+    std::ofstream(file) << "{\"changed\": true}";
+    EXPECT_FALSE(watch.changed(now + 1100ms)); // changed, but looked at less than an interval ago
+    EXPECT_TRUE(watch.changed(now + 2s));
+    EXPECT_FALSE(watch.changed(now + 3s));
+    std::filesystem::remove(file);
+    EXPECT_TRUE(watch.changed(now + 4s)); // gone
+    EXPECT_FALSE(watch.changed(now + 5s));
+    std::ofstream(file) << "{}";
+    EXPECT_TRUE(watch.changed(now + 6s)); // back
+    std::filesystem::remove_all(dir);
+}
+
+TEST(DemoSettings, ListsEveryNamedKindThroughSceneSetup) {
+    EXPECT_EQ(allBoundKinds(), (std::vector<BoundKind>{BoundKind::None, BoundKind::Sphere, BoundKind::Box}));
+    EXPECT_EQ(allBvhKinds(), (std::vector<BvhKind>{BvhKind::None, BvhKind::Sphere, BvhKind::Box}));
+    const std::vector<Traversal> traversals = allBvhTraversals();
+    EXPECT_EQ(std::count(traversals.begin(), traversals.end(), Traversal::Linear), 0); // brute force is "BVH none"
+    for (const Traversal t : {Traversal::Paper, Traversal::Pruned, Traversal::Nearest, Traversal::Ray}) {
+        EXPECT_EQ(std::count(traversals.begin(), traversals.end(), t), 1) << traversalName(t);
+        EXPECT_EQ(parseTraversal(traversalName(t), "--bvh-traversal"), t);
+    }
+}
+
+TEST(DemoSettings, OnlyBoundsAndBvhChangesNeedPreparing) {
+    const AccelerationOptions base;
+    AccelerationOptions traversal = base;
+    traversal.traversal = Traversal::Nearest;
+    traversal.boundThreshold = 0.01f; // read by the renderer every frame
+    EXPECT_FALSE(needsPrepare(base, traversal));
+    AccelerationOptions bounds = base;
+    bounds.bounds = BoundKind::Box;
+    EXPECT_TRUE(needsPrepare(base, bounds));
+    AccelerationOptions bvh = base;
+    bvh.bvh = BvhKind::Sphere;
+    EXPECT_TRUE(needsPrepare(base, bvh));
+    AccelerationOptions culled = base;
+    culled.traversal = Traversal::Ray; // needs every object's bounds
+    EXPECT_TRUE(needsPrepare(base, culled));
+}
+
+TEST(DemoSettings, HeatmapIsTheCountingVariantAndBruteForceIgnoresTheTraversal) {
+    const TraceVariant heat = traceVariant(DemoShading::Evaluations, Traversal::Pruned, true);
+    EXPECT_TRUE(heat.recordCost);
+    EXPECT_EQ(heat.traversal, Traversal::Pruned);
+    const TraceVariant lit = traceVariant(DemoShading::Lit, Traversal::Pruned, false);
+    EXPECT_FALSE(lit.recordCost);
+    EXPECT_EQ(lit.shading, Shading::Lit);
+    EXPECT_EQ(lit.traversal, Traversal::Linear);
+    EXPECT_EQ(traceVariant(DemoShading::Lit, Traversal::Ray, false).traversal, Traversal::Ray);
+    EXPECT_EQ(traceVariant(DemoShading::Lit, Traversal::Ray, false, TracePath::Compute).path, TracePath::Compute);
+    for (const DemoShading s : allDemoShadings()) EXPECT_EQ(parseDemoShading(demoShadingName(s), "--shading"), s);
+    EXPECT_THROW(parseDemoShading("blob", "--shading"), std::runtime_error);
+}
+
+} // namespace
+} // namespace hart
