@@ -1,4 +1,4 @@
-// The nine scenes of the paper, exactly as issue 2 specifies them.
+// The nine scenes of the paper, exactly as it specifies them (shapes, parameters, cameras, image size).
 #pragma once
 
 #include <filesystem>

@@ -468,7 +468,7 @@ class Plotter:
                         va="center", fontsize=7, xytext=(4, 0), textcoords="offset points")
         if target:
             ax.plot([r[2] / 2 for r in rows], [y - 0.2 for y in ys], linestyle="none", marker="|", markersize=14,
-                    markeredgewidth=2, color="black", label="issue 7 target: half the paper's time")
+                    markeredgewidth=2, color="black", label="target: half the paper's time")
         ax.set_yticks(list(ys))
         ax.set_yticklabels([r[0] for r in rows], fontsize=8)
         ax.invert_yaxis()
@@ -635,13 +635,13 @@ def render_plots(run, cases, ref):
     plotter.beside_paper(
         rows, "paper_medians", "hart's medians beside the paper's reported medians",
         f"hart (GPU, {run['device']})", "paper (CPU, its author's machine)",
-        "The paper's are CPU times on another machine (whole main-loop iterations; issues 3 and 4), not GPU times.")
+        "The paper's are CPU times on another machine (whole main-loop iterations, the paper's sections 6.2 and 6.3), not GPU times.")
     rows = [(f"{e['scene']} {e['camera']}: paper {e['paper_config']} / hart {config_label(c)}", c["gpu"]["median_ms"],
              e["median_ms"]) for e, c in best_pairs(cases, ref)]
     plotter.beside_paper(
         rows, "paper_best_2core", "Best configuration per case: hart beside the paper's own code on 2 cores",
         f"hart fastest (GPU, {run['device']})", "paper's code, its best (CPU, 2-core machine)",
-        "The paper's are CPU times of its own code on a 2-core machine (issue 7), not on this one unless run side by side.",
+        "The paper's are CPU times of its own code on a 2-core machine, not on this one unless run side by side.",
         target=True)
     families = scaling_families(cases)
     for family, members in families.items():

@@ -1,4 +1,4 @@
-// Test hooks for the fault paths (issue 8), so tests can check that each site gives one clear line
+// Test hooks for the fault paths, so tests can check that each site gives one clear line
 // and no output: with HART_FAIL_DEVICE_ALLOCATION=N in the environment, the N-th device memory
 // allocation of the process fails as if the device were out of memory; with
 // HART_FAIL_DEVICE_LOST=N, the N-th queue submission reports the device lost; with

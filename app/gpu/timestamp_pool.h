@@ -10,7 +10,7 @@ public:
     // Throws when the queue family cannot write timestamps.
     explicit TimestampPool(const GpuContext& gpu);
 
-    // Recorded outside the render pass so the pair brackets the whole pass (see PLATFORM.md).
+    // Recorded outside the render pass so the pair brackets the whole pass (see docs/platform.md).
     void recordStart(vk::CommandBuffer commands) const;
     void recordEnd(vk::CommandBuffer commands) const;
 

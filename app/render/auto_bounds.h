@@ -1,4 +1,4 @@
-// `--bounds auto` (issue 7): the early-out bound of every object chosen for the user, per
+// `--bounds auto`: the early-out bound of every object chosen for the user, per
 // primitive type, by a cost model evaluated on small counting renders of the actual view.
 //
 // The model prices a frame from its per-pixel counters: kMarchStepCost per march step,

@@ -27,7 +27,7 @@ EXPECTED_PLOTS = {
 }
 # Report rows that must appear: (case id, cells that must follow it in its row). Speedups are
 # median(none) / median(case) from the fixture's medians (10, 12.5, 8; 9, 4.5); paper numbers are
-# issue 3's link medians and issue 7's best link times.
+# the paper's reported link medians and its own code's best link times on 2 cores.
 EXPECTED_ROW_CELLS = [
     ("link-close-none-600x600", ["bounds=none", "10.00", "1.00×"]),
     ("link-close-sphere-600x600", ["bounds=sphere", "12.50", "0.80×"]),

@@ -80,7 +80,7 @@ endforeach()
 hart_add_cli_error_test(no_vulkan_driver ${good_scene} "no Vulkan" )
 set_property(TEST cli.no_vulkan_driver APPEND PROPERTY ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json" "VK_ICD_FILENAMES=/nonexistent/icd.json")
 
-# Limits (issue 8): a statistics pass whose per-pixel cost buffer would exceed the device's
+# Limits: a statistics pass whose per-pixel cost buffer would exceed the device's
 # maxStorageBufferRange is refused, naming the limit, before anything renders or is written.
 hart_add_cli_error_test(stats_buffer_beyond_device_limit ${good_scene} "more than this device's maxStorageBufferRange"
   EXTRA_ARGS "--width|8192|--height|8192")

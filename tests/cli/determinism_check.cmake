@@ -1,4 +1,4 @@
-# Determinism (issue 8): renders SCENE twice, with lavapipe on 1 thread and on THREADS threads
+# Determinism: renders SCENE twice, with lavapipe on 1 thread and on THREADS threads
 # (LP_NUM_THREADS; the bound estimator's probes run on the same device), and requires byte-identical
 # images and identical statistics apart from the timings.
 #   cmake -DHART=<exe> -DSCENE=<scene.json> -DOUT_DIR=<dir> [-DTHREADS=4] [-DEXTRA_ARGS=a|b|c] -P determinism_check.cmake

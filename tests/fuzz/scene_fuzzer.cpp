@@ -1,4 +1,4 @@
-// libFuzzer target for the scene-file loader and validator (issue 8). Every input must either
+// libFuzzer target for the scene-file loader and validator. Every input must either
 // load or be refused with a SceneError whose message is one line naming the source; any other
 // exception, a crash, a hang (libFuzzer's -timeout) or unbounded memory (-rss_limit_mb) is a bug.
 // A scene that loads must also survive the writer: written and read back, it writes the same text.

@@ -1,4 +1,4 @@
-// BVH builder invariants (issue 4): both builders, both node bounds, on random and degenerate inputs.
+// BVH builder invariants: both builders, both node bounds, on random and degenerate inputs.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,29 +43,29 @@ std::vector<BvhInput> randomInputs(std::size_t count, unsigned seed) {
 
 struct Config {
     BvhBuildMethod method;
-    BvhNodeBound bound;
+    BvhKind bound;
     std::uint32_t maxLeafSize;
 };
 
 std::string name(const Config& c) {
-    return std::string(c.method == BvhBuildMethod::Paper ? "paper" : "binned") + (c.bound == BvhNodeBound::Sphere ? " sphere" : " box") +
+    return std::string(c.method == BvhBuildMethod::Paper ? "paper" : "binned") + (c.bound == BvhKind::Sphere ? " sphere" : " box") +
            " K=" + std::to_string(c.maxLeafSize);
 }
 
 BvhBuildOptions options(const Config& c) { return {.method = c.method, .nodeBound = c.bound, .maxLeafSize = c.maxLeafSize}; }
 
 const std::vector<Config> kConfigs = {
-    {BvhBuildMethod::Paper, BvhNodeBound::Sphere, 1}, {BvhBuildMethod::Paper, BvhNodeBound::Box, 1},
-    {BvhBuildMethod::Paper, BvhNodeBound::Box, 3},    {BvhBuildMethod::BinnedSah, BvhNodeBound::Sphere, 1},
-    {BvhBuildMethod::BinnedSah, BvhNodeBound::Box, 1}, {BvhBuildMethod::BinnedSah, BvhNodeBound::Sphere, 4},
-    {BvhBuildMethod::BinnedSah, BvhNodeBound::Box, 4},
+    {BvhBuildMethod::Paper, BvhKind::Sphere, 1}, {BvhBuildMethod::Paper, BvhKind::Box, 1},
+    {BvhBuildMethod::Paper, BvhKind::Box, 3},    {BvhBuildMethod::BinnedSah, BvhKind::Sphere, 1},
+    {BvhBuildMethod::BinnedSah, BvhKind::Box, 1}, {BvhBuildMethod::BinnedSah, BvhKind::Sphere, 4},
+    {BvhBuildMethod::BinnedSah, BvhKind::Box, 4},
 };
 
 bool isLeaf(const gpu::GpuBvhNode& node) { return node.link.y != 0; }
 
 // Does the node's bound hold this sphere (sphere nodes) or box (box nodes), within slack?
-bool holds(const gpu::GpuBvhNode& node, BvhNodeBound kind, const glm::vec3& centre, float radius, float slack) {
-    if (kind == BvhNodeBound::Sphere) return glm::length(centre - glm::vec3(node.boundA)) + radius <= node.boundA.w + slack;
+bool holds(const gpu::GpuBvhNode& node, BvhKind kind, const glm::vec3& centre, float radius, float slack) {
+    if (kind == BvhKind::Sphere) return glm::length(centre - glm::vec3(node.boundA)) + radius <= node.boundA.w + slack;
     return glm::all(glm::greaterThanEqual(centre - radius, glm::vec3(node.boundA) - slack)) &&
            glm::all(glm::lessThanEqual(centre + radius, glm::vec3(node.boundB) + slack));
 }
@@ -73,8 +73,8 @@ bool holdsBox(const gpu::GpuBvhNode& node, const glm::vec3& min, const glm::vec3
     return glm::all(glm::greaterThanEqual(min, glm::vec3(node.boundA) - slack)) &&
            glm::all(glm::lessThanEqual(max, glm::vec3(node.boundB) + slack));
 }
-bool holdsNode(const gpu::GpuBvhNode& node, BvhNodeBound kind, const gpu::GpuBvhNode& child, float slack) {
-    if (kind == BvhNodeBound::Sphere) return holds(node, kind, glm::vec3(child.boundA), child.boundA.w, slack);
+bool holdsNode(const gpu::GpuBvhNode& node, BvhKind kind, const gpu::GpuBvhNode& child, float slack) {
+    if (kind == BvhKind::Sphere) return holds(node, kind, glm::vec3(child.boundA), child.boundA.w, slack);
     return holdsBox(node, glm::vec3(child.boundA), glm::vec3(child.boundB), slack);
 }
 
@@ -160,7 +160,7 @@ void expectValid(const FlatBvh& bvh, const std::vector<BvhInput>& inputs, const 
             if (paper) {
                 const float originRadius = glm::length(in.sphereCentre - in.origin) + in.sphereRadius;
                 EXPECT_TRUE(holds(node, config.bound, in.origin, originRadius, slack)) << "node " << i << " object " << bvh.objectOrder[k];
-            } else if (config.bound == BvhNodeBound::Sphere) {
+            } else if (config.bound == BvhKind::Sphere) {
                 EXPECT_TRUE(holds(node, config.bound, in.sphereCentre, in.sphereRadius, slack)) << "node " << i << " object " << bvh.objectOrder[k];
             } else {
                 EXPECT_TRUE(holdsBox(node, in.box.min, in.box.max, slack)) << "node " << i << " object " << bvh.objectOrder[k];
@@ -254,7 +254,7 @@ TEST(BvhBuilder, RejectsBadOptionsAndInputs) {
 // at 2.25 in input order, and the first axis wins a tie).
 TEST(BvhBuilderPaper, ThreeSpheresByHand) {
     const std::vector<BvhInput> inputs = {sphereInput({10, 0, 0}, 0.5f), sphereInput({0, 0, 0}, 0.5f), sphereInput({1, 0, 0}, 0.5f)};
-    const FlatBvh bvh = buildBvh(inputs, {.method = BvhBuildMethod::Paper, .nodeBound = BvhNodeBound::Sphere, .maxLeafSize = 1});
+    const FlatBvh bvh = buildBvh(inputs, {.method = BvhBuildMethod::Paper, .nodeBound = BvhKind::Sphere, .maxLeafSize = 1});
     ASSERT_EQ(bvh.nodes.size(), 5u);
     EXPECT_EQ(bvh.objectOrder, (std::vector<std::uint32_t>{1, 2, 0}));
     // Root: centre = mean of origins = 11/3; radius = max |o - c| + r = (10 - 11/3) + 0.5 = 41/6.
@@ -281,7 +281,7 @@ TEST(BvhBuilderPaper, ThreeSpheresByHand) {
 TEST(BvhBuilderPaper, BoxFromSphereRadiiByHand) {
     std::vector<BvhInput> inputs = {sphereInput({0, 0, 0}, 1.0f), sphereInput({4, 0, 0}, 2.0f)};
     inputs[1].box = {{3.9f, -0.1f, -0.1f}, {4.1f, 0.1f, 0.1f}}; // ignored by the paper's rule
-    const FlatBvh bvh = buildBvh(inputs, {.method = BvhBuildMethod::Paper, .nodeBound = BvhNodeBound::Box, .maxLeafSize = 1});
+    const FlatBvh bvh = buildBvh(inputs, {.method = BvhBuildMethod::Paper, .nodeBound = BvhKind::Box, .maxLeafSize = 1});
     ASSERT_EQ(bvh.nodes.size(), 3u);
     EXPECT_EQ(glm::vec3(bvh.nodes[0].boundA), glm::vec3(-2.0f, -2.0f, -2.0f));
     EXPECT_EQ(glm::vec3(bvh.nodes[0].boundB), glm::vec3(6.0f, 2.0f, 2.0f));
@@ -293,7 +293,7 @@ TEST(BvhBuilderPaper, BoxFromSphereRadiiByHand) {
 TEST(BvhBuilderPaper, OffCentreSphereMeasuredFromOrigin) {
     BvhInput in = sphereInput({1, 2, 3}, 0.5f);
     in.sphereCentre = {1, 2, 3.25f};
-    const FlatBvh bvh = buildBvh(std::vector<BvhInput>{in}, {.method = BvhBuildMethod::Paper, .nodeBound = BvhNodeBound::Sphere});
+    const FlatBvh bvh = buildBvh(std::vector<BvhInput>{in}, {.method = BvhBuildMethod::Paper, .nodeBound = BvhKind::Sphere});
     ASSERT_EQ(bvh.nodes.size(), 1u);
     EXPECT_EQ(bvh.nodes[0].boundA, glm::vec4(1.0f, 2.0f, 3.0f, 0.75f));
 }
@@ -307,7 +307,7 @@ TEST(BvhBuilderBinned, SplitsTwoClustersAtTheGap) {
         const glm::vec3 p(u(rng) + (i % 2 == 0 ? 0.0f : 100.0f), 5.0f * u(rng), 5.0f * u(rng));
         inputs.push_back(sphereInput(p, 0.1f));
     }
-    for (BvhNodeBound bound : {BvhNodeBound::Box, BvhNodeBound::Sphere}) {
+    for (BvhKind bound : {BvhKind::Box, BvhKind::Sphere}) {
         const FlatBvh bvh = buildBvh(inputs, {.nodeBound = bound, .maxLeafSize = 4});
         const std::uint32_t right = bvh.nodes[0].link.x;
         ASSERT_FALSE(isLeaf(bvh.nodes[0]));
@@ -333,7 +333,7 @@ TEST(BvhBuilderBinned, TraversalCostKeepsSmallClustersInOneLeaf) {
 // Sphere nodes hold their children and are no larger than needed for two children.
 TEST(BvhBuilderBinned, SphereNodeEnclosesTwoSpheresTightly) {
     const std::vector<BvhInput> inputs = {sphereInput({-3, 0, 0}, 1.0f), sphereInput({3, 0, 0}, 2.0f)};
-    const FlatBvh bvh = buildBvh(inputs, {.nodeBound = BvhNodeBound::Sphere, .maxLeafSize = 1});
+    const FlatBvh bvh = buildBvh(inputs, {.nodeBound = BvhKind::Sphere, .maxLeafSize = 1});
     ASSERT_EQ(bvh.nodes.size(), 3u);
     // Span from x = -4 to x = 5: centre 0.5, radius 4.5.
     EXPECT_NEAR(bvh.nodes[0].boundA.x, 0.5f, 1e-6f);
@@ -389,9 +389,9 @@ TEST(BvhInputs, RejectsMissingBounds) {
 // The paper's builder tries every split index, O(N^2) per node: 10^4 objects take seconds, so time 10^3.
 TEST(BvhBuilderPaper, BuildTime) {
     const std::vector<BvhInput> inputs = randomInputs(1000, 11);
-    for (BvhNodeBound bound : {BvhNodeBound::Sphere, BvhNodeBound::Box}) {
+    for (BvhKind bound : {BvhKind::Sphere, BvhKind::Box}) {
         const FlatBvh bvh = buildBvh(inputs, {.method = BvhBuildMethod::Paper, .nodeBound = bound, .maxLeafSize = 1});
-        std::printf("paper %s, %zu objects: %.1f ms, %zu nodes, depth %u\n", bound == BvhNodeBound::Sphere ? "sphere" : "box",
+        std::printf("paper %s, %zu objects: %.1f ms, %zu nodes, depth %u\n", bound == BvhKind::Sphere ? "sphere" : "box",
                     inputs.size(), bvh.buildMs, bvh.nodes.size(), bvh.depth);
         EXPECT_EQ(bvh.leafCount, inputs.size());
         EXPECT_LT(bvh.buildMs, 2'000.0);
@@ -415,12 +415,12 @@ std::vector<BvhInput> spreadInputs(std::size_t count) {
 TEST(BvhBuilderBinned, MillionObjectsInSeconds) {
     for (std::size_t count : {10'000u, 100'000u, 1'000'000u}) {
         const std::vector<BvhInput> inputs = spreadInputs(count);
-        for (BvhNodeBound bound : {BvhNodeBound::Box, BvhNodeBound::Sphere}) {
-            if (bound == BvhNodeBound::Sphere && count != 100'000u) continue; // sphere nodes cost ~20% more
+        for (BvhKind bound : {BvhKind::Box, BvhKind::Sphere}) {
+            if (bound == BvhKind::Sphere && count != 100'000u) continue; // sphere nodes cost ~20% more
             const Config config{BvhBuildMethod::BinnedSah, bound, 4};
             const FlatBvh bvh = buildBvh(inputs, options(config));
             std::printf("binned %s K=4, %zu objects: %.1f ms, %zu nodes, %u leaves, depth %u\n",
-                        bound == BvhNodeBound::Sphere ? "sphere" : "box", count, bvh.buildMs, bvh.nodes.size(), bvh.leafCount, bvh.depth);
+                        bound == BvhKind::Sphere ? "sphere" : "box", count, bvh.buildMs, bvh.nodes.size(), bvh.leafCount, bvh.depth);
             EXPECT_LT(bvh.buildMs, 20'000.0);
             if (count == 1'000'000u) expectValid(bvh, inputs, config);
         }
