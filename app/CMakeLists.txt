@@ -13,6 +13,7 @@ target_compile_definitions(hart_common INTERFACE
   HART_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(util)
+add_subdirectory(options)
 add_subdirectory(gpu)
 add_subdirectory(scene)
 add_subdirectory(measure)

@@ -5,7 +5,7 @@
 
 #include "scene_distance.glsl"
 
-layout(constant_id = 3) const uint kBvhNodeBound = kBvhBox;
+layout(constant_id = kSpecBvhKind) const uint kBvhKind = kBvhBox;
 
 layout(std430, set = 0, binding = kBindingBvhNodes) readonly buffer BvhBuffer { GpuBvhNode nodes[]; };
 
@@ -13,7 +13,7 @@ layout(std430, set = 0, binding = kBindingBvhNodes) readonly buffer BvhBuffer { 
 uint g_nodesVisited = 0u;
 
 float nodeDistance(uint n, vec3 p) {
-    if (kBvhNodeBound == kBvhSphere) return length(p - nodes[n].boundA.xyz) - nodes[n].boundA.w;
+    if (kBvhKind == kBvhSphere) return length(p - nodes[n].boundA.xyz) - nodes[n].boundA.w;
     vec3 centre = 0.5 * (nodes[n].boundA.xyz + nodes[n].boundB.xyz);
     return sdBox(p - centre, 0.5 * (nodes[n].boundB.xyz - nodes[n].boundA.xyz));
 }

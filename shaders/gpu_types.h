@@ -103,7 +103,16 @@ struct GpuObject {
     uvec4 info;
 };
 
-// BVH node bound kinds.
+// Specialization-constant ids, the one list both sides use: layout(constant_id = kSpec*) in the
+// shaders, vk::SpecializationMapEntry{.constantID = gpu::kSpec*} in render/trace_pipeline.cpp and
+// render/scene_probe.cpp.
+HART_CONST(uint, kSpecShading, 0u);    // trace_pixel.glsl kShading: kShading*
+HART_CONST(uint, kSpecRecordCost, 1u); // trace_pixel.glsl kRecordCost: write a PixelCost per pixel
+HART_CONST(uint, kSpecTraversal, 2u);  // scene_query.glsl kTraversal: kTraversal*
+HART_CONST(uint, kSpecBvhKind, 3u);    // bvh_traversal.glsl kBvhKind: kBvh*
+HART_CONST(uint, kSpecTileCull, 4u);   // trace.comp kTileCull: read the tiled path's lists
+
+// BVH node bound kinds (kBvhNone: no BVH).
 HART_CONST(uint, kBvhNone, 0u);
 HART_CONST(uint, kBvhSphere, 1u);
 HART_CONST(uint, kBvhBox, 2u);

@@ -1,4 +1,4 @@
-// Ray-versus-bound culling (issue 7): before marching, the ray is intersected analytically with
+// Ray-versus-bound culling: before marching, the ray is intersected analytically with
 // every bound it can reach - through the BVH when there is one, node by node, nearest first - and
 // keeps each object's interval [enter, exit] of t in which it can be hit. The march starts at the
 // first entry, evaluates at each step only the objects whose interval holds t, jumps across gaps
@@ -120,7 +120,7 @@ float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint ob
 void pushNodeIfReached(uint n, vec3 origin, vec3 direction, vec3 invDirection, float t, float tMax, float pad) {
     g_nodesVisited += 1u;
     float nodePad = 2.0 * pad;
-    vec2 span = kBvhNodeBound == kBvhSphere
+    vec2 span = kBvhKind == kBvhSphere
         ? raySphereInterval(origin, direction, nodes[n].boundA.xyz, nodes[n].boundA.w + nodePad)
         : rayBoxInterval(origin, invDirection, nodes[n].boundA.xyz - nodePad, nodes[n].boundB.xyz + nodePad);
     float enter = max(span.x, t);

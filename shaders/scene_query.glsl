@@ -5,7 +5,7 @@
 
 #include "bvh_traversal.glsl"
 
-layout(constant_id = 2) const uint kTraversal = kTraversalLinear;
+layout(constant_id = kSpecTraversal) const uint kTraversal = kTraversalLinear;
 
 float sceneQuery(vec3 p, uint objectCount, float boundThreshold) {
     if (kTraversal == kTraversalPaper) return bvhDistancePaper(p, boundThreshold);

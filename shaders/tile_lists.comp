@@ -105,7 +105,7 @@ uint patchBits(PlaneSpans s, uint patches) {
 
 // Node n's bound, grown by pad, across the tile's planes.
 PlaneSpans nodeSpans(uint n, TileFrustum f, vec3 origin, float pad) {
-    if (kBvhNodeBound == kBvhSphere) return sphereSpans(f, origin, nodes[n].boundA.xyz, nodes[n].boundA.w + pad);
+    if (kBvhKind == kBvhSphere) return sphereSpans(f, origin, nodes[n].boundA.xyz, nodes[n].boundA.w + pad);
     return boxSpans(f, origin, 0.5 * (nodes[n].boundA.xyz + nodes[n].boundB.xyz), 0.5 * (nodes[n].boundB.xyz - nodes[n].boundA.xyz) + pad);
 }
 
@@ -166,7 +166,7 @@ void main() {
     TileFrustum f = tileFrustum(first, end);
     vec3 origin = frame.cameraOrigin.xyz;
     float pad = 2.0 * frame.march.x; // as pushNodeIfReached grows nodes (and more than objectInterval grows objects)
-    if (kBvhNodeBound != kBvhNone) {
+    if (kBvhKind != kBvhNone) {
         // Stackless, in depth-first order: a culled node or a finished leaf continues at its skip
         // index (the node after its subtree), an entered interior node at its left child.
         uint last = nodes[0].link.z;

@@ -19,7 +19,7 @@
 
 layout(local_size_x = kTraceTileSize, local_size_y = kTraceTileSize) in;
 
-layout(constant_id = 4) const bool kTileCull = false;
+layout(constant_id = kSpecTileCull) const bool kTileCull = false;
 
 layout(set = 0, binding = kBindingTraceImage, rgba8) uniform writeonly image2D traceImage;
 layout(std430, set = 0, binding = kBindingTileLists) readonly buffer TileListBuffer { GpuTileList tileLists[]; };

@@ -3,8 +3,8 @@
 #ifndef HART_TRACE_PIXEL_GLSL
 #define HART_TRACE_PIXEL_GLSL
 
-layout(constant_id = 0) const uint kShading = kShadingPaper;
-layout(constant_id = 1) const bool kRecordCost = false; // separate variant so timed frames never pay for it
+layout(constant_id = kSpecShading) const uint kShading = kShadingPaper;
+layout(constant_id = kSpecRecordCost) const bool kRecordCost = false; // separate variant so timed frames never pay for it
 
 #include "frame_push.glsl"
 
@@ -29,7 +29,7 @@ vec4 tracePixel(uvec2 pixel) {
     bool listed = kTraversal == kTraversalRay && marchFromTileList(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, result);
     if (!listed) {
         result = kTraversal == kTraversalRay
-            ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhNodeBound != kBvhNone)
+            ? marchCulled(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, kBvhKind != kBvhNone)
             : march(origin, direction, frame.march.x, frame.march.y, frame.sizes.w, objectCount, boundThreshold, frame.march.w);
     }
     uint marchSdfEvals = g_sdfEvals;

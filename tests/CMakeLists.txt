@@ -6,6 +6,7 @@ add_executable(hart_tests
   unit/atomic_file_test.cpp
   unit/auto_bounds_test.cpp
   unit/bench_compare_test.cpp
+  unit/bench_results_test.cpp
   unit/bvh_builder_test.cpp
   unit/bvh_traversal_test.cpp
   unit/camera_test.cpp
@@ -15,6 +16,7 @@ add_executable(hart_tests
   unit/frame_statistics_test.cpp
   unit/image_diff_test.cpp
   unit/object_bounds_test.cpp
+  unit/option_table_test.cpp
   unit/ray_cull_test.cpp
   unit/render_test.cpp
   unit/scene_json_test.cpp

@@ -83,6 +83,7 @@ bool fitsDepth(std::uint32_t begin, std::uint32_t mid, std::uint32_t end, std::u
 bool isFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void validate(std::span<const BvhInput> inputs, const BvhBuildOptions& options) {
+    if (options.nodeBound == BvhKind::None) throw std::invalid_argument("BVH node bound must be sphere or box");
     if (options.maxLeafSize == 0) throw std::invalid_argument("BVH maxLeafSize must be at least 1");
     if (options.bins < 2) throw std::invalid_argument("BVH bins must be at least 2, got " + std::to_string(options.bins));
     if (!(options.traversalCost >= 0.0f && options.objectCost > 0.0f) || !std::isfinite(options.traversalCost) ||
@@ -184,7 +185,7 @@ private:
         glm::dvec3 sum(0.0);
         for (std::uint32_t i : objects) sum += glm::dvec3(inputs_[i].origin);
         const glm::vec3 centre(sum / static_cast<double>(objects.size()));
-        if (options_.nodeBound == BvhNodeBound::Sphere) {
+        if (options_.nodeBound == BvhKind::Sphere) {
             double radius = 0.0;
             for (std::uint32_t i : objects) radius = std::max(radius, distance(inputs_[i].origin, centre) + originRadius_[i]);
             node.boundA = {centre, roundUp(radius)};
@@ -242,7 +243,7 @@ private:
         const float* y = columns_[1].data();
         const float* z = columns_[2].data();
         const float* r = columns_[3].data();
-        if (options_.nodeBound == BvhNodeBound::Sphere) {
+        if (options_.nodeBound == BvhKind::Sphere) {
             std::array<float, kLanes> radius{};
             std::size_t k = first;
             for (; k + kLanes <= last; k += kLanes) {
@@ -295,7 +296,7 @@ public:
         const std::uint32_t mid = chooseSplit(begin, end, levelsLeft, node);
         if (mid == end) {
             for (std::uint32_t k = begin; k < end; ++k) order_[k] = items_[k].index;
-            if (options_.nodeBound == BvhNodeBound::Sphere) node.boundA = sphereBound(leafSphere(begin, end));
+            if (options_.nodeBound == BvhKind::Sphere) node.boundA = sphereBound(leafSphere(begin, end));
         }
         return mid;
     }
@@ -332,7 +333,7 @@ private:
             const glm::vec3 c = centroid(items_[k]);
             grow(centroids, {c, c});
         }
-        if (options_.nodeBound == BvhNodeBound::Box) {
+        if (options_.nodeBound == BvhKind::Box) {
             node.boundA = {box.min, 0.0f};
             node.boundB = {box.max, 0.0f};
         }
@@ -462,7 +463,7 @@ FlatBvh buildBvh(std::span<const BvhInput> inputs, const BvhBuildOptions& option
             buildDepthFirst(bvh, count, options.maxDepth, [&](std::uint32_t b, std::uint32_t e, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
                 return builder.split(b, e, levelsLeft, node);
             });
-            if (options.nodeBound == BvhNodeBound::Sphere) builder.encloseChildren(bvh.nodes);
+            if (options.nodeBound == BvhKind::Sphere) builder.encloseChildren(bvh.nodes);
         }
     }
     bvh.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

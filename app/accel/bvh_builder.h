@@ -22,16 +22,9 @@ struct BvhInput {
     glm::vec3 origin{0.0f};     // the object's position: the paper's builder centres nodes on origins
 };
 
-enum class BvhBuildMethod {
-    Paper,     // section 6.3.2: mean-of-origins centres, every split index of every axis, O(N^2) per node
-    BinnedSah, // centroid-binned SAH with a traversal cost: O(N log N)
-};
-
-enum class BvhNodeBound : std::uint32_t { Sphere = gpu::kBvhSphere, Box = gpu::kBvhBox };
-
 struct BvhBuildOptions {
     BvhBuildMethod method = BvhBuildMethod::BinnedSah;
-    BvhNodeBound nodeBound = BvhNodeBound::Box;
+    BvhKind nodeBound = BvhKind::Box; // Sphere or Box
     std::uint32_t maxLeafSize = 4;  // no leaf holds more; the paper's is 1. Provisional until benchmarked.
     std::uint32_t bins = 32;        // per axis (BinnedSah)
     float traversalCost = 1.0f;     // SAH cost of visiting a node (BinnedSah)
@@ -44,7 +37,7 @@ struct BvhBuildOptions {
 struct FlatBvh {
     std::vector<gpu::GpuBvhNode> nodes;    // depth-first; empty only for no inputs
     std::vector<std::uint32_t> objectOrder; // objectOrder[k] = input index of the k-th object in leaf order
-    BvhNodeBound nodeBound = BvhNodeBound::Box; // what boundA and boundB hold
+    BvhKind nodeBound = BvhKind::Box;       // what boundA and boundB hold: Sphere or Box
     std::uint32_t depth = 0;                // levels: 1 for a lone root leaf, at most options.maxDepth
     std::uint32_t leafCount = 0;
     double buildMs = 0.0;                   // wall time of buildBvh

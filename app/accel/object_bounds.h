@@ -23,12 +23,6 @@ struct ObjectBound {
     bool operator==(const ObjectBound&) const = default;
 };
 
-enum class BoundEstimator {
-    Auto,      // analytic where the primitive has one, numerical otherwise (the Mandelbulb)
-    Analytic,  // analytic only; a primitive without one is an error
-    Numerical, // the sampling estimator for every primitive (the paper's method, fixed)
-};
-
 // False for primitives whose extent has no closed form (the Mandelbulb).
 bool hasAnalyticBound(PrimitiveType type);
 

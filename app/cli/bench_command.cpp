@@ -4,10 +4,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <ctime>
 #include <thread>
 
@@ -15,6 +13,7 @@
 
 #include "cli/bench_compare.h"
 #include "cli/bench_plan.h"
+#include "cli/bench_resume.h"
 #include "measure/bench_results.h"
 #include "util/build_info.h"
 #include "measure/cost_heatmap.h"
@@ -24,16 +23,11 @@
 #include "accel/object_bounds.h"
 #include "render/scene_setup.h"
 #include "render/renderer.h"
-#include "util/text_file.h"
 
 namespace hart {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Limits of the options, shared by the command line and a resumed run's settings.
-constexpr double kMinSeconds = 0.01, kMaxSeconds = 3600.0;
-constexpr unsigned kMaxFrames = 1000000, kMaxWarmup = 1000;
 
 // Set by SIGINT and SIGTERM: the run stops after the frame in progress, keeping finished cases.
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -81,10 +75,10 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
                     const std::filesystem::path& outDir) {
     AccelerationOptions acceleration;
     if (c.bounds == "auto") acceleration.autoBounds = true;
-    else if (c.bounds != "scene") acceleration.bounds = parseBoundKind(c.bounds, "--configs bounds");
-    acceleration.bvh = parseBvhKind(c.bvh, "--configs bvh");
+    else if (c.bounds != "scene") acceleration.bounds = parseOption<BoundKind>(c.bounds, "--configs bounds");
+    acceleration.bvh = parseOption<BvhKind>(c.bvh, "--configs bvh");
     if (acceleration.bvh != BvhKind::None || c.traversal == "ray") {
-        acceleration.traversal = parseTraversal(c.traversal, "--configs traversal");
+        acceleration.traversal = parseOption<Traversal>(c.traversal, "--configs traversal");
         // The paper's variant is its builder with its query; hart's are binned SAH with pruning.
         acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
     }
@@ -120,7 +114,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     }
     Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
 
-    const TracePath path = parseTracePath(c.path, "--configs path");
+    const TracePath path = parseOption<TracePath>(c.path, "--configs path");
     const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
@@ -144,138 +138,6 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     return r;
 }
 
-// What makes the plan and its cases, so that --resume can run the rest exactly as asked. Scene
-// paths are absolute: a resume may start from another working directory.
-nlohmann::json settingsJson(const BenchCommandOptions& o) {
-    std::vector<std::string> scenes;
-    for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
-    return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"frames", o.frames},
-            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"device", o.device}, {"validation", o.validation}};
-}
-
-std::string printed(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return text;
-}
-
-[[noreturn]] void badResume(const std::filesystem::path& file, const std::string& what) {
-    throw std::runtime_error("--resume: " + file.string() + ": " + what);
-}
-
-// run.settings of an interrupted run, read field by field: a bad file is refused as one line that
-// names the field, and values the command line would refuse are refused here too.
-class SettingsReader {
-public:
-    SettingsReader(const nlohmann::json& object, std::filesystem::path path) : settings(object), file(std::move(path)) {}
-
-    std::string text(const char* name) const {
-        const nlohmann::json& v = field(name);
-        if (!v.is_string()) bad(name, std::string("expected a string, got ") + v.type_name());
-        return v.get<std::string>();
-    }
-
-    std::vector<std::string> texts(const char* name) const {
-        const nlohmann::json& v = field(name);
-        if (!v.is_array()) bad(name, std::string("expected an array of strings, got ") + v.type_name());
-        std::vector<std::string> out;
-        for (const nlohmann::json& item : v) {
-            if (!item.is_string()) bad(name, std::string("expected an array of strings, got an element of type ") + item.type_name());
-            out.push_back(item.get<std::string>());
-        }
-        return out;
-    }
-
-    // A whole number in [0, max] (0: the option was not given).
-    unsigned count(const char* name, unsigned max) const {
-        const nlohmann::json& v = field(name);
-        if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
-        if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max) {
-            bad(name, "expected a whole number from 0 to " + std::to_string(max) + ", got " + v.dump());
-        }
-        return v.get<unsigned>();
-    }
-
-    double number(const char* name, double min, double max) const {
-        const nlohmann::json& v = field(name);
-        if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
-        const double d = v.get<double>();
-        if (!(d >= min && d <= max)) bad(name, "expected a number from " + printed(min) + " to " + printed(max) + ", got " + v.dump());
-        return d;
-    }
-
-    bool flag(const char* name) const {
-        const nlohmann::json& v = field(name);
-        if (!v.is_boolean()) bad(name, std::string("expected true or false, got ") + v.type_name());
-        return v.get<bool>();
-    }
-
-private:
-    const nlohmann::json& field(const char* name) const {
-        const auto it = settings.find(name);
-        if (it == settings.end()) bad(name, "missing");
-        return *it;
-    }
-
-    [[noreturn]] void bad(const char* name, const std::string& what) const { badResume(file, std::string("run.settings.") + name + ": " + what); }
-
-    const nlohmann::json& settings;
-    std::filesystem::path file;
-};
-
-// Reads an interrupted run's results.json: its settings into `settings` (output folder = the
-// resumed one), its finished cases into `finished`. Returns its "run" record.
-nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOptions& settings, FinishedCases& finished) {
-    const std::filesystem::path dir = o.resume;
-    const std::filesystem::path jsonPath = dir / "results.json";
-    nlohmann::json results;
-    try {
-        results = loadJsonFile(jsonPath);
-        parseBenchResults(results, jsonPath.string()); // its cases, checked as --compare checks them
-    } catch (const std::runtime_error& e) {
-        throw std::runtime_error(std::string("--resume: ") + e.what());
-    }
-    const auto run = results.find("run");
-    if (run == results.end()) badResume(jsonPath, "run: missing (not written by a hart bench that can resume)");
-    if (!run->is_object()) badResume(jsonPath, std::string("run: expected an object, got ") + run->type_name());
-    const auto s = run->find("settings");
-    if (s == run->end()) badResume(jsonPath, "run.settings: missing (not written by a hart bench that can resume)");
-    if (!s->is_object()) badResume(jsonPath, std::string("run.settings: expected an object, got ") + s->type_name());
-
-    // The limits are the command line's (addBenchCommand).
-    const SettingsReader read(*s, jsonPath);
-    settings.suite = read.text("suite");
-    settings.scenes = read.texts("scenes");
-    settings.configs = read.text("configs");
-    settings.seconds = read.number("seconds", kMinSeconds, kMaxSeconds);
-    settings.frames = read.count("frames", kMaxFrames);
-    settings.warmup = read.count("warmup", kMaxWarmup);
-    settings.width = read.count("width", kMaxImageSide);
-    settings.height = read.count("height", kMaxImageSide);
-    settings.device = read.text("device");
-    settings.validation = read.flag("validation") || o.validation;
-    settings.out = dir.string();
-    for (const nlohmann::json& c : results["cases"]) finished.cases.push_back(c);
-    return *run;
-}
-
-// The results.csv rows of the finished cases, in the same order: read once results.json and the
-// plan made from its settings have passed, so that their errors come first.
-void readFinishedRows(const std::filesystem::path& dir, FinishedCases& finished) {
-    const std::filesystem::path csvPath = dir / "results.csv";
-    std::istringstream csv(readTextFile(csvPath));
-    std::string header, line;
-    std::getline(csv, header);
-    if (header + "\n" != benchCsvHeader()) badResume(csvPath, "its columns are not this hart's");
-    std::map<std::string, std::string> rows;
-    while (std::getline(csv, line)) rows[line.substr(0, line.find(','))] = line + "\n";
-    for (const nlohmann::json& c : finished.cases) {
-        const auto row = rows.find(c["id"].get<std::string>());
-        if (row == rows.end()) badResume(csvPath, "no row for case " + c["id"].get<std::string>());
-        finished.csvRows.push_back(row->second);
-    }
-}
-
 } // namespace
 
 void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
@@ -283,9 +145,9 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(CLI::IsMember({"paper", "quick", "scaling"}));
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
     bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
-    CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kMinSeconds, kMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
-    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kMaxFrames))->excludes(seconds);
-    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kMaxWarmup));
+    CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kBenchMinSeconds, kBenchMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
+    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kBenchMaxFrames))->excludes(seconds);
+    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup));
     bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)")->check(nonEmptyFlag("a folder name"));
@@ -354,7 +216,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     if (!o.resume.empty()) resumedRun = readInterruptedRun(o, settings, finished);
 
     const BenchPlan plan = makePlan(settings, o.resume);
-    if (!o.resume.empty()) readFinishedRows(o.resume, finished);
+    if (!o.resume.empty()) checkFinishedCases(o.resume, finished);
     const std::filesystem::path outDir = settings.out;
     std::set<std::string> done;
     for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
@@ -380,7 +242,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"seconds_per_case", o.frames ? 0.0 : o.seconds},
                              {"frames_per_case", o.frames},
                              {"warmup_frames", settings.warmup},
-                             {"settings", settingsJson(settings)}};
+                             {"settings", benchSettingsJson(settings)}};
     if (!resumedRun.is_null()) {
         run = resumedRun; // the first run's record stands; each resumption is added to it
         run["resumed"].push_back({{"date", utcNow()}, {"command", commandLine}, {"hart_commit", gitCommit()}});

@@ -16,8 +16,6 @@
 namespace hart {
 namespace {
 
-const std::vector<std::string> kAllBounds{"none", "sphere", "box"};
-
 std::vector<std::string> splitList(const std::string& text, char separator) {
     std::vector<std::string> out;
     std::stringstream stream(text);
@@ -73,10 +71,11 @@ void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>
     }
 }
 
+// The paper suite's defaults: every bound and BVH kind, and the traversals it compares.
 const std::vector<std::string> kNoBvh{"none"};
-const std::vector<std::string> kAllBvh{"none", "sphere", "box"};
+const std::vector<std::string> kAllBounds = offeredNames<BoundKind>();
+const std::vector<std::string> kAllBvh = offeredNames<BvhKind>();
 const std::vector<std::string> kAllTraversals{"paper", "pruned", "ray"};
-const std::vector<std::string> kKnownTraversals{"paper", "pruned", "nearest", "ray"};
 
 std::vector<std::string> orDefault(const std::vector<std::string>& axis, const std::vector<std::string>& fallback) {
     return axis.empty() ? fallback : axis;
@@ -122,13 +121,13 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
         // The last of two words would win silently; one word lists every value of its key.
         if (!keys.insert(key).second) badRequest("--configs " + key + ": given twice (list all its values once, e.g. " + key + "=a,b)");
         if (key == "bounds") {
-            checkValues(word, key, values, {"none", "sphere", "box", "auto", "scene"});
+            checkValues(word, key, values, offeredNames<BoundKind>({"auto", "scene"}));
             axes.bounds = values;
         } else if (key == "bvh") {
             checkValues(word, key, values, kAllBvh);
             axes.bvh = values;
         } else if (key == "traversal") {
-            checkValues(word, key, values, kKnownTraversals);
+            checkValues(word, key, values, offeredNames<Traversal>());
             axes.traversal = values;
         } else if (key == "relaxation") {
             for (std::size_t i = 0; i < values.size(); ++i) {
@@ -147,7 +146,7 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
                 axes.relaxation.push_back(w);
             }
         } else if (key == "path") {
-            checkValues(word, key, values, {"fragment", "compute", "tiled", "auto"});
+            checkValues(word, key, values, offeredNames<TracePath>({"auto"}));
             axes.path = values;
         } else {
             badRequest("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
@@ -230,7 +229,8 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
                  orDefault(request.axes.traversal, {"pruned"}), w, h);
     } else if (plan.suite == "scaling") {
         // Random walls of growing size that fill the view, so every count covers the same part of
-        // the screen (about a quarter hit), as issues 4 and 7 ask; 10^5 for issue 7's target. Brute
+        // the screen (about a quarter hit), so that time against count measures scaling alone; 10^5
+        // for the target of 10^5 objects over a quarter of the screen within 100 ms. Brute
         // force only while it finishes in seconds per frame.
         const auto [w, h] = sized(600, 600);
         for (std::size_t count : {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u, 100000u}) {
@@ -255,7 +255,7 @@ void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, cons
         std::vector<std::string> casePaths;
         for (const std::string& path : paths) {
             const std::string resolved = path != "auto" ? path
-                : tracePathName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, plan.scenes[c.scene].objects.size()));
+                : optionName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, plan.scenes[c.scene].objects.size()));
             if (resolved == "tiled" && !ray) continue; // tile lists serve ray culling only
             if (std::find(casePaths.begin(), casePaths.end(), resolved) == casePaths.end()) casePaths.push_back(resolved);
         }

@@ -11,6 +11,7 @@
 
 #include "util/atomic_file.h"
 #include "util/build_info.h"
+#include "util/file_name.h"
 #include "measure/cost_summary.h"
 #include "util/flag_checks.h"
 #include "gpu/gpu_context.h"
@@ -21,25 +22,6 @@
 
 namespace hart {
 namespace {
-
-Shading parseShading(const std::string& name) {
-    if (name == "paper") return Shading::Paper;
-    if (name == "lit") return Shading::Lit;
-    if (name == "steps") return Shading::Steps;
-    throw std::runtime_error("--shading " + name + ": expected paper, lit or steps");
-}
-
-// A scene or camera name as a file-name part: anything but [A-Za-z0-9._-] becomes '_', so a name
-// can never point the default output elsewhere.
-std::string fileNamePart(const std::string& name) {
-    std::string out = name;
-    for (char& c : out) {
-        const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
-        if (!safe) c = '_';
-    }
-    if (out.find_first_not_of('.') == std::string::npos) out = "_" + out;
-    return out;
-}
 
 // The image must be a PNG, and neither output may be the scene or the other output: each would be
 // replaced by what is written last.
@@ -60,38 +42,18 @@ nlohmann::json deviceJson(const DeviceInfo& info) {
 void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     CLI::App* render = app.add_subcommand("render", "Render one scene from one camera to a PNG");
     render->add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md)")->required();
-    render->add_option("--camera", o.camera, "Named camera (default: the scene's first)")->check(nonEmptyFlag("a camera name"));
+    addCameraFlag(*render, o.camera, "Named camera (default: the scene's first)");
     render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    render->add_option("--shading", o.shading, "paper, lit or steps")->check(CLI::IsMember({"paper", "lit", "steps"}));
+    render->add_option("--shading", o.shading, offeredHelp<Shading>())->check(CLI::IsMember(offeredNames<Shading>()));
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)")->check(nonEmptyFlag("a file name"));
     render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device")->check(nonEmptyFlag("a file name"));
-    render->add_option("--bounds", o.acceleration.bounds,
-                       "Early-out bound for every object: none, sphere, box, or auto (per primitive type, by a cost model on small counting "
-                       "renders of this view) (default: each object's)")
-        ->check(CLI::IsMember({"none", "sphere", "box", "auto"}));
-    render->add_option("--bound-estimator", o.acceleration.boundEstimator,
-                       "auto (analytic where known, else numerical), analytic or numerical (the paper's sampling, made conservative)")
-        ->check(CLI::IsMember({"auto", "analytic", "numerical"}));
-    render->add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
-        ->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
-    render->add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
-    render->add_option("--bvh-traversal", o.acceleration.bvhTraversal,
-                       "pruned (the paper's query, nearest first, branch and bound), paper, nearest (down to the leaves' bounds), "
-                       "or ray (ray-versus-bound culling: each ray marches only through the bounds it crosses; also without --bvh)")
-        ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
-    render->add_option("--bvh-build", o.acceleration.bvhBuild, "binned (binned SAH) or paper (the paper's builder)")->check(CLI::IsMember({"paper", "binned"}));
-    render->add_option("--bvh-leaf-size", o.acceleration.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    addAccelerationFlags(*render, o.acceleration);
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(floatFlag(0.0, 1.0, false, true, "a number in [0, 1)"));
-    render->add_option("--path", o.path, "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 4 or more objects; else fragment), "
-                       "fragment (a full-screen triangle), compute (8x8 tiles into a storage image) or tiled "
-                       "(compute after a pass listing the objects each 4x4 patch's frustum touches; needs --bvh-traversal ray)")
-        ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
-    render->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
+    addDeviceFlags(*render, o.device, o.validation);
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
-    render->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
 }
 
 int runRenderCommand(const RenderCommandOptions& o) {
@@ -104,20 +66,20 @@ int runRenderCommand(const RenderCommandOptions& o) {
         for (const Camera& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
         throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
     }
-    const Shading shading = parseShading(o.shading);
+    const Shading shading = parseOption<Shading>(o.shading, "--shading");
     const std::uint32_t width = o.width ? o.width : scene.width;
     const std::uint32_t height = o.height ? o.height : scene.height;
     const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
 
     // A flag combination that cannot run is refused before the device, bounds or BVH cost anything.
     checkOutputPaths(o, out);
-    TracePath path = resolveTracePath(o.path, acceleration.traversal, scene.objects.size(), "--path");
+    TracePath path = resolveTracePath(o.acceleration.path, acceleration.traversal, scene.objects.size(), "--path");
     if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
         throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
     }
 
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
-    if (o.path == "auto") path = chooseTracePath(gpu.info, acceleration.traversal, scene.objects.size());
+    if (o.acceleration.path == "auto") path = chooseTracePath(gpu.info, acceleration.traversal, scene.objects.size());
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
     const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = camera, .width = width, .height = height});
@@ -148,9 +110,9 @@ int runRenderCommand(const RenderCommandOptions& o) {
             stats["auto_bounds_ms"] = prepared.autoBoundsMs;
         }
         stats["bvh"] = o.acceleration.bvh;
-        stats["bvh_traversal"] = traversalName(prepared.traversal);
-        stats["path"] = tracePathName(path); // what ran; path_requested says whether auto chose it
-        stats["path_requested"] = o.path;
+        stats["bvh_traversal"] = optionName(prepared.traversal);
+        stats["path"] = optionName(path); // what ran; path_requested says whether auto chose it
+        stats["path_requested"] = o.acceleration.path;
         if (prepared.bvh) {
             stats["bvh_build"] = o.acceleration.bvhBuild;
             stats["bvh_build_ms"] = prepared.bvh->buildMs;

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "render/scene_setup.h"
+#include "options/shared_flags.h"
 
 namespace hart {
 
@@ -18,8 +18,7 @@ struct RenderCommandOptions {
     std::string shading = "paper";
     std::string out;        // empty: <scene>_<camera>.png
     std::string stats;      // empty: no stats file
-    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
-    std::string path = "auto";
+    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*, --path
     std::optional<float> relaxation;
     std::string device;
     bool validation = false;

@@ -6,7 +6,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # The demo's parts that need no window: hart_tests links them too.
 add_library(hart_demo_headless STATIC camera_controller.cpp demo_settings.cpp file_watch.cpp)
 
-target_link_libraries(hart_demo_headless PUBLIC hart_render PRIVATE hart_warnings)
+target_link_libraries(hart_demo_headless PUBLIC hart_render hart_measure PRIVATE hart_warnings)
 
 add_executable(hart-demo
   demo_app.cpp

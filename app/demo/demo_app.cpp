@@ -14,6 +14,7 @@
 #include "demo/demo_input.h"
 #include "demo/file_watch.h"
 #include "demo/frame_presenter.h"
+#include "util/file_name.h"
 #include "util/image_io.h"
 #include "demo/overlay.h"
 #include "demo/overlay_panel.h"
@@ -73,15 +74,6 @@ std::uint32_t scaledSide(std::uint32_t side, float scale) {
     return std::clamp(s, 1u, kMaxImageSide);
 }
 
-// A scene name as a file-name part: anything but [A-Za-z0-9._-] becomes '_'.
-std::string fileNamePart(std::string name) {
-    for (char& c : name) {
-        const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
-        if (!safe) c = '_';
-    }
-    return name.find_first_not_of('.') == std::string::npos ? "_" + name : name;
-}
-
 double median(std::vector<double> values) {
     if (values.empty()) return 0.0;
     std::sort(values.begin(), values.end());
@@ -133,8 +125,9 @@ Demo::Demo(const DemoOptions& o, Scene scene)
       window(glfw, "hart-demo: " + scene.name, windowSize(o, scene).width, windowSize(o, scene).height, !o.hidden),
       presenter(gpu, window, window.createSurface(gpu.instance)),
       overlay(gpu, window, presenter.renderPass(), presenter.imageCount()),
-      live(std::make_unique<LiveScene>(prepareScene(scene, settings.acceleration, gpu), gpu)), heatmap(gpu),
-      builder(o.scenePath, scene, settings.acceleration, {.deviceSelector = o.device, .validation = o.validation}),
+      live(std::make_unique<LiveScene>(prepareScene(scene, settings.acceleration, gpu, calibrationShot(o, scene).view()), gpu)),
+      heatmap(gpu),
+      builder(o.scenePath, scene, settings.acceleration, {.deviceSelector = o.device, .validation = o.validation}, calibrationShot(o, scene)),
       watch(o.scenePath, kReloadPoll), cameraIndex(startCameraIndex(o, scene)), cameraName(scene.cameras[cameraIndex].name),
       controller(scene.cameras[cameraIndex], defaultPivotDistance(scene, scene.cameras[cameraIndex])) {
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart-demo: %s\n", warning.c_str());

@@ -1,5 +1,6 @@
 #include "demo/demo_options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <stdexcept>
@@ -25,26 +26,13 @@ std::string scaleText(float value) { return (std::ostringstream{} << value).str(
 
 void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md); reloaded when it changes")->required();
-    app.add_option("--camera", o.camera, "Named camera to start at (default: the scene's first)");
+    addCameraFlag(app, o.camera, "Named camera to start at (default: the scene's first)");
     app.add_option("--size", o.size, "Window size WxH, also the trace size at --scale 1 (default: the scene's image size)");
     app.add_option("--scale", o.scale, "Resolution scale: trace size = window size x this")
         ->check(floatFlag(kMinResolutionScale, kMaxResolutionScale, false, false, "a number in [" + scaleText(kMinResolutionScale) + ", " + scaleText(kMaxResolutionScale) + "]"));
-    app.add_option("--shading", o.shading, "paper, lit, steps or evaluations (heatmap of SDF evaluations per pixel)")
-        ->check(CLI::IsMember({"paper", "lit", "steps", "evaluations"}));
-    app.add_option("--bounds", o.acceleration.bounds, "Early-out bound for every object: none, sphere or box (default: each object's)")
-        ->check(CLI::IsMember({"none", "sphere", "box"}));
-    app.add_option("--bound-estimator", o.acceleration.boundEstimator, "auto, analytic or numerical")->check(CLI::IsMember({"auto", "analytic", "numerical"}));
-    app.add_option("--bound-threshold", o.acceleration.boundThreshold, "Early-out threshold (default: the scene's)")->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
-    app.add_option("--bvh", o.acceleration.bvh, "Scene BVH node bounds: none (brute force), sphere or box")->check(CLI::IsMember({"none", "sphere", "box"}));
-    app.add_option("--bvh-traversal", o.acceleration.bvhTraversal, "pruned, paper, nearest or ray (ray-versus-bound culling, also without --bvh)")
-        ->check(CLI::IsMember({"paper", "pruned", "nearest", "ray"}));
-    app.add_option("--path", o.path, "Trace pipeline: auto (default, as hart render's: chosen by traversal, BVH and object count), "
-                   "fragment, compute, or tiled (compute with per-patch object lists, for ray culling)")
-        ->check(CLI::IsMember({"auto", "fragment", "compute", "tiled"}));
-    app.add_option("--bvh-build", o.acceleration.bvhBuild, "binned or paper")->check(CLI::IsMember({"paper", "binned"}));
-    app.add_option("--bvh-leaf-size", o.acceleration.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
-    app.add_option("--device", o.device, "Vulkan device: index or part of its name");
-    app.add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
+    app.add_option("--shading", o.shading, offeredHelp<DemoShading>())->check(CLI::IsMember(offeredNames<DemoShading>()));
+    addAccelerationFlags(app, o.acceleration);
+    addDeviceFlags(app, o.device, o.validation);
     app.add_option("--frames", o.frames, "Exit (status 0) after this many frames")->check(CLI::Range(1u, 100'000'000u));
     app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
     app.add_option("--screenshot", o.screenshot, "With --frames or --seconds: save the last frame's trace (no overlay) to this PNG");
@@ -59,8 +47,8 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
 DemoSettings demoSettings(const DemoOptions& o) {
     DemoSettings s;
     s.acceleration = parseAccelerationFlags(o.acceleration);
-    s.shading = parseDemoShading(o.shading, "--shading");
-    if (o.path != "auto") s.path = parseTracePath(o.path, "--path");
+    s.shading = parseOption<DemoShading>(o.shading, "--shading");
+    if (o.acceleration.path != "auto") s.path = parseOption<TracePath>(o.acceleration.path, "--path");
     s.resolutionScale = o.scale;
     return s;
 }
@@ -85,6 +73,12 @@ std::size_t startCameraIndex(const DemoOptions& o, const Scene& scene) {
     std::string names;
     for (const Camera& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
     throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
+}
+
+CalibrationShot calibrationShot(const DemoOptions& o, const Scene& scene) {
+    const WindowSize window = windowSize(o, scene);
+    const auto scaled = [&](std::uint32_t side) { return std::max(1u, static_cast<std::uint32_t>(static_cast<float>(side) * o.scale + 0.5f)); };
+    return {.camera = scene.cameras[startCameraIndex(o, scene)], .width = scaled(window.width), .height = scaled(window.height)};
 }
 
 void checkRunFlags(const DemoOptions& o) {

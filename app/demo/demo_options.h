@@ -9,8 +9,9 @@
 #include <CLI/CLI.hpp>
 
 #include "demo/demo_settings.h"
+#include "demo/scene_builder.h"
 #include "scene/scene.h"
-#include "render/scene_setup.h"
+#include "options/shared_flags.h"
 
 namespace hart {
 
@@ -20,8 +21,7 @@ struct DemoOptions {
     std::string size;             // WxH; empty: the scene's image size
     float scale = 1.0f;           // resolution scale
     std::string shading = "paper";
-    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*
-    std::string path = "auto";
+    AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*, --path
     std::string device;
     bool validation = false;
     unsigned frames = 0;          // 0: until the window closes
@@ -41,6 +41,8 @@ struct WindowSize {
 DemoSettings demoSettings(const DemoOptions& options);
 WindowSize windowSize(const DemoOptions& options, const Scene& scene);
 std::size_t startCameraIndex(const DemoOptions& options, const Scene& scene);
+// What --bounds auto calibrates for: the start camera at the start trace size (window x --scale).
+CalibrationShot calibrationShot(const DemoOptions& options, const Scene& scene);
 void checkRunFlags(const DemoOptions& options); // --screenshot, --hidden and the limits that make them sensible
 
 } // namespace hart

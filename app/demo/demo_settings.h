@@ -1,11 +1,13 @@
 // What the demo's controls set, and which changes need the scene prepared again.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "options/option_values.h"
 #include "render/scene_setup.h"
 #include "render/trace_pipeline.h"
 
@@ -13,6 +15,16 @@ namespace hart {
 
 // The renderer's three shadings plus the evaluation heatmap (its counting variant, cost_heatmap).
 enum class DemoShading { Paper, Lit, Steps, Evaluations };
+
+template <>
+struct OptionTable<DemoShading> {
+    static constexpr std::array<OptionValue<DemoShading>, 4> values{{
+        {DemoShading::Paper, "paper", "the paper's flat colour and step tint"},
+        {DemoShading::Lit, "lit", "Lambert and ambient"},
+        {DemoShading::Steps, "steps", "a heatmap of march steps"},
+        {DemoShading::Evaluations, "evaluations", "a heatmap of SDF evaluations per pixel"},
+    }};
+};
 
 struct DemoSettings {
     AccelerationOptions acceleration;      // traversal applies at once; the rest needs prepareScene
@@ -30,17 +42,6 @@ inline constexpr float kMaxResolutionScale = 2.0f;
 // which the renderer reads every frame), or when one culls rays and the other does not (culling
 // needs every object's bounds).
 bool needsPrepare(const AccelerationOptions& a, const AccelerationOptions& b);
-
-DemoShading parseDemoShading(const std::string& name, const std::string& flag);
-const char* demoShadingName(DemoShading shading);
-std::vector<DemoShading> allDemoShadings();
-
-// Every value scene_setup has a name for, found through its *Name helpers so that a new kind or
-// traversal shows up here without an edit. Traversal::Linear (brute force) is left out.
-std::vector<BoundKind> allBoundKinds();
-std::vector<BvhKind> allBvhKinds();
-std::vector<Traversal> allBvhTraversals();
-std::vector<BoundEstimator> allBoundEstimators();
 
 // The renderer's variant for the shading, on a prepared scene with or without a BVH: without one,
 // the distance-query traversals mean brute force; ray culling runs either way.

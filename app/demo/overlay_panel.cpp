@@ -11,13 +11,14 @@
 namespace hart {
 namespace {
 
-// A combo over values named by `name`; true when the choice changed.
-template <class T, class Name>
-bool combo(const char* label, T& value, const std::vector<T>& values, Name name) {
+// A combo over the values an option's table offers (options/option_values.h); true when the
+// choice changed.
+template <class T>
+bool combo(const char* label, T& value) {
     bool changed = false;
-    if (ImGui::BeginCombo(label, name(value))) {
-        for (const T& v : values) {
-            if (ImGui::Selectable(name(v), v == value) && v != value) {
+    if (ImGui::BeginCombo(label, optionName(value))) {
+        for (const T v : offeredValues<T>()) {
+            if (ImGui::Selectable(optionName(v), v == value) && v != value) {
                 value = v;
                 changed = true;
             }
@@ -67,29 +68,29 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
         }
         ImGui::EndCombo();
     }
-    combo("shading", s.shading, allDemoShadings(), demoShadingName);
+    combo("shading", s.shading);
 
     // "scene" keeps each object's own bound from the file.
-    const char* boundLabel = a.bounds ? boundKindName(*a.bounds) : "scene";
+    const char* boundLabel = a.bounds ? optionName(*a.bounds) : "scene";
     if (ImGui::BeginCombo("bounds", boundLabel)) {
         if (ImGui::Selectable("scene", !a.bounds)) a.bounds.reset();
-        for (BoundKind kind : allBoundKinds()) {
-            if (ImGui::Selectable(boundKindName(kind), a.bounds == kind)) a.bounds = kind;
+        for (BoundKind kind : offeredValues<BoundKind>()) {
+            if (ImGui::Selectable(optionName(kind), a.bounds == kind)) a.bounds = kind;
         }
         ImGui::EndCombo();
     }
-    combo("bound estimator", a.estimator, allBoundEstimators(), boundEstimatorName);
-    combo("BVH", a.bvh, allBvhKinds(), bvhKindName);
-    // Without a BVH only ray culling differs from brute force.
-    combo("traversal", a.traversal, allBvhTraversals(), traversalName);
+    combo("bound estimator", a.estimator);
+    combo("BVH", a.bvh);
+    // Without a BVH only ray culling differs from brute force; brute force is "BVH none", no traversal.
+    combo("traversal", a.traversal);
     // "auto" picks by traversal and object count every frame, as hart render's --path auto,
     // and says what it picked.
     const std::string autoLabel =
-        std::string("auto (") + tracePathName(chooseTracePath(*facts.device, a.traversal, prepared.scene.objects.size())) + ")";
-    if (ImGui::BeginCombo("path", s.path ? tracePathName(*s.path) : autoLabel.c_str())) {
+        std::string("auto (") + optionName(chooseTracePath(*facts.device, a.traversal, prepared.scene.objects.size())) + ")";
+    if (ImGui::BeginCombo("path", s.path ? optionName(*s.path) : autoLabel.c_str())) {
         if (ImGui::Selectable("auto", !s.path)) s.path.reset();
-        for (TracePath path : {TracePath::Fragment, TracePath::Compute, TracePath::Tiled}) {
-            if (ImGui::Selectable(tracePathName(path), s.path == path)) s.path = path;
+        for (TracePath path : offeredValues<TracePath>()) {
+            if (ImGui::Selectable(optionName(path), s.path == path)) s.path = path;
         }
         ImGui::EndCombo();
     }

@@ -10,8 +10,9 @@
 namespace hart {
 
 SceneBuilder::SceneBuilder(std::filesystem::path scenePath, Scene initial, const AccelerationOptions& acceleration,
-                           GpuContextOptions options)
-    : path(std::move(scenePath)), gpuOptions(std::move(options)), source(std::move(initial)), prepared(acceleration),
+                           GpuContextOptions options, CalibrationShot calibrationShot)
+    : path(std::move(scenePath)), gpuOptions(std::move(options)), calibration(std::move(calibrationShot)), source(std::move(initial)),
+      prepared(acceleration),
       worker([this] { run(); }) {}
 
 SceneBuilder::~SceneBuilder() {
@@ -87,7 +88,7 @@ SceneUpdate SceneBuilder::work(bool reloadFile, std::optional<AccelerationOption
     if (sourceChanged || needsPrepare(wanted, prepared)) {
         try {
             if (!gpu) gpu = std::make_unique<GpuContext>(gpuOptions);
-            result.prepared = std::make_unique<PreparedScene>(prepareScene(source, wanted, *gpu));
+            result.prepared = std::make_unique<PreparedScene>(prepareScene(source, wanted, *gpu, calibration.view()));
             prepared = wanted;
         } catch (const std::exception& e) {
             result.error = e.what();

@@ -20,6 +20,16 @@
 
 namespace hart {
 
+// The view --bounds auto calibrates for (render/auto_bounds.h): the start camera at the start
+// trace size, for the first preparation and every one after, so a reload keeps the same rule.
+struct CalibrationShot {
+    Camera camera;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+
+    CalibrationView view() const { return {.camera = &camera, .width = width, .height = height}; }
+};
+
 struct SceneUpdate {
     std::unique_ptr<PreparedScene> prepared; // null when nothing new was prepared
     AccelerationOptions acceleration;        // what the newest good preparation used
@@ -32,7 +42,8 @@ class SceneBuilder {
 public:
     // source, acceleration: the scene the frame shows now, as loaded and as prepared with.
     // gpuOptions: for the worker's own device (no window), created on first need.
-    SceneBuilder(std::filesystem::path path, Scene source, const AccelerationOptions& acceleration, GpuContextOptions gpuOptions);
+    SceneBuilder(std::filesystem::path path, Scene source, const AccelerationOptions& acceleration, GpuContextOptions gpuOptions,
+                 CalibrationShot calibration);
     ~SceneBuilder(); // waits for the job in progress
     SceneBuilder(const SceneBuilder&) = delete;
     SceneBuilder& operator=(const SceneBuilder&) = delete;
@@ -50,6 +61,7 @@ private:
 
     const std::filesystem::path path;
     const GpuContextOptions gpuOptions;
+    const CalibrationShot calibration;
     // The worker's alone:
     Scene source;
     AccelerationOptions prepared;

@@ -42,17 +42,40 @@ struct BenchRecord {
 
 nlohmann::json toJson(const BenchRecord& record);
 
-// The CSV header and one row; columns documented in README.
-std::string benchCsvHeader();
-std::string benchCsvRow(const BenchRecord& record);
+// results.csv is made from each case's JSON object (toJson above), so the two cannot disagree: a
+// column for every scalar of it, named as in it. A field of the case is its own column ("scene"),
+// and so is each field of "counters" ("sdf_evals_per_pixel") and of "gpu" ("median_ms"); a field
+// of "wall" is "wall_" + its name ("wall_median_ms"). The per-frame series and auto_bounds (an
+// object of varying fields) are in results.json only. The first columns are in a fixed order; the
+// rest follow in the JSON's (alphabetical) order, so a counter added to toJson(CostSummary)
+// becomes a column by itself.
+struct BenchCsvColumn {
+    std::string name;    // the CSV header's
+    std::string section; // "" (the case object itself), "gpu", "wall" or "counters"
+    std::string key;     // the field in it
 
-// Cases an earlier, interrupted run finished, as its files hold them (kept verbatim on resume).
-struct FinishedCases {
-    std::vector<nlohmann::json> cases;
-    std::vector<std::string> csvRows; // each with its newline
+    std::string field() const { return section.empty() ? key : section + "." + key; } // "gpu.median_ms", for messages
 };
 
-// results.json: {"run": run, "cases": [finished..., records...]} and results.csv, both replaced atomically.
+const std::vector<BenchCsvColumn>& benchCsvColumns();
+
+// Where a case object holds a column's value; nullptr when it lacks it (a case an older hart wrote).
+const nlohmann::json* benchCsvValue(const nlohmann::json& caseJson, const BenchCsvColumn& column);
+
+// The header line, and the row of one case object (what toJson(BenchRecord) gives, or a case read
+// back from results.json): strings as they are, integers in full, other numbers as %.6g, and an
+// empty cell for a field the case lacks. Each ends in a newline.
+std::string benchCsvHeader();
+std::string benchCsvRow(const nlohmann::json& caseJson);
+
+// Cases an earlier, interrupted run finished, as its results.json holds them (kept verbatim on
+// resume; their results.csv rows are made from them again).
+struct FinishedCases {
+    std::vector<nlohmann::json> cases;
+};
+
+// results.json: {"run": run, "cases": [finished..., records...]} and results.csv, a row for each
+// of those cases in the same order, both replaced atomically.
 void writeBenchResults(const std::filesystem::path& dir, const nlohmann::json& run, const FinishedCases& finished,
                        const std::vector<BenchRecord>& records);
 

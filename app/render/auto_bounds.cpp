@@ -97,7 +97,7 @@ AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span
 
 nlohmann::json toJson(const AutoBoundsChoice& choice) {
     nlohmann::json types = nlohmann::json::object();
-    for (const AutoBoundsChoice::TypeChoice& t : choice.perType) types[std::string(primitiveInfo(t.type).name)] = boundKindName(t.bound);
+    for (const AutoBoundsChoice::TypeChoice& t : choice.perType) types[std::string(primitiveInfo(t.type).name)] = optionName(t.bound);
     nlohmann::json j{{"per_type", types},
                      {"modelled_cost", choice.modelledCost},
                      {"modelled_cost_without_bounds", choice.modelledCostWithoutBounds},

@@ -61,7 +61,7 @@ void Renderer::writeTileListDescriptor(const vk::raii::DescriptorSet& set) const
 }
 
 void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
-    if (!*tileListPipeline) tileListPipeline = createTileListPipeline(gpu, layout, buffers.bvhNodeBound);
+    if (!*tileListPipeline) tileListPipeline = createTileListPipeline(gpu, layout, buffers.bvh);
     const TileBands bands = planTileBands(width, height, tileListBudget);
     if (bands.bufferBytes == tileBands.bufferBytes && bands.rowsPerBand == tileBands.rowsPerBand) {
         tileBands = bands;
@@ -106,7 +106,7 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
         throw std::invalid_argument("Renderer: a BVH traversal needs a BVH");
     }
     TraceVariant variant = requested;
-    variant.bvhNodeBound = buffers.bvhNodeBound;
+    variant.bvh = buffers.bvh;
     auto it = pipelines.find(variant);
     if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
     return it->second;

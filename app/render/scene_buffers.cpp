@@ -33,7 +33,7 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     const std::vector<gpu::GpuObject> packed = objectsInBufferOrder(scene, bounds, bvh);
     if (bvh) {
         b.hasBvh = true;
-        b.bvhNodeBound = static_cast<std::uint32_t>(bvh->nodeBound);
+        b.bvh = bvh->nodeBound;
     }
     b.objectCount = static_cast<std::uint32_t>(packed.size());
     checkStorageBufferRange(gpu, packed.size() * sizeof(gpu::GpuObject), "the object buffer (" + std::to_string(packed.size()) + " objects)");

@@ -15,7 +15,7 @@ struct SceneBuffers {
     GpuBuffer objects;
     GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
     bool hasBvh = false;
-    std::uint32_t bvhNodeBound = gpu::kBvhNone; // kBvhNone without a BVH
+    BvhKind bvh = BvhKind::None; // the BVH's node bounds; None without one
     std::uint32_t objectCount = 0;
 };
 

@@ -43,11 +43,11 @@ SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepar
 const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
     auto it = pipelines.find(traversal);
     if (it != pipelines.end()) return it->second;
-    // constant_id 2 and 3 as in the trace pass: the same query code, specialized the same way.
-    const std::array<std::uint32_t, 2> specData{static_cast<std::uint32_t>(traversal), buffers.bvhNodeBound};
+    // The same query code as the trace pass, specialized the same way.
+    const std::array<std::uint32_t, 2> specData{static_cast<std::uint32_t>(traversal), static_cast<std::uint32_t>(buffers.bvh)};
     const std::array specEntries{
-        vk::SpecializationMapEntry{.constantID = 2, .offset = 0, .size = sizeof(std::uint32_t)},
-        vk::SpecializationMapEntry{.constantID = 3, .offset = sizeof(std::uint32_t), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecTraversal, .offset = 0, .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhKind, .offset = sizeof(std::uint32_t), .size = sizeof(std::uint32_t)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()), .pMapEntries = specEntries.data(),
                                           .dataSize = sizeof(specData), .pData = specData.data()};

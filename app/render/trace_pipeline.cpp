@@ -42,28 +42,27 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
 
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant) {
-    // constant_id 0..3 in trace_pixel.glsl, scene_query.glsl and bvh_traversal.glsl; 4 in trace.comp.
     struct SpecData {
         std::uint32_t shading;
         vk::Bool32 recordCost;
         std::uint32_t traversal;
-        std::uint32_t bvhNodeBound;
+        std::uint32_t bvh;
         vk::Bool32 tileCull;
     } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
-                     static_cast<std::uint32_t>(variant.traversal), variant.bvhNodeBound,
+                     static_cast<std::uint32_t>(variant.traversal), static_cast<std::uint32_t>(variant.bvh),
                      usesTileLists(variant) ? VK_TRUE : VK_FALSE};
     const std::array specEntries{
-        vk::SpecializationMapEntry{.constantID = 0, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
-        vk::SpecializationMapEntry{.constantID = 1, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
-        vk::SpecializationMapEntry{.constantID = 2, .offset = offsetof(SpecData, traversal), .size = sizeof(std::uint32_t)},
-        vk::SpecializationMapEntry{.constantID = 3, .offset = offsetof(SpecData, bvhNodeBound), .size = sizeof(std::uint32_t)},
-        vk::SpecializationMapEntry{.constantID = 4, .offset = offsetof(SpecData, tileCull), .size = sizeof(vk::Bool32)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecShading, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecRecordCost, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecTraversal, .offset = offsetof(SpecData, traversal), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhKind, .offset = offsetof(SpecData, bvh), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecTileCull, .offset = offsetof(SpecData, tileCull), .size = sizeof(vk::Bool32)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
     if (isComputePath(variant.path)) {
         if (!gpu.info.computeSubgroupBallotVote) {
-            throw std::runtime_error("--path " + std::string(tracePathName(variant.path)) + ": " + gpu.info.name +
+            throw std::runtime_error("--path " + std::string(optionName(variant.path)) + ": " + gpu.info.name +
                                      " lacks subgroup ballot and vote in compute shaders, which the compute paths use; use --path fragment");
         }
         const vk::raii::ShaderModule compute = shaderModule(gpu, trace_comp_spv);
@@ -108,30 +107,14 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         .layout = *layout.pipelineLayout});
 }
 
-vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, std::uint32_t bvhNodeBound) {
-    // constant_id 3 (bvh_traversal.glsl), as in the trace pipelines.
-    const vk::SpecializationMapEntry entry{.constantID = 3, .offset = 0, .size = sizeof(std::uint32_t)};
-    const vk::SpecializationInfo specInfo{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(bvhNodeBound), .pData = &bvhNodeBound};
+vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh) {
+    const auto bvhValue = static_cast<std::uint32_t>(bvh);
+    const vk::SpecializationMapEntry entry{.constantID = gpu::kSpecBvhKind, .offset = 0, .size = sizeof(std::uint32_t)};
+    const vk::SpecializationInfo specInfo{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(bvhValue), .pData = &bvhValue};
     const vk::raii::ShaderModule compute = shaderModule(gpu, tile_lists_comp_spv);
     return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
         .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
         .layout = *layout.pipelineLayout});
-}
-
-const char* tracePathName(TracePath path) {
-    switch (path) {
-    case TracePath::Fragment: return "fragment";
-    case TracePath::Compute: return "compute";
-    case TracePath::Tiled: return "tiled";
-    }
-    return "?";
-}
-
-TracePath parseTracePath(const std::string& name, const std::string& flag) {
-    if (name == "fragment") return TracePath::Fragment;
-    if (name == "compute") return TracePath::Compute;
-    if (name == "tiled") return TracePath::Tiled;
-    throw std::runtime_error(flag + " " + name + ": expected fragment, compute or tiled");
 }
 
 TracePath chooseTracePath(Traversal traversal, std::size_t objectCount) {
@@ -145,7 +128,7 @@ TracePath chooseTracePath(const DeviceInfo& device, Traversal traversal, std::si
 
 TracePath resolveTracePath(const std::string& name, Traversal traversal, std::size_t objectCount, const std::string& flag) {
     if (name == "auto") return chooseTracePath(traversal, objectCount);
-    return parseTracePath(name, flag);
+    return parseOption<TracePath>(name, flag);
 }
 
 } // namespace hart

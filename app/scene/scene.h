@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "options/option_values.h"
 #include "scene/primitive_table.h"
 
 namespace hart {
@@ -23,7 +24,6 @@ inline constexpr std::uint32_t kMaxImageSide = 16384;
 
 // The early out around an object (the paper's section 6.2): outside the bound by at least the
 // threshold, the bound's distance stands in for the object's.
-enum class BoundKind : std::uint32_t { None = gpu::kBoundNone, Sphere = gpu::kBoundSphere, Box = gpu::kBoundBox };
 
 struct SceneObject {
     PrimitiveType type = PrimitiveType::Sphere;

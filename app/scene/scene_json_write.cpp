@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "util/atomic_file.h"
-#include "scene/scene_json_detail.h"
 
 namespace hart {
 namespace {
@@ -80,7 +79,7 @@ void appendObject(std::string& out, const SceneObject& object) {
     out += ", \"color\": ";
     appendVec3(out, object.color);
     out += ", \"bound\": \"";
-    out += scene_json_detail::kBoundNames.at(static_cast<std::size_t>(object.bound)); // identifiers: nothing to escape
+    out += optionName(object.bound); // identifiers: nothing to escape
     out += "\"}";
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks a `hart bench` output folder: results.json has every field for every case, every timed
 frame is positive and finite, each case's image and heatmap exist as PNGs, and results.csv has
-the documented columns and one row per case. Prints every problem and exits 1 if there is one.
+the documented columns, every counter as a column under its results.json name, and one row per
+case that agrees with results.json. Prints every problem and exits 1 if there is one.
 
     check_bench_results.py OUT_DIR --frames N [--suite NAME]
 """
@@ -21,7 +22,8 @@ COUNTERS = ["pixels", "hit_pixels", "miss_pixels", "hit_ratio", "step_limit_pixe
             "mean_steps_hit", "mean_steps_miss", "steps_per_pixel", "sdf_evals_per_pixel", "sdf_evals_per_pixel_hit",
             "sdf_evals_per_pixel_miss", "bound_evals_per_pixel", "bvh_nodes_per_pixel"]
 CSV_COLUMNS = ["scene", "camera", "bounds", "bvh", "traversal", "path", "width", "height", "frames", "median_ms",
-               "trimmed_mean_ms", "hit_pixels", "steps_per_pixel", "evals_per_pixel"]
+               "trimmed_mean_ms", "wall_median_ms", "hit_pixels", "steps_per_pixel", "sdf_evals_per_pixel",
+               "bvh_nodes_per_pixel", "simd32_step_efficiency", "bvh_build_ms"]
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
@@ -89,12 +91,23 @@ def check_csv(path, cases, problems):
                                  ("width", str(case.get("width"))), ("hit_pixels", str(case.get("counters", {}).get("hit_pixels")))):
             if column in row and row[column] != expected:
                 problems.append(f"{path}: row {case.get('id')}: {column} is {row[column]!r}, results.json says {expected!r}")
-        for column in ("median_ms", "trimmed_mean_ms", "steps_per_pixel", "evals_per_pixel"):
+        for column in ("median_ms", "trimmed_mean_ms", "steps_per_pixel", "sdf_evals_per_pixel"):
             try:
                 if column in row and not math.isfinite(float(row[column])):
                     raise ValueError
             except ValueError:
                 problems.append(f"{path}: row {case.get('id')}: {column} is {row[column]!r}, expected a finite number")
+        # Every counter is a column under its results.json name, holding the same value (%.6g).
+        for name, value in case.get("counters", {}).items():
+            if name not in row:
+                problems.append(f"{path}: counter {name} of results.json has no column")
+                continue
+            try:
+                same = is_number(value) and math.isclose(float(row[name]), value, rel_tol=1e-5, abs_tol=1e-9)
+            except ValueError:
+                same = False
+            if not same:
+                problems.append(f"{path}: row {case.get('id')}: {name} is {row[name]!r}, results.json says {value!r}")
 
 
 def main():

@@ -6,6 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 add_executable(hart_scene_fuzzer
   scene_fuzzer.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/json_document.cpp
   ${PROJECT_SOURCE_DIR}/app/scene/scene_json_read.cpp
   ${PROJECT_SOURCE_DIR}/app/scene/scene_json_write.cpp
   ${PROJECT_SOURCE_DIR}/app/scene/scene.cpp

@@ -10,13 +10,14 @@ import sys
 MAY_USE = {
     "app/util": set(),
     "app/gpu": {"util"},
-    "app/scene": {"util", "shaders"},
+    "app/options": {"util", "shaders"},
+    "app/scene": {"util", "options", "shaders"},
     "app/measure": {"util", "shaders"},
-    "app/accel": {"util", "gpu", "scene", "shaders"},
-    "app/render": {"util", "gpu", "scene", "accel", "shaders"},
-    "app/cli": {"util", "gpu", "scene", "measure", "accel", "render", "scenegen", "shaders"},
-    "app/demo": {"util", "gpu", "scene", "measure", "accel", "render", "shaders"},
-    "scenegen": {"util", "scene", "shaders"},
+    "app/accel": {"util", "gpu", "options", "scene", "shaders"},
+    "app/render": {"util", "gpu", "options", "scene", "accel", "shaders"},
+    "app/cli": {"util", "gpu", "options", "scene", "measure", "accel", "render", "scenegen", "shaders"},
+    "app/demo": {"util", "gpu", "options", "scene", "measure", "accel", "render", "shaders"},
+    "scenegen": {"util", "options", "scene", "shaders"},
     "tools": {"util"},
 }
 # Generated at build time into a build folder, not a layer.
@@ -70,7 +71,7 @@ def self_test() -> int:
 def main() -> int:
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
-    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[1])
+    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2])
     missing = [f for f in MAY_USE if not (root / f).is_dir()]
     if missing:
         print("layering_check: no such folder: " + ", ".join(missing), file=sys.stderr)

@@ -300,7 +300,7 @@ TEST(BenchPlan, DistinctConfigsParse) {
 
 TEST(BenchPlan, TwoScenesOfOneNameAreRefused) {
     const std::string minimal = std::string(HART_TEST_DATA_DIR) + "/scenes/good/minimal.json";
-    const std::string sameName = std::string(HART_TEST_DATA_DIR) + "/bench_same_name.json"; // also named "minimal"
+    const std::string sameName = std::string(HART_TEST_DATA_DIR) + "/bench/bench_same_name.json"; // also named "minimal"
     EXPECT_EQ(planError({minimal, minimal}), "--scenes: " + minimal + " listed twice");
     EXPECT_EQ(planError({minimal, sameName}), "--scenes: " + minimal + " and " + sameName + " are both named \"minimal\"");
     EXPECT_EQ(planError({minimal, std::string(HART_TEST_DATA_DIR) + "/scenes/good/link.json"}), "(no error)");

@@ -137,14 +137,14 @@ TEST(DemoFileWatch, SeesEachChangeOnceAndNothingElse) {
     std::filesystem::remove_all(dir);
 }
 
-TEST(DemoSettings, ListsEveryNamedKindThroughSceneSetup) {
-    EXPECT_EQ(allBoundKinds(), (std::vector<BoundKind>{BoundKind::None, BoundKind::Sphere, BoundKind::Box}));
-    EXPECT_EQ(allBvhKinds(), (std::vector<BvhKind>{BvhKind::None, BvhKind::Sphere, BvhKind::Box}));
-    const std::vector<Traversal> traversals = allBvhTraversals();
+TEST(OptionTables, OfferEveryKindAndNoBruteForceTraversal) {
+    EXPECT_EQ(offeredValues<BoundKind>(), (std::vector<BoundKind>{BoundKind::None, BoundKind::Sphere, BoundKind::Box}));
+    EXPECT_EQ(offeredValues<BvhKind>(), (std::vector<BvhKind>{BvhKind::None, BvhKind::Sphere, BvhKind::Box}));
+    const std::vector<Traversal> traversals = offeredValues<Traversal>();
     EXPECT_EQ(std::count(traversals.begin(), traversals.end(), Traversal::Linear), 0); // brute force is "BVH none"
     for (const Traversal t : {Traversal::Paper, Traversal::Pruned, Traversal::Nearest, Traversal::Ray}) {
-        EXPECT_EQ(std::count(traversals.begin(), traversals.end(), t), 1) << traversalName(t);
-        EXPECT_EQ(parseTraversal(traversalName(t), "--bvh-traversal"), t);
+        EXPECT_EQ(std::count(traversals.begin(), traversals.end(), t), 1) << optionName(t);
+        EXPECT_EQ(parseOption<Traversal>(optionName(t), "--bvh-traversal"), t);
     }
 }
 
@@ -175,8 +175,8 @@ TEST(DemoSettings, HeatmapIsTheCountingVariantAndBruteForceIgnoresTheTraversal) 
     EXPECT_EQ(lit.traversal, Traversal::Linear);
     EXPECT_EQ(traceVariant(DemoShading::Lit, Traversal::Ray, false).traversal, Traversal::Ray);
     EXPECT_EQ(traceVariant(DemoShading::Lit, Traversal::Ray, false, TracePath::Compute).path, TracePath::Compute);
-    for (const DemoShading s : allDemoShadings()) EXPECT_EQ(parseDemoShading(demoShadingName(s), "--shading"), s);
-    EXPECT_THROW(parseDemoShading("blob", "--shading"), std::runtime_error);
+    for (const DemoShading s : offeredValues<DemoShading>()) EXPECT_EQ(parseOption<DemoShading>(optionName(s), "--shading"), s);
+    EXPECT_THROW(parseOption<DemoShading>("blob", "--shading"), std::runtime_error);
 }
 
 } // namespace

@@ -95,7 +95,7 @@ TEST_F(RayCullTest, RandomRotatedScaledScenesMatchBruteForce) {
         ASSERT_GT(hits, 100u) << layoutName(layout);
         for (const BvhKind bvh : {BvhKind::None, BvhKind::Box, BvhKind::Sphere}) {
             const auto culled = render(scene, bvh, Traversal::Ray, kSize);
-            EXPECT_LE(hitMismatches(brute, culled), 8u) << layoutName(layout) << " bvh " << bvhKindName(bvh);
+            EXPECT_LE(hitMismatches(brute, culled), 8u) << layoutName(layout) << " bvh " << optionName(bvh);
         }
     }
 }
@@ -114,7 +114,7 @@ TEST_F(RayCullTest, TiledPathHitsWhatEachRaysOwnTraversalHits) {
     for (const auto layout : {RandomSceneOptions::Layout::Uniform, RandomSceneOptions::Layout::Wall}) {
         Scene scene = randomScene({.count = 300, .seed = 7, .layout = layout});
         for (const BvhKind bvh : {BvhKind::None, layout == RandomSceneOptions::Layout::Wall ? BvhKind::Sphere : BvhKind::Box}) {
-            SCOPED_TRACE(std::string(layoutName(layout)) + " bvh " + bvhKindName(bvh));
+            SCOPED_TRACE(std::string(layoutName(layout)) + " bvh " + optionName(bvh));
             const auto own = render(scene, bvh, Traversal::Ray, size);
             const auto tiled = render(scene, bvh, Traversal::Ray, size, TracePath::Tiled);
             ASSERT_EQ(own.size(), tiled.size());
@@ -223,7 +223,7 @@ TEST_F(RayCullTest, TiledPathWithoutRayCullingTracesAsCompute) {
 TEST_F(RayCullTest, TiledPathFallsBackWhenATileSeesTooManyObjects) {
     const Scene scene = sphereColumnScene({0.0f}, false);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
-        SCOPED_TRACE(std::string("bvh ") + bvhKindName(bvh));
+        SCOPED_TRACE(std::string("bvh ") + optionName(bvh));
         const auto own = render(scene, bvh, Traversal::Ray, kSize);
         const auto tiled = render(scene, bvh, Traversal::Ray, kSize, TracePath::Tiled);
         ASSERT_GE(summarizeCosts(own, kSize).hitPixels, 10u);
@@ -258,17 +258,17 @@ TEST_F(RayCullTest, MoreOverlappingObjectsThanTheListHolds) {
     ASSERT_GT(summarizeCosts(brute, kSize).hitPixels, 500u);
     for (const BvhKind bvh : {BvhKind::None, BvhKind::Box}) {
         const auto culled = render(scene, bvh, Traversal::Ray, kSize);
-        EXPECT_LE(hitMismatches(brute, culled), 8u) << "bvh " << bvhKindName(bvh);
+        EXPECT_LE(hitMismatches(brute, culled), 8u) << "bvh " << optionName(bvh);
         const CostSummary cost = summarizeCosts(culled, kSize);
         EXPECT_EQ(cost.stepLimitPixels, 0u);
         // The fallback ran: only a full-scene step evaluates more objects than the list holds.
         std::uint32_t mostEvals = 0;
         for (const gpu::PixelCost& c : culled) mostEvals = std::max(mostEvals, c.sdfEvals);
-        EXPECT_GT(mostEvals, 2 * gpu::kRayCullListSize) << "bvh " << bvhKindName(bvh);
+        EXPECT_GT(mostEvals, 2 * gpu::kRayCullListSize) << "bvh " << optionName(bvh);
         // The tiled path marches its patch's listed objects one at a time (list_march.glsl): no
         // candidate list, so no fallback, and the same surface.
         const auto tiled = render(scene, bvh, Traversal::Ray, kSize, TracePath::Tiled);
-        EXPECT_LE(hitMismatches(brute, tiled), 8u) << "bvh " << bvhKindName(bvh) << ", tiled";
+        EXPECT_LE(hitMismatches(brute, tiled), 8u) << "bvh " << optionName(bvh) << ", tiled";
         EXPECT_EQ(summarizeCosts(tiled, kSize).stepLimitPixels, 0u);
     }
 }
@@ -283,8 +283,8 @@ TEST_F(RayCullTest, MandelbulbDownItsAxisHasNoNonFiniteDistance) {
     for (const Traversal traversal : {Traversal::Linear, Traversal::Ray}) {
         const auto costs = render(scene, BvhKind::None, traversal, 61); // odd: a pixel column on the axis
         const CostSummary cost = summarizeCosts(costs, 61);
-        EXPECT_EQ(cost.nonFinitePixels, 0u) << traversalName(traversal);
-        EXPECT_TRUE(hit(costs[30 * 61 + 30])) << traversalName(traversal) << ": the centre ray runs down the axis";
+        EXPECT_EQ(cost.nonFinitePixels, 0u) << optionName(traversal);
+        EXPECT_TRUE(hit(costs[30 * 61 + 30])) << optionName(traversal) << ": the centre ray runs down the axis";
     }
 }
 
@@ -302,7 +302,7 @@ TEST_F(RayCullTest, MaxStepsEndsRaysAndIsCounted) {
     scene.march.maxSteps = 1;
     // The tiled path's list march hands rays that may reach the limit to the union march.
     for (const TracePath path : {TracePath::Fragment, TracePath::Tiled}) {
-        SCOPED_TRACE(tracePathName(path));
+        SCOPED_TRACE(optionName(path));
         const auto costs = render(scene, BvhKind::None, Traversal::Ray, kSize, path);
         const CostSummary cost = summarizeCosts(costs, kSize);
         EXPECT_EQ(cost.hitPixels, 0u);

@@ -103,7 +103,7 @@ TEST_F(RenderTest, ComputePathMatchesTheFragmentPath) {
         compute.path = TracePath::Compute;
         const FrameResult a = renderer.render(scene.cameras[0], 61, 37, fragment);
         const FrameResult b = renderer.render(scene.cameras[0], 61, 37, compute);
-        EXPECT_EQ(a.image.pixels, b.image.pixels) << traversalName(traversal);
+        EXPECT_EQ(a.image.pixels, b.image.pixels) << optionName(traversal);
         ASSERT_EQ(a.costs.size(), b.costs.size());
         for (std::size_t i = 0; i < a.costs.size(); ++i) {
             ASSERT_EQ(a.costs[i].steps, b.costs[i].steps) << "pixel " << i;

@@ -1,0 +1,103 @@
+// The one way an option's values get their names: each option is an enum with a table of
+// {value, name, help} rows (option_values.h), and every parser, name, CLI11 check, bench --configs
+// key, scene-file field and demo menu reads that table. A new value is one row.
+#pragma once
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hart {
+
+template <class Enum>
+struct OptionValue {
+    Enum value;
+    const char* name; // literals: a name is also a C string (messages, ImGui)
+    const char* help;
+    bool offered = true; // false: a value the program reports by name but no flag or menu offers
+};
+
+// Specialized once per option in option_values.h, as `static constexpr std::array values`.
+template <class Enum>
+struct OptionTable;
+
+template <class Enum>
+constexpr const auto& optionValues() {
+    return OptionTable<Enum>::values;
+}
+
+// The value's name; "?" for a value outside the table (a cast from a number).
+template <class Enum>
+constexpr const char* optionName(Enum value) {
+    for (const auto& row : optionValues<Enum>()) {
+        if (row.value == value) return row.name;
+    }
+    return "?";
+}
+
+template <class Enum>
+std::optional<Enum> findOption(std::string_view name) {
+    for (const auto& row : optionValues<Enum>()) {
+        if (row.offered && std::string_view(row.name) == name) return row.value;
+    }
+    return std::nullopt;
+}
+
+// The values a flag or menu offers, in table order.
+template <class Enum>
+std::vector<Enum> offeredValues() {
+    std::vector<Enum> values;
+    for (const auto& row : optionValues<Enum>()) {
+        if (row.offered) values.push_back(row.value);
+    }
+    return values;
+}
+
+// Their names, and after them `extra` (a flag's own words, such as "auto"): CLI::IsMember's list.
+template <class Enum>
+std::vector<std::string> offeredNames(std::initializer_list<std::string_view> extra = {}) {
+    std::vector<std::string> names;
+    for (const auto& row : optionValues<Enum>()) {
+        if (row.offered) names.emplace_back(row.name);
+    }
+    for (std::string_view word : extra) names.emplace_back(word);
+    return names;
+}
+
+// "a, b or c".
+inline std::string wordList(const std::vector<std::string>& words, std::string_view lastJoin = " or ") {
+    std::string text;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (i > 0) text += i + 1 == words.size() ? std::string(lastJoin) : std::string(", ");
+        text += words[i];
+    }
+    return text;
+}
+
+template <class Enum>
+std::string offeredList(std::initializer_list<std::string_view> extra = {}) {
+    return wordList(offeredNames<Enum>(extra));
+}
+
+// "a (what a does), b (...) or c (...)": a flag's help from the table.
+template <class Enum>
+std::string offeredHelp() {
+    std::vector<std::string> words;
+    for (const auto& row : optionValues<Enum>()) {
+        if (!row.offered) continue;
+        words.push_back(std::string(row.name) + (*row.help ? " (" + std::string(row.help) + ")" : ""));
+    }
+    return wordList(words);
+}
+
+// The value named `name`, or std::runtime_error "<flag> <name>: expected a, b or c".
+template <class Enum>
+Enum parseOption(const std::string& name, const std::string& flag) {
+    if (const std::optional<Enum> value = findOption<Enum>(name)) return *value;
+    throw std::runtime_error(flag + " " + name + ": expected " + offeredList<Enum>());
+}
+
+} // namespace hart

@@ -1,0 +1,39 @@
+// The flags hart render and hart-demo share, defined once: the acceleration (bounds, estimator,
+// threshold, BVH, traversal, build, leaf size, trace path) and the camera and device choice.
+// Values and help come from option_values.h; every flag refuses what it cannot use.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "options/acceleration_options.h"
+
+namespace hart {
+
+// The acceleration flags as typed.
+struct AccelerationFlags {
+    std::string bounds;               // --bounds (a BoundKind or auto); empty: each object's own
+    std::string boundEstimator = "auto";
+    float boundThreshold = 0.0f;      // --bound-threshold; 0: the scene's
+    std::string bvh = "none";
+    std::string bvhTraversal = "pruned";
+    std::string bvhBuild = "binned";
+    unsigned bvhLeafSize = 0;         // --bvh-leaf-size; 0: the build method's default
+    std::string path = "auto";        // --path: a TracePath or auto (render/trace_pipeline.h chooses)
+};
+
+void addAccelerationFlags(CLI::App& app, AccelerationFlags& flags);
+
+// Throws std::runtime_error naming the flag and what it expects. The trace path stays a name:
+// "auto" is resolved against the scene and the device (render/trace_pipeline.h).
+AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags);
+
+// --camera NAME (empty refused: it would silently mean the first camera); `help` says what it does.
+void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help);
+
+// --device (an index or part of its name; empty refused: it would silently mean the default
+// device) and --validation.
+void addDeviceFlags(CLI::App& app, std::string& device, bool& validation);
+
+} // namespace hart
