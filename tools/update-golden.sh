@@ -14,7 +14,7 @@ for scene in link octahedron box_frame hex_prism pyramid mandelbulb low medium h
       out="$golden_dir/${scene}_${camera}.png"
       [ "$shading" = lit ] && out="$golden_dir/lit/${scene}_${camera}.png"
       "$hart" render "$scenes/$scene.json" --camera "$camera" --width "$size" --height "$size" \
-        --bounds none --shading "$shading" --out "$out"
+        --accel paper --bounds none --shading "$shading" --out "$out"
       echo "updated $out"
     done
   done

@@ -59,7 +59,14 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
 int runRenderCommand(const RenderCommandOptions& o) {
     const Scene scene = loadScene(o.scenePath);
     AccelerationOptions acceleration = parseAccelerationFlags(o.acceleration);
-    if (o.relaxation) acceleration.relaxation = *o.relaxation;
+    if (o.relaxation) {
+        if (acceleration.traversal == Traversal::Ray) {
+            throw std::runtime_error("--relaxation: over-relaxation applies to the per-step queries, not to ray culling (--bvh-traversal ray" +
+                                     std::string(o.acceleration.bvhTraversal.empty() ? ", chosen by --accel " + o.acceleration.accel : "") +
+                                     "); add --bvh-traversal pruned, paper or nearest, or --accel paper");
+        }
+        acceleration.relaxation = *o.relaxation;
+    }
     const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
     if (!camera) {
         std::string names;
@@ -109,12 +116,14 @@ int runRenderCommand(const RenderCommandOptions& o) {
             stats["auto_bounds"] = toJson(*prepared.autoBounds);
             stats["auto_bounds_ms"] = prepared.autoBoundsMs;
         }
-        stats["bvh"] = o.acceleration.bvh;
+        stats["bvh"] = optionName(acceleration.bvh);
+        stats["accel"] = o.acceleration.accel;
+        stats["accel_choice"] = accelerationChoice(o.acceleration); // the flags --accel filled in; "" when none
         stats["bvh_traversal"] = optionName(prepared.traversal);
         stats["path"] = optionName(path); // what ran; path_requested says whether auto chose it
         stats["path_requested"] = o.acceleration.path;
         if (prepared.bvh) {
-            stats["bvh_build"] = o.acceleration.bvhBuild;
+            stats["bvh_build"] = optionName(acceleration.bvhBuild);
             stats["bvh_build_ms"] = prepared.bvh->buildMs;
             stats["bvh_nodes"] = prepared.bvh->nodes.size();
             stats["bvh_leaves"] = prepared.bvh->leafCount;
@@ -137,6 +146,11 @@ int runRenderCommand(const RenderCommandOptions& o) {
     if (!statsText.empty()) statsFile.emplace(o.stats, statsText);
     image.commit();
     if (statsFile) statsFile->commit();
+    // One line on success: what was written, how it was traced and why, and the frame's GPU time.
+    const std::string choice = accelerationChoice(o.acceleration);
+    std::printf("hart render: wrote %s%s: bvh %s, traversal %s, path %s%s; %.2f ms GPU\n", out.string().c_str(),
+                o.stats.empty() ? "" : (" and " + o.stats).c_str(), optionName(acceleration.bvh), optionName(prepared.traversal),
+                optionName(path), choice.empty() ? "" : (" (" + choice + ")").c_str(), frame.gpuMs);
     return 0;
 }
 

@@ -2,12 +2,27 @@
 // them; shared_flags.h reads them from the command line).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
 #include "options/option_values.h"
 
 namespace hart {
+
+// What fills the acceleration flags a user leaves out (--accel).
+enum class AccelPreset {
+    Auto,  // the fastest correct configuration measured on lavapipe: a box BVH with ray culling
+    Paper, // the paper's: no BVH, each object's own early out, the per-step query (brute force)
+};
+
+template <>
+struct OptionTable<AccelPreset> {
+    static constexpr std::array<OptionValue<AccelPreset>, 2> values{{
+        {AccelPreset::Auto, "auto", "the fastest measured: a box BVH with ray culling, the tiled path from 4 objects"},
+        {AccelPreset::Paper, "paper", "the paper's: no BVH, each object's own early out, every object at every step"},
+    }};
+};
 
 struct AccelerationOptions {
     std::optional<BoundKind> bounds;          // overrides every object's; nullopt keeps the scene's

@@ -1,10 +1,25 @@
 #include "options/shared_flags.h"
 
+#include <stdexcept>
+
 #include "util/flag_checks.h"
 
 namespace hart {
 
+namespace {
+
+// The BVH and traversal --accel gives where the flag is left out. Auto: ray-versus-bound culling
+// under a box BVH was the fastest configuration in every paper case and on every scaling wall
+// measured on lavapipe (docs/results.md, "Fastest by default"); it needs no per-step early out.
+const char* presetBvh(AccelPreset preset) { return preset == AccelPreset::Auto ? "box" : "none"; }
+const char* presetTraversal(AccelPreset preset) { return preset == AccelPreset::Auto ? "ray" : "pruned"; }
+
+} // namespace
+
 void addAccelerationFlags(CLI::App& app, AccelerationFlags& f) {
+    app.add_option("--accel", f.accel,
+                   "What the acceleration flags left out mean: " + offeredHelp<AccelPreset>() + " (default: auto)")
+        ->check(CLI::IsMember(offeredNames<AccelPreset>()));
     app.add_option("--bounds", f.bounds,
                    "Early-out bound for every object: " + offeredList<BoundKind>() +
                        ", or auto (per primitive type, by a cost model on small counting renders of this view) (default: each object's)")
@@ -13,9 +28,11 @@ void addAccelerationFlags(CLI::App& app, AccelerationFlags& f) {
         ->check(CLI::IsMember(offeredNames<BoundEstimator>()));
     app.add_option("--bound-threshold", f.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
         ->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
-    app.add_option("--bvh", f.bvh, "Scene BVH node bounds: " + offeredHelp<BvhKind>())->check(CLI::IsMember(offeredNames<BvhKind>()));
-    app.add_option("--bvh-traversal", f.bvhTraversal, offeredHelp<Traversal>())->check(CLI::IsMember(offeredNames<Traversal>()));
-    app.add_option("--bvh-build", f.bvhBuild, offeredHelp<BvhBuildMethod>())->check(CLI::IsMember(offeredNames<BvhBuildMethod>()));
+    app.add_option("--bvh", f.bvh, "Scene BVH node bounds: " + offeredHelp<BvhKind>() + " (default: by --accel: auto box, paper none)")
+        ->check(CLI::IsMember(offeredNames<BvhKind>()));
+    app.add_option("--bvh-traversal", f.bvhTraversal, offeredHelp<Traversal>() + " (default: by --accel: auto ray, paper pruned)")
+        ->check(CLI::IsMember(offeredNames<Traversal>()));
+    app.add_option("--bvh-build", f.bvhBuild, offeredHelp<BvhBuildMethod>() + " (default: binned)")->check(CLI::IsMember(offeredNames<BvhBuildMethod>()));
     app.add_option("--bvh-leaf-size", f.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     app.add_option("--path", f.path,
                    "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 4 or more objects; else fragment), " +
@@ -25,15 +42,33 @@ void addAccelerationFlags(CLI::App& app, AccelerationFlags& f) {
 
 AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
     AccelerationOptions a;
+    const AccelPreset preset = parseOption<AccelPreset>(flags.accel, "--accel");
     a.estimator = parseOption<BoundEstimator>(flags.boundEstimator, "--bound-estimator");
-    a.bvh = parseOption<BvhKind>(flags.bvh, "--bvh");
-    a.traversal = parseOption<Traversal>(flags.bvhTraversal, "--bvh-traversal");
-    a.bvhBuild = parseOption<BvhBuildMethod>(flags.bvhBuild, "--bvh-build");
+    a.bvh = parseOption<BvhKind>(flags.bvh.empty() ? presetBvh(preset) : flags.bvh, "--bvh");
+    a.traversal = parseOption<Traversal>(flags.bvhTraversal.empty() ? presetTraversal(preset) : flags.bvhTraversal, "--bvh-traversal");
+    a.bvhBuild = flags.bvhBuild.empty() ? BvhBuildMethod::BinnedSah : parseOption<BvhBuildMethod>(flags.bvhBuild, "--bvh-build");
     a.bvhLeafSize = flags.bvhLeafSize;
+    // A build flag without a BVH would be accepted and do nothing.
+    if (a.bvh == BvhKind::None && !flags.bvhBuild.empty()) {
+        throw std::runtime_error("--bvh-build " + flags.bvhBuild + ": builds a BVH, and there is none (--bvh none" +
+                                 (flags.bvh.empty() ? " by --accel " + flags.accel : std::string()) + "); add --bvh sphere or box");
+    }
+    if (a.bvh == BvhKind::None && flags.bvhLeafSize) {
+        throw std::runtime_error("--bvh-leaf-size " + std::to_string(flags.bvhLeafSize) + ": sizes a BVH's leaves, and there is none (--bvh none" +
+                                 (flags.bvh.empty() ? " by --accel " + flags.accel : std::string()) + "); add --bvh sphere or box");
+    }
     if (flags.bounds == "auto") a.autoBounds = true;
     else if (!flags.bounds.empty()) a.bounds = parseOption<BoundKind>(flags.bounds, "--bounds");
     if (flags.boundThreshold > 0.0f) a.boundThreshold = flags.boundThreshold;
     return a;
+}
+
+std::string accelerationChoice(const AccelerationFlags& flags) {
+    const AccelPreset preset = parseOption<AccelPreset>(flags.accel, "--accel");
+    std::string filled;
+    if (flags.bvh.empty()) filled += std::string("bvh ") + presetBvh(preset);
+    if (flags.bvhTraversal.empty()) filled += std::string(filled.empty() ? "" : ", ") + "bvh-traversal " + presetTraversal(preset);
+    return filled.empty() ? "" : "--accel " + flags.accel + ": " + filled;
 }
 
 void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help) {

@@ -11,14 +11,16 @@
 
 namespace hart {
 
-// The acceleration flags as typed.
+// The acceleration flags as typed. An empty --bvh or --bvh-traversal is one the user left out:
+// --accel fills it in.
 struct AccelerationFlags {
+    std::string accel = "auto";       // --accel: an AccelPreset
     std::string bounds;               // --bounds (a BoundKind or auto); empty: each object's own
     std::string boundEstimator = "auto";
     float boundThreshold = 0.0f;      // --bound-threshold; 0: the scene's
-    std::string bvh = "none";
-    std::string bvhTraversal = "pruned";
-    std::string bvhBuild = "binned";
+    std::string bvh;
+    std::string bvhTraversal;
+    std::string bvhBuild;             // empty: binned
     unsigned bvhLeafSize = 0;         // --bvh-leaf-size; 0: the build method's default
     std::string path = "auto";        // --path: a TracePath or auto (render/trace_pipeline.h chooses)
 };
@@ -28,6 +30,10 @@ void addAccelerationFlags(CLI::App& app, AccelerationFlags& flags);
 // Throws std::runtime_error naming the flag and what it expects. The trace path stays a name:
 // "auto" is resolved against the scene and the device (render/trace_pipeline.h).
 AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags);
+
+// What --accel chose, in words: "--accel auto: bvh box, bvh-traversal ray" for the flags it filled
+// in, "" when the user gave them all.
+std::string accelerationChoice(const AccelerationFlags& flags);
 
 // --camera NAME (empty refused: it would silently mean the first camera); `help` says what it does.
 void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help);

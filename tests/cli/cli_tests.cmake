@@ -49,7 +49,7 @@ hart_add_cli_error_test(missing_scene_file ${CMAKE_CURRENT_BINARY_DIR}/cli_out/n
 set(good_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json)
 hart_add_cli_error_test(width_zero ${good_scene} "--width: Value 0 not in range" EXTRA_ARGS "--width|0" STATUS 2)
 hart_add_cli_error_test(height_too_large ${good_scene} "--height: Value 16385 not in range" EXTRA_ARGS "--height|16385" STATUS 2)
-hart_add_cli_error_test(tiled_path_without_ray_culling ${good_scene} "--path tiled: expected --bvh-traversal ray" EXTRA_ARGS "--path|tiled")
+hart_add_cli_error_test(tiled_path_without_ray_culling ${good_scene} "--path tiled: expected --bvh-traversal ray" EXTRA_ARGS "--path|tiled|--bvh-traversal|pruned")
 hart_add_cli_error_test(unknown_shading ${good_scene} "--shading: blob not in" EXTRA_ARGS "--shading|blob" STATUS 2)
 hart_add_cli_error_test(unknown_flag ${good_scene} "--colour" EXTRA_ARGS "--colour|red" STATUS 2)
 hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: " EXTRA_ARGS "--camera|nosuch")
@@ -110,7 +110,7 @@ function(hart_add_determinism_test name scene extra_args)
   set_tests_properties(determinism.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
 endfunction()
 set(every_primitive ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/every_primitive.json)
-hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--height|96|--bounds|sphere|--bvh|box")
+hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--height|96|--bounds|sphere|--bvh|box|--bvh-traversal|pruned")
 hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--height|96|--bounds|box|--bvh|sphere|--bvh-traversal|ray|--path|compute")
 
 # --version names the commit the tree is at (taken at build time, cmake/write_git_commit.cmake).
@@ -119,4 +119,18 @@ foreach(exe hart hart-demo)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_check.cmake)
   set_tests_properties(cli.version_names_commit.${exe} PROPERTIES TIMEOUT 30)
+endforeach()
+
+# Fastest by default, and still right: random scenes of mixed, rotated and scaled primitives
+# rendered with no flags against brute force (default_vs_brute.cmake says what is checked).
+foreach(args "uniform_60|--count|60|--seed|3|--layout|uniform" "clustered_200|--count|200|--seed|5|--layout|clustered"
+             "wall_400|--count|400|--seed|7|--layout|wall")
+  string(REPLACE "|" ";" parts "${args}")
+  list(POP_FRONT parts name)
+  string(REPLACE ";" "|" scenegen_args "${parts}")
+  add_test(NAME cli.default_equals_brute_force.${name}
+    COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENEGEN=$<TARGET_FILE:hart-scenegen> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
+      -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/default_vs_brute/${name} "-DSCENEGEN_ARGS=${scenegen_args}" -DSIZE=160
+      -DMAX_HIT_DELTA=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/default_vs_brute.cmake)
+  set_tests_properties(cli.default_equals_brute_force.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
 endforeach()

@@ -14,8 +14,12 @@ add_test(NAME golden.generate_paper_scenes
          COMMAND $<TARGET_FILE:hart-scenegen> paper --out ${paper_scene_dir})
 set_tests_properties(golden.generate_paper_scenes PROPERTIES FIXTURES_SETUP paper_scenes)
 
-# Configurations: name, then hart render flags ('|'-separated).
+# Configurations: name, then hart render flags ('|'-separated). Every one but "default" runs under
+# --accel paper, so that a flag it leaves out means what it meant in the paper (no BVH, the
+# per-step query); "default" is what a user gets with no flags at all (--accel auto; "-" stands
+# for no flags, since a CMake list drops empty elements).
 set(HART_GOLDEN_CONFIGS
+  "default" "-"
   "paper" "--bounds|none|--shading|paper"
   "none" "--bounds|none"
   "sphere" "--bounds|sphere"
@@ -60,13 +64,23 @@ foreach(scene ${HART_PAPER_SCENES})
     endif()
     while(configs)
       list(POP_FRONT configs config flags)
+      if(flags STREQUAL "-")
+        set(flags "")
+      endif()
       set(name golden.${scene}.${camera}.${config})
       set(reference "")
       set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/${scene}_${camera}.png)
       if(NOT config STREQUAL "paper")
         set(reference ${reference_stats})
         set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/lit/${scene}_${camera}.png)
-        set(flags "${flags}|--shading|lit")
+        if(flags)
+          set(flags "${flags}|--shading|lit")
+        else()
+          set(flags "--shading|lit")
+        endif()
+      endif()
+      if(NOT config STREQUAL "default")
+        set(flags "--accel|paper|${flags}")
       endif()
       set(tolerance "")
       if(NOT config MATCHES "^(paper|none)$" AND scene IN_LIST HART_FRACTAL_SCENES)

@@ -85,5 +85,56 @@ TEST(SharedFlags, ParseIntoTheSettingsAndRefuseEmptyCameraAndDevice) {
     EXPECT_THROW(octree.parse("--bvh octree", false), CLI::ValidationError);
 }
 
+TEST(SharedFlags, AccelAutoFillsInABoxBvhWithRayCullingAndPaperTheBruteForce) {
+    AccelerationFlags flags; // nothing given: --accel auto
+    AccelerationOptions a = parseAccelerationFlags(flags);
+    EXPECT_EQ(a.bvh, BvhKind::Box);
+    EXPECT_EQ(a.traversal, Traversal::Ray);
+    EXPECT_EQ(a.bvhBuild, BvhBuildMethod::BinnedSah);
+    EXPECT_FALSE(a.bounds); // each object's own
+    EXPECT_EQ(accelerationChoice(flags), "--accel auto: bvh box, bvh-traversal ray");
+
+    flags.accel = "paper";
+    a = parseAccelerationFlags(flags);
+    EXPECT_EQ(a.bvh, BvhKind::None);
+    EXPECT_EQ(a.traversal, Traversal::Pruned); // without a BVH: every object at every step
+    EXPECT_EQ(accelerationChoice(flags), "--accel paper: bvh none, bvh-traversal pruned");
+
+    // A flag given always wins; --accel fills in only the rest.
+    AccelerationFlags given;
+    given.bvhTraversal = "pruned";
+    a = parseAccelerationFlags(given);
+    EXPECT_EQ(a.bvh, BvhKind::Box);
+    EXPECT_EQ(a.traversal, Traversal::Pruned);
+    EXPECT_EQ(accelerationChoice(given), "--accel auto: bvh box");
+    given.bvh = "sphere";
+    EXPECT_EQ(parseAccelerationFlags(given).bvh, BvhKind::Sphere);
+    EXPECT_EQ(accelerationChoice(given), "");
+}
+
+TEST(SharedFlags, BuildFlagsWithoutABvhAreRefused) {
+    AccelerationFlags flags;
+    flags.bvh = "none";
+    flags.bvhLeafSize = 8;
+    EXPECT_THROW(parseAccelerationFlags(flags), std::runtime_error);
+    flags.bvhLeafSize = 0;
+    flags.bvhBuild = "paper";
+    try {
+        parseAccelerationFlags(flags);
+        FAIL() << "--bvh-build with --bvh none accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "--bvh-build paper: builds a BVH, and there is none (--bvh none); add --bvh sphere or box");
+    }
+    AccelerationFlags paper;
+    paper.accel = "paper";
+    paper.bvhLeafSize = 2;
+    try {
+        parseAccelerationFlags(paper);
+        FAIL() << "--bvh-leaf-size under --accel paper accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "--bvh-leaf-size 2: sizes a BVH's leaves, and there is none (--bvh none by --accel paper); add --bvh sphere or box");
+    }
+}
+
 } // namespace
 } // namespace hart

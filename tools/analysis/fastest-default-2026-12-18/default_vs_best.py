@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""The table behind docs/results.md "Fastest by default": per view (scene, camera) of a hart bench
+run, the case --accel auto takes (box BVH, ray culling, --path auto's choice) against the fastest
+case of the run, by median and by minimum frame.
+
+    default_vs_best.py RESULTS.json [RESULTS.json ...] > table.md
+"""
+import json
+import sys
+
+TILED_MIN_OBJECTS = 4  # kTiledPathMinObjects: --path auto takes the tiled path from here
+
+
+def default_case(cases):
+    objects = cases[0]["objects"]
+    path = "tiled" if objects >= TILED_MIN_OBJECTS else "fragment"
+    for c in cases:
+        if c["bvh"] == "box" and c["traversal"] == "ray" and c["path"] == path:
+            return c
+    return None
+
+
+def describe(c):
+    return f"bvh {c['bvh']}, {c['traversal']}, {c['path']}" + (f", bounds {c['bounds']}" if c["traversal"] != "ray" else "")
+
+
+def main(paths):
+    if not paths:
+        print(__doc__.strip().splitlines()[-1].strip(), file=sys.stderr)
+        return 1
+    print("| view | objects | default median ms | fastest median ms (configuration) | default / fastest | by min frame |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    worst = 0.0
+    for path in paths:
+        views = {}
+        for c in json.load(open(path))["cases"]:
+            views.setdefault((c["scene"], c["camera"]), []).append(c)
+        for (scene, camera), cases in views.items():
+            d = default_case(cases)
+            if d is None:
+                print(f"| {scene} {camera} | — | no default case in the run | | | |")
+                continue
+            best = min(cases, key=lambda c: c["gpu"]["median_ms"])
+            best_min = min(c["gpu"]["min_ms"] for c in cases)
+            ratio = d["gpu"]["median_ms"] / best["gpu"]["median_ms"]
+            ratio_min = d["gpu"]["min_ms"] / best_min
+            worst = max(worst, min(ratio, ratio_min))
+            print(f"| {scene} {camera} | {d['objects']} | {d['gpu']['median_ms']:.2f} | {best['gpu']['median_ms']:.2f} ({describe(best)}) "
+                  f"| {ratio:.2f} | {ratio_min:.2f} |")
+    print(f"\nWorst view, by the better of the two measures: {worst:.2f}x the fastest.")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
