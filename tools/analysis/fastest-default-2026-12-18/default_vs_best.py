@@ -28,8 +28,8 @@ def main(paths):
     if not paths:
         print(__doc__.strip().splitlines()[-1].strip(), file=sys.stderr)
         return 1
-    print("| view | objects | default median ms | fastest median ms (configuration) | default / fastest | by min frame |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| view | objects | default median ms | fastest median ms (configuration) | default / fastest | by min frame | work / fastest's |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     worst = 0.0
     for path in paths:
         views = {}
@@ -45,8 +45,11 @@ def main(paths):
             ratio = d["gpu"]["median_ms"] / best["gpu"]["median_ms"]
             ratio_min = d["gpu"]["min_ms"] / best_min
             worst = max(worst, min(ratio, ratio_min))
+            # Machine-independent: SDF + bound evaluations + BVH nodes per pixel, default over fastest.
+            work = lambda c: sum(c["counters"][k] for k in ("sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"))
+            work_ratio = work(d) / work(best) if work(best) > 0 else float("nan")
             print(f"| {scene} {camera} | {d['objects']} | {d['gpu']['median_ms']:.2f} | {best['gpu']['median_ms']:.2f} ({describe(best)}) "
-                  f"| {ratio:.2f} | {ratio_min:.2f} |")
+                  f"| {ratio:.2f} | {ratio_min:.2f} | {work_ratio:.2f} |")
     print(f"\nWorst view, by the better of the two measures: {worst:.2f}x the fastest.")
     return 0
 
