@@ -197,7 +197,7 @@ def check_results(path):
     run = {k: c.string(raw_run, k, "run") for k in
            ("suite", "command", "device", "driver", "vulkan_api", "hart_version", "hart_commit", "date")}
     run["cpu_count"] = c.integer(raw_run, "cpu_count", "run", 0)
-    for k in ("frames_per_case", "warmup_frames"):
+    for k in ("frames_per_case", "min_frames_per_case", "warmup_frames"):
         if k in raw_run:
             run[k] = c.integer(raw_run, k, "run", 0)
     if "seconds_per_case" in raw_run:
@@ -552,11 +552,14 @@ def write_report(run, cases, ref, plots):
     lines = ["# hart bench report", ""]
     timing = (f"{run['frames_per_case']} frames" if run.get("frames_per_case") else
               f"{run['seconds_per_case']:g} s" if "seconds_per_case" in run else "as recorded per case")
+    min_frames = f" and at least {run['min_frames_per_case']} frames" if run.get("min_frames_per_case") and \
+        not run.get("frames_per_case") else ""
     meta = [("suite", run["suite"]), ("device", run["device"]), ("driver", run["driver"]),
             ("Vulkan", run["vulkan_api"]), ("CPUs", run["cpu_count"]), ("date", run["date"]),
             ("commit", f"hart {run['hart_version']} ({run['hart_commit']})"),
             ("command", f"`{run['command'].replace('`', '')}`"),
-            ("per case", f"{timing} timed" + (f" after {run['warmup_frames']} warm-up frames" if "warmup_frames" in run else ""))]
+            ("per case", f"{timing}{min_frames} timed" +
+             (f" after {run['warmup_frames']} warm-up frames" if "warmup_frames" in run else ""))]
     lines += table(["run", ""], meta)
     lines += ["", "Times are GPU milliseconds between timestamp queries around the draw, over the timed frames; "
               "the trimmed mean drops 5% at each end (the paper's statistic). Counters come from a separate, untimed "

@@ -119,7 +119,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
     const Clock::time_point start = Clock::now();
-    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
+    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.size() < o.minFrames || secondsSince(start) < o.seconds)) {
         stopIfInterrupted();
         const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
         r.gpuMs.push_back(f.gpuMs);
@@ -146,7 +146,10 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
     bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
     CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kBenchMinSeconds, kBenchMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
-    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kBenchMaxFrames))->excludes(seconds);
+    CLI::Option* frames = bench->add_option("--frames", o.frames, "Exactly this many timed frames per case (instead of --seconds)")
+                              ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(seconds);
+    bench->add_option("--min-frames", o.minFrames, "With --seconds: time at least this many frames per case (default 10)")
+        ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(frames);
     bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup));
     bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
@@ -239,8 +242,9 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"hart_version", HART_VERSION},
                              {"hart_commit", gitCommit()},
                              {"date", utcNow()},
-                             {"seconds_per_case", o.frames ? 0.0 : o.seconds},
-                             {"frames_per_case", o.frames},
+                             {"seconds_per_case", settings.frames ? 0.0 : settings.seconds},
+                             {"min_frames_per_case", settings.frames ? 0u : settings.minFrames},
+                             {"frames_per_case", settings.frames},
                              {"warmup_frames", settings.warmup},
                              {"settings", benchSettingsJson(settings)}};
     if (!resumedRun.is_null()) {

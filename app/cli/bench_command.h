@@ -10,12 +10,17 @@
 
 namespace hart {
 
+// Timed frames every case gets at least, past --seconds if need be: p5 and p95 of fewer frames
+// are the extremes, not percentiles.
+inline constexpr unsigned kBenchDefaultMinFrames = 10;
+
 struct BenchCommandOptions {
     std::string suite;
     std::vector<std::string> scenes;
     std::string configs;
     double seconds = 2.0;   // timed seconds per case (wall clock), unless frames is set
-    unsigned frames = 0;    // exact timed frame count; 0: use seconds
+    unsigned minFrames = kBenchDefaultMinFrames; // with seconds: timing goes on until this many frames
+    unsigned frames = 0;    // exact timed frame count; 0: use seconds (and minFrames)
     unsigned warmup = 3;    // untimed frames first: the first pays for the shader JIT
     unsigned width = 0;
     unsigned height = 0;

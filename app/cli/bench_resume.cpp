@@ -41,15 +41,17 @@ public:
         return out;
     }
 
-    // A whole number in [0, max] (0: the option was not given).
-    unsigned count(const char* name, unsigned max) const {
+    // A whole number in [min, max] (for most, 0: the option was not given).
+    unsigned count(const char* name, unsigned max, unsigned min = 0) const {
         const nlohmann::json& v = field(name);
         if (!v.is_number()) bad(name, std::string("expected a number, got ") + v.type_name());
-        if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max) {
-            bad(name, "expected a whole number from 0 to " + std::to_string(max) + ", got " + v.dump());
+        if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max || v.get<std::uint64_t>() < min) {
+            bad(name, "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + v.dump());
         }
         return v.get<unsigned>();
     }
+
+    bool has(const char* name) const { return settings.contains(name); }
 
     double number(const char* name, double min, double max) const {
         const nlohmann::json& v = field(name);
@@ -87,7 +89,8 @@ void badResume(const std::filesystem::path& file, const std::string& what) {
 nlohmann::json benchSettingsJson(const BenchCommandOptions& o) {
     std::vector<std::string> scenes;
     for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
-    return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"frames", o.frames},
+    return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"min_frames", o.minFrames},
+            {"frames", o.frames},
             {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"device", o.device}, {"validation", o.validation}};
 }
 
@@ -114,6 +117,8 @@ nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOpti
     settings.scenes = read.texts("scenes");
     settings.configs = read.text("configs");
     settings.seconds = read.number("seconds", kBenchMinSeconds, kBenchMaxSeconds);
+    // A run of a hart from before --min-frames resumes with its default, as that run would now.
+    settings.minFrames = read.has("min_frames") ? read.count("min_frames", kBenchMaxFrames, 1) : kBenchDefaultMinFrames;
     settings.frames = read.count("frames", kBenchMaxFrames);
     settings.warmup = read.count("warmup", kBenchMaxWarmup);
     settings.width = read.count("width", kMaxImageSide);

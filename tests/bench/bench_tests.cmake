@@ -54,6 +54,24 @@ add_test(NAME bench.quick.both_paths.results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-quick-paths
                  --frames 1 --suite quick --paths fragment,compute)
 set_tests_properties(bench.quick.both_paths.results PROPERTIES FIXTURES_REQUIRED bench_quick_paths)
+# --seconds far too short for many frames: every case is timed on until it has --min-frames (by
+# default 10, here more than 0.01 s of 64x64 frames holds), and the run records it for --resume.
+foreach(min_frames IN ITEMS default 40)
+  set(min_frames_flag "")
+  set(expected_min_frames 10)
+  if(NOT min_frames STREQUAL "default")
+    set(min_frames_flag "|--min-frames|${min_frames}")
+    set(expected_min_frames ${min_frames})
+  endif()
+  hart_add_bench_test(quick.min_frames_${min_frames} CLEAN_DIR ${bench_out}/bench-min-frames-${min_frames}
+    ARGS "bench|--suite|quick|--seconds|0.01${min_frames_flag}|--warmup|0|--out|${bench_out}/bench-min-frames-${min_frames}"
+    TIMEOUT 120)
+  set_tests_properties(bench.quick.min_frames_${min_frames} PROPERTIES FIXTURES_SETUP bench_min_frames_${min_frames})
+  add_test(NAME bench.quick.min_frames_${min_frames}.results
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py
+                   ${bench_out}/bench-min-frames-${min_frames} --min-frames ${expected_min_frames} --suite quick)
+  set_tests_properties(bench.quick.min_frames_${min_frames}.results PROPERTIES FIXTURES_REQUIRED bench_min_frames_${min_frames})
+endforeach()
 
 # --compare: counters that match pass, a changed counter fails with status 3, time never fails.
 set(compared "[1-9][0-9]* case.s. compared")
@@ -140,6 +158,14 @@ hart_add_bench_test(refused.seconds_inf CLEAN_DIR ${refused}/seconds_inf
 hart_add_bench_test(refused.frames_and_seconds CLEAN_DIR ${refused}/frames_and_seconds
   ARGS "bench|--suite|quick|--frames|2|--seconds|1|--out|${refused}/frames_and_seconds" STATUS 2 ONE_LINE ON
   STDERR "--seconds excludes --frames" ABSENT ${refused}/frames_and_seconds)
+# --frames is exact, so a minimum beside it would be ignored or contradict it.
+hart_add_bench_test(refused.frames_and_min_frames CLEAN_DIR ${refused}/frames_and_min_frames
+  ARGS "bench|--suite|quick|--frames|2|--min-frames|5|--out|${refused}/frames_and_min_frames" STATUS 2 ONE_LINE ON
+  STDERR "--frames excludes --min-frames" ABSENT ${refused}/frames_and_min_frames)
+hart_add_bench_test(refused.min_frames_zero CLEAN_DIR ${refused}/min_frames_zero
+  ARGS "bench|--suite|quick|--min-frames|0|--out|${refused}/min_frames_zero" STATUS 2 ONE_LINE ON
+  STDERR "--min-frames" ABSENT ${refused}/min_frames_zero)
+
 
 # --resume: a malformed results.json is one line naming the file and the field, as --compare's;
 # settings it holds that the command line would refuse are refused naming it, not a flag.

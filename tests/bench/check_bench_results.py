@@ -4,7 +4,10 @@ frame is positive and finite, each case's image and heatmap exist as PNGs, and r
 the documented columns, every counter as a column under its results.json name, and one row per
 case that agrees with results.json. Prints every problem and exits 1 if there is one.
 
-    check_bench_results.py OUT_DIR --frames N [--suite NAME]
+    check_bench_results.py OUT_DIR (--frames N | --min-frames N) [--suite NAME]
+
+--frames N: the run was asked for exactly N frames per case; --min-frames N: for seconds per case
+and at least N frames, which every case must have (and run.settings.min_frames must say).
 """
 import argparse
 import csv
@@ -14,7 +17,7 @@ import sys
 from pathlib import Path
 
 RUN_FIELDS = ["suite", "command", "device", "driver", "vulkan_api", "cpu_count", "hart_version", "hart_commit",
-              "date", "seconds_per_case", "frames_per_case", "warmup_frames"]
+              "date", "seconds_per_case", "min_frames_per_case", "frames_per_case", "warmup_frames"]
 CASE_FIELDS = ["id", "scene", "camera", "bounds", "bvh", "traversal", "path", "width", "height", "objects", "warmup_frames",
                "gpu", "wall", "gpu_frame_ms", "wall_frame_ms", "counters", "bounds_ms", "image", "heatmap"]
 STATISTICS = ["frames", "median_ms", "trimmed_mean_ms", "mean_ms", "p5_ms", "p95_ms", "min_ms", "max_ms"]
@@ -35,8 +38,11 @@ def positive_finite(value):
     return is_number(value) and math.isfinite(value) and value > 0
 
 
-def check_case(case, index, frames, out_dir, problems):
+def check_case(case, index, frames, at_least, out_dir, problems):
+    """frames: the exact frame count every case must have, or with at_least its minimum."""
     where = f"cases[{index}] ({case.get('id', '?')})"
+    if at_least and isinstance(case.get("gpu", {}).get("frames"), int) and case["gpu"]["frames"] >= frames:
+        frames = case["gpu"]["frames"]  # the count it has, which the checks below hold the rest to
     for field in CASE_FIELDS:
         if field not in case:
             problems.append(f"{where}: field {field} missing")
@@ -46,7 +52,8 @@ def check_case(case, index, frames, out_dir, problems):
             if not positive_finite(stats.get(field)):
                 problems.append(f"{where}: {section}.{field} is {stats.get(field)!r}, expected positive and finite")
         if stats.get("frames") != frames:
-            problems.append(f"{where}: {section}.frames is {stats.get('frames')!r}, expected {frames}")
+            expected = f"at least {frames}" if at_least else frames
+            problems.append(f"{where}: {section}.frames is {stats.get('frames')!r}, expected {expected}")
         if all(positive_finite(stats.get(f)) for f in ("min_ms", "median_ms", "max_ms")) and \
                 not stats["min_ms"] <= stats["median_ms"] <= stats["max_ms"]:
             problems.append(f"{where}: {section} min_ms <= median_ms <= max_ms does not hold")
@@ -113,7 +120,9 @@ def check_csv(path, cases, problems):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out_dir", type=Path)
-    parser.add_argument("--frames", type=int, required=True, help="timed frames per case the run was asked for")
+    count = parser.add_mutually_exclusive_group(required=True)
+    count.add_argument("--frames", type=int, help="timed frames per case the run was asked for (--frames)")
+    count.add_argument("--min-frames", type=int, help="timed frames per case at least (a run of --seconds and --min-frames)")
     parser.add_argument("--suite", help="the suite the run should record")
     parser.add_argument("--paths", default="fragment",
                         help="comma-separated trace paths every configuration must have run on, each once")
@@ -127,8 +136,14 @@ def main():
             problems.append(f"run: field {field} missing")
     if args.suite and run.get("suite") != args.suite:
         problems.append(f"run.suite is {run.get('suite')!r}, expected {args.suite!r}")
-    if run.get("frames_per_case") != args.frames:
-        problems.append(f"run.frames_per_case is {run.get('frames_per_case')!r}, expected {args.frames}")
+    at_least = args.min_frames is not None
+    frames = args.min_frames if at_least else args.frames
+    # frames_per_case is 0 for a run timed by seconds, min_frames_per_case 0 for one of exact frames.
+    for field, expected in (("frames_per_case", 0 if at_least else frames), ("min_frames_per_case", frames if at_least else 0)):
+        if run.get(field) != expected:
+            problems.append(f"run.{field} is {run.get(field)!r}, expected {expected}")
+    if at_least and run.get("settings", {}).get("min_frames") != frames:
+        problems.append(f"run.settings.min_frames is {run.get('settings', {}).get('min_frames')!r}, expected {frames}")
     cases = results.get("cases", [])
     if not cases:
         problems.append("results.json has no cases")
@@ -136,7 +151,7 @@ def main():
     if len(set(ids)) != len(ids):
         problems.append(f"case ids are not unique: {ids}")
     for index, case in enumerate(cases):
-        check_case(case, index, args.frames, args.out_dir, problems)
+        check_case(case, index, frames, at_least, args.out_dir, problems)
     paths = args.paths.split(",")
     configurations = {}
     for case in cases:
@@ -151,7 +166,8 @@ def main():
         print(f"{args.out_dir}: {problem}", file=sys.stderr)
     if problems:
         sys.exit(1)
-    print(f"{args.out_dir}: {len(cases)} case(s), every field present, {args.frames} positive finite frame(s) each")
+    print(f"{args.out_dir}: {len(cases)} case(s), every field present, {'at least ' if at_least else ''}{frames} positive "
+          "finite frame(s) each")
 
 
 if __name__ == "__main__":
