@@ -174,6 +174,7 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
         ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare);
     bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
         ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare);
+    bench->add_flag("--verbose", o.verbose, "With --compare: every counter of every case, not only those that moved")->needs(compare);
 }
 
 namespace {
@@ -196,12 +197,13 @@ BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resum
 
 // --compare after a run: every case of the folder, the finished ones first.
 int compareWithOld(const std::optional<BenchResultsFile>& oldRun, const FinishedCases& finished, const std::vector<BenchRecord>& records,
-                   const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance) {
+                   const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance, bool verbose) {
     if (!oldRun) return 0;
     nlohmann::json cases = nlohmann::json::array();
     for (const nlohmann::json& c : finished.cases) cases.push_back(c);
     for (const BenchRecord& r : records) cases.push_back(toJson(r));
-    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
+    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance,
+                            verbose);
 }
 
 } // namespace
@@ -210,7 +212,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     // Read the old file first: a typo in its name should not cost a whole run.
     const std::optional<BenchResultsFile> oldRun = o.compare.empty() ? std::nullopt : std::optional(loadBenchResults(o.compare));
     const BenchCompareTolerance tolerance{.relative = o.counterTolerance / 100.0, .pixels = o.hitTolerance};
-    if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance);
+    if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance, o.verbose);
 
     // A resumed run takes every setting from the interrupted run's results.json.
     BenchCommandOptions settings = o;
@@ -227,7 +229,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         std::count_if(plan.cases.begin(), plan.cases.end(), [&](const BenchCase& c) { return !done.count(c.id(plan.scenes)); }));
     if (!o.resume.empty() && remaining == 0) {
         std::fprintf(stderr, "hart bench: all %zu case(s) in %s were already done; nothing to run\n", plan.cases.size(), outDir.string().c_str());
-        return compareWithOld(oldRun, finished, {}, outDir, tolerance);
+        return compareWithOld(oldRun, finished, {}, outDir, tolerance, o.verbose);
     }
 
     GpuContext gpu({.deviceSelector = settings.device, .validation = settings.validation});
@@ -285,7 +287,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                      plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return 1;
     }
-    return compareWithOld(oldRun, finished, records, outDir, tolerance);
+    return compareWithOld(oldRun, finished, records, outDir, tolerance, o.verbose);
 }
 
 } // namespace hart

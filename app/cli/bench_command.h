@@ -31,6 +31,7 @@ struct BenchCommandOptions {
     std::string against;           // a results.json to compare instead of running anything
     double counterTolerance = 0.1; // percent a per-pixel counter may change before it fails
     unsigned hitTolerance = 8;     // pixels a pixel count (hit_pixels, ...) may change before it fails
+    bool verbose = false;          // --compare: every counter of every case, not only those that moved
     std::string resume;            // an interrupted run's folder: run its remaining cases with its settings
 };
 

@@ -160,10 +160,11 @@ BenchComparison compareBenchResults(const BenchResultsFile& oldRun, const BenchR
     return out;
 }
 
-std::string formatComparison(const BenchComparison& comparison, const BenchCompareTolerance& tolerance) {
+std::string formatComparison(const BenchComparison& comparison, const BenchCompareTolerance& tolerance, bool verbose) {
     std::string text;
     double logRatioSum = 0.0;
     std::size_t timed = 0;
+    std::set<std::string> unpinnedAnywhere; // quiet: the counters some case's old record lacks, named once
     for (const CaseComparison& c : comparison.cases) {
         text += c.id + ": time new/old " + (c.timeRatio ? printed("%.3f", *c.timeRatio) : std::string("n/a (a file without gpu.median_ms)")) + "\n";
         if (c.timeRatio && *c.timeRatio > 0.0) {
@@ -172,10 +173,19 @@ std::string formatComparison(const BenchComparison& comparison, const BenchCompa
         }
         std::string unpinned; // counters the old file lacks (a counters-only file, an older hart): one line
         for (const CounterChange& change : c.counters) {
-            if (change.oldValue) text += changeLine(change);
-            else unpinned += (unpinned.empty() ? "" : ", ") + change.name;
+            if (!change.oldValue) {
+                unpinned += (unpinned.empty() ? "" : ", ") + change.name;
+                unpinnedAnywhere.insert(change.name);
+            } else if (verbose || !change.newValue || *change.newValue != *change.oldValue) {
+                text += changeLine(change);
+            }
         }
-        if (!unpinned.empty()) text += "    not in the old file: " + unpinned + "\n";
+        if (verbose && !unpinned.empty()) text += "    not in the old file: " + unpinned + "\n";
+    }
+    if (!verbose && !unpinnedAnywhere.empty()) {
+        std::string names;
+        for (const std::string& name : unpinnedAnywhere) names += (names.empty() ? "" : ", ") + name;
+        text += "not in the old file, so not compared: " + names + "\n";
     }
     for (const std::string& id : comparison.onlyOld) text += "only in old: " + id + "\n";
     for (const std::string& id : comparison.onlyNew) text += "only in new: " + id + "\n";
@@ -190,10 +200,11 @@ std::string formatComparison(const BenchComparison& comparison, const BenchCompa
     return text;
 }
 
-int reportComparison(const BenchResultsFile& oldRun, const BenchResultsFile& newRun, const BenchCompareTolerance& tolerance) {
+int reportComparison(const BenchResultsFile& oldRun, const BenchResultsFile& newRun, const BenchCompareTolerance& tolerance,
+                     bool verbose) {
     const BenchComparison comparison = compareBenchResults(oldRun, newRun, tolerance);
     std::printf("hart bench: comparing %s (new) with %s (old)\n%s", newRun.source.c_str(), oldRun.source.c_str(),
-                formatComparison(comparison, tolerance).c_str());
+                formatComparison(comparison, tolerance, verbose).c_str());
     std::fflush(stdout);
     if (comparison.cases.empty()) {
         std::fprintf(stderr, "hart: no case in common between %s (%zu case(s)) and %s (%zu case(s)): nothing was compared\n",

@@ -62,12 +62,15 @@ struct BenchComparison {
 BenchComparison compareBenchResults(const BenchResultsFile& oldRun, const BenchResultsFile& newRun,
                                     const BenchCompareTolerance& tolerance);
 
-// The report `hart bench --compare` prints: a block per case, then cases in one file only, then a summary.
-std::string formatComparison(const BenchComparison& comparison, const BenchCompareTolerance& tolerance);
+// The report `hart bench --compare` prints: per case its time ratio line and the counters that
+// moved (verbose: every counter, moved or not, and per case those the old file lacks), then cases
+// in one file only, the geometric mean of the ratios and the summary line.
+std::string formatComparison(const BenchComparison& comparison, const BenchCompareTolerance& tolerance, bool verbose = false);
 
 // Prints the report on stdout; with regressions, one line "hart: N counter regression(s) ..." on
 // stderr and returns 3 (the exit status). With no case in both files nothing was checked, which
 // must not pass for a match: one line "hart: no case ... in common" and 1. Else 0.
-int reportComparison(const BenchResultsFile& oldRun, const BenchResultsFile& newRun, const BenchCompareTolerance& tolerance);
+int reportComparison(const BenchResultsFile& oldRun, const BenchResultsFile& newRun, const BenchCompareTolerance& tolerance,
+                     bool verbose = false);
 
 } // namespace hart

@@ -14,7 +14,7 @@ set(HART_PINNED_COUNTERS ${CMAKE_CURRENT_SOURCE_DIR}/pinned/paper_counters.json)
 # Adds test bench.NAME: run_cli.cmake with hart ARGS ('|'-separated) and its other options, run in
 # DIR (default: the build folder).
 function(hart_add_bench_test name)
-  set(options ARGS STATUS STDERR PREFIX ONE_LINE ABSENT STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
+  set(options ARGS STATUS STDERR PREFIX ONE_LINE ABSENT STDOUT NOT_STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "${options};EDIT;FIXTURE;TIMEOUT;DIR" "")
   set(defines "")
   foreach(option ${options})
@@ -92,6 +92,19 @@ hart_add_bench_test(compare.hits_beyond_tolerance FIXTURE bench_quick
   EDIT hits_plus_9.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 9
   ARGS "bench|--compare|${edited_dir}/hits_plus_9.json|--against|${quick_results}" STATUS 3 ONE_LINE ON
   STDERR "hart: 1 counter regression(s) beyond tolerance")
+# Without --verbose only what changed: the moved counter, not the ones that stayed; with it, every
+# counter of every case, "+0 (+0.000%)" included. The summary line is the same.
+hart_add_bench_test(compare.quiet FIXTURE bench_quick
+  EDIT hits_plus_3.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 3
+  ARGS "bench|--compare|${edited_dir}/hits_plus_3.json|--against|${quick_results}"
+  STDOUT "time new/old [0-9.]+.    hit_pixels +[0-9]+ -> +[0-9]+  -3 .*${compared}, 0 counter regression"
+  NOT_STDOUT "sdf_evals_per_pixel|[+]0 [(][+]0.000%[)]")
+hart_add_bench_test(compare.verbose FIXTURE bench_quick
+  EDIT hits_plus_3_verbose.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 3
+  ARGS "bench|--compare|${edited_dir}/hits_plus_3_verbose.json|--against|${quick_results}|--verbose"
+  STDOUT "    hit_pixels +[0-9]+ -> +[0-9]+  -3 .*    sdf_evals_per_pixel +[0-9.e+-]+ -> +[0-9.e+-]+  [+]0 [(][+]0.000%[)].*${compared}, 0 counter regression")
+hart_add_bench_test(compare.verbose_needs_compare
+  ARGS "bench|--suite|quick|--verbose" STATUS 2 ONE_LINE ON STDERR "--verbose requires --compare")
 hart_add_bench_test(compare.hit_tolerance_option FIXTURE bench_quick
   EDIT hits_plus_9_allowed.json EDIT_FIELD "cases|0|counters|hit_pixels" EDIT_ADD 9
   ARGS "bench|--compare|${edited_dir}/hits_plus_9_allowed.json|--against|${quick_results}|--hit-tolerance|9"

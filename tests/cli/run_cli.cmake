@@ -8,6 +8,7 @@
 #   -DABSENT=path          must not exist after the run (a refused run writes nothing)
 #   -DONE_LINE=ON          ... and it is the only line on stderr (nothing was run)
 #   -DSTDOUT=regex         stdout must match
+#   -DNOT_STDOUT=regex     stdout must not match
 #   -DCLEAN_DIR=dir        removed before the run
 #   -DEDIT_FROM=a.json -DEDIT_TO=b.json -DEDIT_FIELD=cases|0|counters|hit_pixels with one of
 #   -DEDIT_ADD=N (an integer field plus N), -DEDIT_VALUE=json (replace), -DEDIT_REMOVE=ON (delete)
@@ -67,6 +68,9 @@ if(ABSENT AND EXISTS "${ABSENT}")
 endif()
 if(NOT "${STDOUT}" STREQUAL "" AND NOT stdout MATCHES "${STDOUT}")
   string(APPEND failures "\n  stdout does not match: ${STDOUT}")
+endif()
+if(NOT "${NOT_STDOUT}" STREQUAL "" AND stdout MATCHES "${NOT_STDOUT}")
+  string(APPEND failures "\n  stdout matches what it should not: ${NOT_STDOUT}")
 endif()
 
 if(failures)

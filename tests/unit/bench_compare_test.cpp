@@ -140,8 +140,8 @@ TEST(BenchCompare, ACountersOnlyFileHasNoTimeRatio) {
     EXPECT_EQ(c.regressions(), 0u);
 }
 
-TEST(BenchCompare, TheReportShowsEachChangeAbsoluteAndInPercent) {
-    const std::string text = formatComparison(withCounter("hit_pixels", 848), {});
+TEST(BenchCompare, TheVerboseReportShowsEachCounterAbsoluteAndInPercent) {
+    const std::string text = formatComparison(withCounter("hit_pixels", 848), {}, true);
     EXPECT_NE(text.find("link: time new/old 1.000\n"), std::string::npos) << text;
     // 839 -> 848: +9 pixels, 9 / 839 = +1.073%.
     EXPECT_NE(text.find("    hit_pixels                           839 ->            848  +9 (+1.073%)  BEYOND TOLERANCE\n"),
@@ -152,14 +152,56 @@ TEST(BenchCompare, TheReportShowsEachChangeAbsoluteAndInPercent) {
               std::string::npos) << text;
 }
 
-TEST(BenchCompare, TheReportNamesCountersTheOldFileLacksOnOneLine) {
+// Without --verbose: the time ratio of every case, and of the counters only those that moved.
+TEST(BenchCompare, TheReportShowsOnlyTheCountersThatMoved) {
+    const std::string text = formatComparison(withCounter("hit_pixels", 848), {});
+    const std::string expected =
+        "link: time new/old 1.000\n"
+        "    hit_pixels                           839 ->            848  +9 (+1.073%)  BEYOND TOLERANCE\n"
+        "time new/old: geometric mean 1.000 over 1 case(s) (reported, never a failure)\n"
+        "1 case(s) compared, 1 counter regression(s) beyond tolerance (0.1% relative, pixel counts +-8), "
+        "0 case(s) only in old, 0 only in new\n";
+    EXPECT_EQ(text, expected);
+    // A move within tolerance is shown too, without the verdict.
+    EXPECT_NE(formatComparison(withCounter("sdf_evals_per_pixel", 10.005), {})
+                  .find("\n    sdf_evals_per_pixel                   10 ->         10.005  +0.005 (+0.050%)\n"),
+              std::string::npos);
+}
+
+TEST(BenchCompare, NothingMovedIsTheTimeRatiosAndTheSummary) {
+    const BenchResultsFile run = results("run.json", {benchCase("a", 1.0, linkCounters()), benchCase("b", 2.0, linkCounters())});
+    EXPECT_EQ(formatComparison(compareBenchResults(run, run, {}), {}),
+              "a: time new/old 1.000\n"
+              "b: time new/old 1.000\n"
+              "time new/old: geometric mean 1.000 over 2 case(s) (reported, never a failure)\n"
+              "2 case(s) compared, 0 counter regression(s) beyond tolerance (0.1% relative, pixel counts +-8), "
+              "0 case(s) only in old, 0 only in new\n");
+}
+
+TEST(BenchCompare, TheVerboseReportNamesCountersTheOldFileLacksOnOneLinePerCase) {
     const BenchResultsFile pinned = results("pinned.json", {{{"id", "link"}, {"counters", {{"hit_pixels", 839}}}}});
-    const std::string text = formatComparison(compareBenchResults(pinned, results("new.json", {benchCase("link", 1.0, linkCounters())}), {}), {});
+    const std::string text =
+        formatComparison(compareBenchResults(pinned, results("new.json", {benchCase("link", 1.0, linkCounters())}), {}), {}, true);
     EXPECT_NE(text.find("link: time new/old n/a (a file without gpu.median_ms)\n"), std::string::npos) << text;
     EXPECT_NE(text.find("    not in the old file: bound_evals_per_pixel, hit_ratio, miss_pixels, pixels, sdf_evals_per_pixel, "
                         "steps_per_pixel\n"),
               std::string::npos) << text;
     EXPECT_EQ(text.find("    pixels "), std::string::npos) << text;
+}
+
+// A counters-only file pins a few counters of many cases: the rest are named once for the run.
+TEST(BenchCompare, TheReportNamesCountersTheOldFileLacksOnceForAllCases) {
+    const BenchResultsFile pinned =
+        results("pinned.json", {{{"id", "a"}, {"counters", {{"hit_pixels", 839}}}}, {{"id", "b"}, {"counters", {{"hit_pixels", 839}}}}});
+    const std::string text = formatComparison(
+        compareBenchResults(pinned, results("new.json", {benchCase("a", 1.0, linkCounters()), benchCase("b", 1.0, linkCounters())}), {}), {});
+    EXPECT_EQ(text,
+              "a: time new/old n/a (a file without gpu.median_ms)\n"
+              "b: time new/old n/a (a file without gpu.median_ms)\n"
+              "not in the old file, so not compared: bound_evals_per_pixel, hit_ratio, miss_pixels, pixels, sdf_evals_per_pixel, "
+              "steps_per_pixel\n"
+              "2 case(s) compared, 0 counter regression(s) beyond tolerance (0.1% relative, pixel counts +-8), "
+              "0 case(s) only in old, 0 only in new\n");
 }
 
 TEST(BenchCompare, TheReportListsCasesInOneFileOnly) {
