@@ -9,10 +9,9 @@
 #include <ctime>
 #include <thread>
 
-#include <unistd.h>
-
 #include "cli/bench_compare.h"
 #include "cli/bench_plan.h"
+#include "cli/bench_progress.h"
 #include "cli/bench_resume.h"
 #include "measure/bench_results.h"
 #include "util/build_info.h"
@@ -48,31 +47,8 @@ std::string utcNow() {
     return buffer;
 }
 
-// One line per case; on a terminal it rewrites itself and estimates the time left.
-class Progress {
-public:
-    explicit Progress(std::size_t caseCount) : total(caseCount), terminal(::isatty(STDERR_FILENO) != 0) {}
-
-    void caseDone(std::size_t done, const std::string& id, double medianMs) const {
-        const double elapsed = secondsSince(start);
-        const double remaining = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
-        if (terminal) {
-            std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %.2f ms  elapsed %.0f s, about %.0f s left", done, total, id.c_str(),
-                         medianMs, elapsed, remaining);
-            if (done == total) std::fprintf(stderr, "\n");
-        } else {
-            std::fprintf(stderr, "hart bench: [%zu/%zu] %s median %.3f ms (%.0f s elapsed)\n", done, total, id.c_str(), medianMs, elapsed);
-        }
-    }
-
-private:
-    std::size_t total;
-    bool terminal;
-    Clock::time_point start = Clock::now();
-};
-
 BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
-                    const std::filesystem::path& outDir) {
+                    const std::filesystem::path& outDir, BenchProgress& progress) {
     AccelerationOptions acceleration;
     if (c.bounds == "auto") acceleration.autoBounds = true;
     else if (c.bounds != "scene") acceleration.bounds = parseOption<BoundKind>(c.bounds, "--configs bounds");
@@ -117,18 +93,22 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     const TracePath path = parseOption<TracePath>(c.path, "--configs path");
     const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
+    progress.phase("warming up");
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
+    progress.phase("timing");
     const Clock::time_point start = Clock::now();
     while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.size() < o.minFrames || secondsSince(start) < o.seconds)) {
         stopIfInterrupted();
         const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
         r.gpuMs.push_back(f.gpuMs);
         r.wallMs.push_back(f.wallMs);
+        progress.timedFrame(r.gpuMs.size());
     }
     r.gpu = frameStatistics(r.gpuMs);
     r.wall = frameStatistics(r.wallMs);
 
     // The counting pass: never timed, so counters cannot perturb the frames above.
+    progress.phase("counting");
     const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal, .path = path});
     r.cost = summarizeCosts(counted.costs, c.width);
     r.image = "images/" + r.id + ".png";
@@ -255,22 +235,25 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     }
     std::vector<BenchRecord> records;
     std::size_t onDisk = finished.cases.size(); // cases results.json holds: what a resume keeps
-    const Progress progress(plan.cases.size());
+    BenchProgress progress(plan.cases.size(), finished.cases.size(),
+                           {.seconds = settings.seconds, .minFrames = settings.minFrames, .frames = settings.frames});
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     try {
         for (const BenchCase& c : plan.cases) {
             if (done.count(c.id(plan.scenes))) continue;
             stopIfInterrupted();
-            records.push_back(runCase(gpu, plan, c, settings, outDir));
+            progress.startCase(c.id(plan.scenes));
+            records.push_back(runCase(gpu, plan, c, settings, outDir, progress));
             if (gpu.validationMessages() > 0) {
                 throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
             }
             writeBenchResults(outDir, run, finished, records);
             onDisk = finished.cases.size() + records.size();
-            progress.caseDone(finished.cases.size() + records.size(), records.back().id, records.back().gpu.median);
+            progress.finishCase(records.back());
         }
     } catch (const Interrupted&) {
+        progress.clear();
         // Before the first case of a fresh run there is no results.json, so nothing to resume.
         if (onDisk == 0 && o.resume.empty()) {
             std::fprintf(stderr, "hart: interrupted before the first of %zu cases finished; nothing was written to %s\n", plan.cases.size(),
@@ -282,6 +265,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         return kBenchInterruptedStatus;
     } catch (const std::exception& e) {
         // A case failed (a lost device, a validation message, ...): the finished ones are on disk.
+        progress.clear();
         if (onDisk == 0 && o.resume.empty()) throw; // nothing to resume: the plain error
         std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(), onDisk,
                      plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());

@@ -1,6 +1,7 @@
 #include "measure/frame_statistics.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 #include <vector>
 
@@ -34,6 +35,12 @@ FrameStatistics frameStatistics(std::span<const double> times) {
     s.max = sorted.back();
     s.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
     return s;
+}
+
+std::string formatMs(double ms) {
+    char text[32];
+    std::snprintf(text, sizeof text, ms >= 100.0 ? "%.1f" : ms >= 10.0 ? "%.2f" : "%.3f", ms);
+    return text;
 }
 
 } // namespace hart

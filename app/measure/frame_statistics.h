@@ -2,6 +2,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 
 namespace hart {
 
@@ -18,5 +19,9 @@ struct FrameStatistics {
 
 // The paper sorts the frame times and removes floor(5% of n) from each end before averaging.
 FrameStatistics frameStatistics(std::span<const double> times);
+
+// Milliseconds as hart bench prints them, the same as tools/bench_report.py's tables: three
+// decimals below 10 ms, two below 100, one above (0.412, 12.34, 123.4).
+std::string formatMs(double ms);
 
 } // namespace hart

@@ -73,6 +73,16 @@ foreach(min_frames IN ITEMS default 40)
   set_tests_properties(bench.quick.min_frames_${min_frames}.results PROPERTIES FIXTURES_REQUIRED bench_min_frames_${min_frames})
 endforeach()
 
+# What a run prints as it goes (bench_output_test.py): a line per finished case that stays, plain
+# lines when stderr is not a terminal, a status line rewritten in place when it is, and every case
+# timed for at least 10 frames.
+foreach(test IN ITEMS plain terminal)
+  add_test(NAME bench.output.${test}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_output_test.py ${test} --hart $<TARGET_FILE:hart>
+                   --work ${bench_out}/bench-output-${test})
+  set_tests_properties(bench.output.${test} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 180)
+endforeach()
+
 # --compare: counters that match pass, a changed counter fails with status 3, time never fails.
 set(compared "[1-9][0-9]* case.s. compared")
 hart_add_bench_test(compare.itself FIXTURE bench_quick

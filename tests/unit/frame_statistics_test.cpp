@@ -50,5 +50,13 @@ TEST(FrameStatistics, EmptyRunIsAllZero) {
     EXPECT_DOUBLE_EQ(s.median, 0.0);
 }
 
+TEST(FrameStatistics, MillisecondsArePrintedWithThreeOrFourDigits) {
+    EXPECT_EQ(formatMs(0.41249), "0.412");
+    EXPECT_EQ(formatMs(9.9994), "9.999");
+    EXPECT_EQ(formatMs(12.346), "12.35");
+    EXPECT_EQ(formatMs(123.46), "123.5");
+    EXPECT_EQ(formatMs(2345.0), "2345.0");
+}
+
 } // namespace
 } // namespace hart

@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""What `hart bench` prints as it runs, on the quick suite at 16x16 with a --seconds too short for
+10 frames:
+
+    bench_output_test.py plain|terminal --hart HART --work DIR
+
+plain: stderr not a terminal: one plain line per finished case (no carriage return, no escape
+  sequence), every case timed for at least 10 frames.
+terminal: stderr a terminal: a status line rewritten in place while a case runs, and at the end one
+  line per case still on the screen.
+"""
+import argparse
+import fcntl
+import json
+import os
+import pty
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import termios
+from pathlib import Path
+
+TINY = ["--suite", "quick", "--width", "16", "--height", "16", "--seconds", "0.01", "--warmup", "0"]
+CASE_LINE = re.compile(r"^hart bench: \[(\d+)/(\d+)\] (\S+): median [0-9.]+ ms \[p5 [0-9.]+, p95 [0-9.]+\], (\d+) frames, case ")
+
+
+def fail(failures, message):
+    failures.append(message)
+
+
+def run(hart, out, *extra, env=None):
+    shutil.rmtree(out, ignore_errors=True)
+    return subprocess.run([hart, "bench", *TINY, "--out", str(out), *extra], stdin=subprocess.DEVNULL,
+                          capture_output=True, text=True, env=env, timeout=300)
+
+
+def cases(out):
+    return json.loads((out / "results.json").read_text(encoding="utf-8"))["cases"]
+
+
+def check_frames(results, failures):
+    for case in results:
+        if case["gpu"]["frames"] < 10:
+            fail(failures, f"{case['id']}: {case['gpu']['frames']} frames, expected at least 10 (--min-frames' default)")
+
+
+def plain(args):
+    failures = []
+    out = args.work / "plain"
+    done = run(args.hart, out)
+    if done.returncode != 0:
+        return [f"exit {done.returncode}: {done.stderr}"]
+    results = cases(out)
+    if "\r" in done.stderr or "\x1b" in done.stderr:
+        fail(failures, f"stderr is not a terminal, yet has carriage returns or escapes: {done.stderr!r}")
+    lines = [l for l in done.stderr.splitlines() if l.startswith("hart bench: [")]
+    if len(lines) != len(results):
+        fail(failures, f"{len(lines)} progress lines for {len(results)} cases: {done.stderr!r}")
+    for i, (line, case) in enumerate(zip(lines, results)):
+        m = CASE_LINE.match(line)
+        if not m or m.groups()[:3] != (str(i + 1), str(len(results)), case["id"]) or int(m.group(4)) != case["gpu"]["frames"]:
+            fail(failures, f"progress line {i + 1} should be case {case['id']}'s: {line!r}")
+    check_frames(results, failures)
+    return failures
+
+
+def visible_lines(raw):
+    """What a terminal shows of output: per line, what follows its last carriage return."""
+    shown = []
+    for line in raw.replace("\r\n", "\n").split("\n"):
+        shown.append(line.split("\r")[-1].replace("\x1b[K", ""))
+    return [l for l in shown if l]
+
+
+def terminal(args):
+    failures = []
+    out = args.work / "terminal"
+    shutil.rmtree(out, ignore_errors=True)
+    leader, follower = pty.openpty()
+    fcntl.ioctl(follower, termios.TIOCSWINSZ, struct.pack("HHHH", 40, 200, 0, 0))
+    # Cases of 0.3 s, so that the status line is drawn while they are timed.
+    tiny = [("0.3" if previous == "--seconds" else a) for previous, a in zip([None] + TINY, TINY)]
+    command = [args.hart, "bench", *tiny, "--out", str(out)]
+    process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=follower)
+    os.close(follower)
+    raw = b""
+    while True:
+        try:
+            chunk = os.read(leader, 65536)
+        except OSError:  # EIO: the last writer closed the terminal
+            break
+        if not chunk:
+            break
+        raw += chunk
+    os.close(leader)
+    process.stdout.read()
+    if process.wait(timeout=300) != 0:
+        return [f"exit {process.returncode}: {raw.decode('utf-8', 'replace')}"]
+    text = raw.decode("utf-8")
+    results = cases(out)
+    status = [s for s in text.replace("\r\n", "\n").split("\r\x1b[K") if re.match(r"\[\d+/\d+\] about .* left \| \S+: timing \d+ frames", s)]
+    if not status:
+        fail(failures, f"no status line with the time left was drawn: {text!r}")
+    shown = [l for l in visible_lines(text) if not l.startswith("hart: warning")]
+    ids = [CASE_LINE.match(l).group(3) if CASE_LINE.match(l) else l for l in shown]
+    if ids != [c["id"] for c in results]:
+        fail(failures, f"the screen should show one line per case, in order, and nothing else: {shown!r}")
+    return failures
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("test", choices=["plain", "terminal"])
+    parser.add_argument("--hart", required=True)
+    parser.add_argument("--work", required=True, type=Path)
+    args = parser.parse_args()
+    args.work.mkdir(parents=True, exist_ok=True)
+    failures = globals()[args.test](args)
+    for failure in failures:
+        print(f"FAIL {failure}")
+    print(f"bench_output_test {args.test}: {'FAILED' if failures else 'passed'}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
