@@ -6,6 +6,7 @@ add_executable(hart_tests
   unit/atomic_file_test.cpp
   unit/auto_bounds_test.cpp
   unit/bench_compare_test.cpp
+  unit/bench_report_test.cpp
   unit/bench_resume_settings_test.cpp
   unit/bench_results_test.cpp
   unit/bvh_builder_test.cpp

@@ -13,7 +13,9 @@
 #include "cli/bench_plan.h"
 #include "cli/bench_progress.h"
 #include "cli/bench_resume.h"
+#include "measure/bench_report.h"
 #include "measure/bench_results.h"
+#include "util/atomic_file.h"
 #include "util/build_info.h"
 #include "measure/cost_heatmap.h"
 #include "util/flag_checks.h"
@@ -175,6 +177,20 @@ BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resum
     }
 }
 
+// The end of a run that finished its cases: the fastest configuration per view on stdout,
+// report.md, and the files written.
+void reportRun(const std::filesystem::path& outDir, const nlohmann::json& run, const FinishedCases& finished,
+               const std::vector<BenchRecord>& records) {
+    std::vector<BenchReportCase> cases;
+    for (const nlohmann::json& c : finished.cases) cases.push_back(benchReportCase(c));
+    for (const BenchRecord& r : records) cases.push_back(benchReportCase(toJson(r)));
+    std::printf("\n%s\n", formatBenchSummary(cases).c_str());
+    writeFileAtomically(outDir / "report.md", benchReportMarkdown(run, cases, {}));
+    std::printf("wrote %s, %s, %s\n", (outDir / "results.json").string().c_str(), (outDir / "results.csv").string().c_str(),
+                (outDir / "report.md").string().c_str());
+    std::fflush(stdout);
+}
+
 // --compare after a run: every case of the folder, the finished ones first.
 int compareWithOld(const std::optional<BenchResultsFile>& oldRun, const FinishedCases& finished, const std::vector<BenchRecord>& records,
                    const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance, bool verbose) {
@@ -271,6 +287,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                      plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return 1;
     }
+    reportRun(outDir, run, finished, records);
     return compareWithOld(oldRun, finished, records, outDir, tolerance, o.verbose);
 }
 

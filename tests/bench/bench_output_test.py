@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
-"""What `hart bench` prints as it runs, on the quick suite at 16x16 with a --seconds too short for
-10 frames:
+"""What `hart bench` prints as it runs and at the end, on the quick suite at 16x16 with a --seconds
+too short for 10 frames:
 
-    bench_output_test.py plain|terminal --hart HART --work DIR
+    bench_output_test.py plain|terminal|no_brute_force --hart HART --work DIR
 
 plain: stderr not a terminal: one plain line per finished case (no carriage return, no escape
-  sequence), every case timed for at least 10 frames.
+  sequence), every case timed for at least 10 frames; on stdout the fastest configuration of each
+  view with its speedup over brute force, then "wrote DIR/results.json, DIR/results.csv,
+  DIR/report.md"; report.md has the summary and a row per case.
 terminal: stderr a terminal: a status line rewritten in place while a case runs, and at the end one
-  line per case still on the screen.
+  line per case still on the screen, then the summary.
+no_brute_force: a run without brute-force cases says "—" for their speedup.
 """
 import argparse
 import fcntl
@@ -40,6 +43,73 @@ def cases(out):
     return json.loads((out / "results.json").read_text(encoding="utf-8"))["cases"]
 
 
+def label(case):
+    text = f"bounds={case['bounds']}"
+    if case["bvh"] != "none":
+        text += f" bvh={case['bvh']}" + (f"/{case['traversal']}" if case["traversal"] != "none" else "")
+    elif case["traversal"] != "none":
+        text += f" traversal={case['traversal']}"
+    if case["path"] != "fragment":
+        text += f" path={case['path']}"
+    return text
+
+
+def expected_summary(results):
+    """Per view (scene, camera): its fastest case and its speedup text, as the run should print them."""
+    views = {}
+    for case in results:
+        views.setdefault((case["scene"], case["camera"]), []).append(case)
+    rows = []
+    for (scene, camera), members in views.items():
+        fastest = min(members, key=lambda c: c["gpu"]["median_ms"])
+        brute = [c for c in members if (c["bounds"], c["bvh"], c["traversal"]) == ("none", "none", "none")]
+        speedup = f"{brute[0]['gpu']['median_ms'] / fastest['gpu']['median_ms']:.2f}×" if brute else "—"
+        rows.append((scene, camera, label(fastest), fastest, speedup))
+    return rows
+
+
+def check_summary(stdout, out, results, failures, plots_line=None):
+    lines = stdout.splitlines()
+    if not any(l.startswith("Fastest configuration per view") for l in lines):
+        fail(failures, f"stdout has no summary table: {stdout!r}")
+    for scene, camera, config, fastest, speedup in expected_summary(results):
+        row = next((l for l in lines if l.split()[:2] == [scene, camera]), None)
+        if row is None:
+            fail(failures, f"no summary row for {scene} {camera}: {stdout!r}")
+            continue
+        cells = [c for c in re.split(r"\s{2,}", row.strip())]
+        frames = str(fastest["gpu"]["frames"])
+        if config not in cells or frames not in cells or cells[-1] != speedup or " ms" not in row or "–" not in row:
+            fail(failures, f"summary row for {scene} {camera} should show {config}, median, p5–p95, {frames} frames, {speedup}: {row!r}")
+    wrote = f"wrote {out}/results.json, {out}/results.csv, {out}/report.md"
+    if plots_line:
+        wrote += plots_line
+    if not lines or lines[-1] != wrote:
+        fail(failures, f"the last line of stdout should be {wrote!r}: {lines[-1:]!r}")
+
+
+def check_report(out, results, failures, plots=()):
+    path = out / "report.md"
+    if not path.is_file():
+        fail(failures, "report.md was not written")
+        return
+    report = path.read_text(encoding="utf-8")
+    for fragment in ("# hart bench report", "## Fastest per view", "| per case | 0.01 s and at least 10 frames timed, after 0 warm-up frames |"):
+        if fragment not in report:
+            fail(failures, f"report.md lacks {fragment!r}")
+    for case in results:
+        if f"| {case['id']} | {label(case)} |" not in report:
+            fail(failures, f"report.md has no row for {case['id']}")
+    for scene, camera, config, fastest, speedup in expected_summary(results):
+        if f"| {scene} | {camera} | 16x16 | {config} |" not in report or f"| {fastest['gpu']['frames']} | {speedup} |" not in report:
+            fail(failures, f"report.md's summary lacks {scene} {camera}: {config}, {speedup}")
+    for plot in plots:
+        if f"](plots/{plot})" not in report:
+            fail(failures, f"report.md does not embed plots/{plot}")
+    if not plots and "## Plots" in report:
+        fail(failures, "report.md has a plots section, though no plot was made")
+
+
 def check_frames(results, failures):
     for case in results:
         if case["gpu"]["frames"] < 10:
@@ -63,6 +133,8 @@ def plain(args):
         if not m or m.groups()[:3] != (str(i + 1), str(len(results)), case["id"]) or int(m.group(4)) != case["gpu"]["frames"]:
             fail(failures, f"progress line {i + 1} should be case {case['id']}'s: {line!r}")
     check_frames(results, failures)
+    check_summary(done.stdout, out, results, failures)
+    check_report(out, results, failures)
     return failures
 
 
@@ -95,7 +167,7 @@ def terminal(args):
             break
         raw += chunk
     os.close(leader)
-    process.stdout.read()
+    stdout = process.stdout.read().decode("utf-8")
     if process.wait(timeout=300) != 0:
         return [f"exit {process.returncode}: {raw.decode('utf-8', 'replace')}"]
     text = raw.decode("utf-8")
@@ -107,12 +179,27 @@ def terminal(args):
     ids = [CASE_LINE.match(l).group(3) if CASE_LINE.match(l) else l for l in shown]
     if ids != [c["id"] for c in results]:
         fail(failures, f"the screen should show one line per case, in order, and nothing else: {shown!r}")
+    check_summary(stdout, out, results, failures)
+    return failures
+
+
+def no_brute_force(args):
+    failures = []
+    out = args.work / "no_brute_force"
+    done = run(args.hart, out, "--configs", "bounds=box")
+    if done.returncode != 0:
+        return [f"exit {done.returncode}: {done.stderr}"]
+    results = cases(out)
+    if any((c["bounds"], c["bvh"], c["traversal"]) == ("none", "none", "none") for c in results):
+        fail(failures, "--configs bounds=box ran a brute-force case")
+    check_summary(done.stdout, out, results, failures)
+    check_report(out, results, failures)
     return failures
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("test", choices=["plain", "terminal"])
+    parser.add_argument("test", choices=["plain", "terminal", "no_brute_force"])
     parser.add_argument("--hart", required=True)
     parser.add_argument("--work", required=True, type=Path)
     args = parser.parse_args()

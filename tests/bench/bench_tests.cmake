@@ -39,7 +39,8 @@ function(hart_add_bench_test name)
 endfunction()
 
 hart_add_bench_test(quick.run CLEAN_DIR ${bench_out}/bench-quick
-  ARGS "bench|--suite|quick|--frames|5|--warmup|1|--out|${bench_out}/bench-quick" TIMEOUT 120)
+  ARGS "bench|--suite|quick|--frames|5|--warmup|1|--out|${bench_out}/bench-quick" TIMEOUT 120
+  STDOUT "Fastest configuration per view.*wrote ${bench_out}/bench-quick/results.json, ${bench_out}/bench-quick/results.csv, ${bench_out}/bench-quick/report.md")
 set_tests_properties(bench.quick.run PROPERTIES FIXTURES_SETUP bench_quick)
 add_test(NAME bench.quick.results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-quick
@@ -73,10 +74,11 @@ foreach(min_frames IN ITEMS default 40)
   set_tests_properties(bench.quick.min_frames_${min_frames}.results PROPERTIES FIXTURES_REQUIRED bench_min_frames_${min_frames})
 endforeach()
 
-# What a run prints as it goes (bench_output_test.py): a line per finished case that stays, plain
-# lines when stderr is not a terminal, a status line rewritten in place when it is, and every case
-# timed for at least 10 frames.
-foreach(test IN ITEMS plain terminal)
+# What a run prints and writes (bench_output_test.py): a line per finished case that stays (plain
+# lines when stderr is not a terminal, a status line rewritten in place when it is), every case
+# timed for at least 10 frames, the fastest configuration per view with its speedup over brute
+# force ("—" without one), and report.md.
+foreach(test IN ITEMS plain terminal no_brute_force)
   add_test(NAME bench.output.${test}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_output_test.py ${test} --hart $<TARGET_FILE:hart>
                    --work ${bench_out}/bench-output-${test})
