@@ -32,11 +32,32 @@ target_compile_definitions(hart_tests PRIVATE
   HART_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 # Validation layers on for every test; any validation message fails the test (gpu_context.cpp).
-set(HART_TEST_ENV "HART_VALIDATION=1" "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+set(HART_TEST_ENV "HART_VALIDATION=1" "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"
+    "MPLCONFIGDIR=${CMAKE_BINARY_DIR}/test-output/matplotlib") # hart bench's plots: matplotlib's cache, not in $HOME
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 # The Vulkan loader rejects an XDG_RUNTIME_DIR that others can read.
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 gtest_discover_tests(hart_tests PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# A python3 that imports matplotlib, for the report tests and hart bench's plots (tests/bench/):
+# Debian's python3-matplotlib lives in /usr/bin/python3, which another python3 earlier on PATH
+# (pyenv, a venv) may hide.
+find_package(Python3 COMPONENTS Interpreter)
+set(HART_REPORT_PYTHON "" CACHE FILEPATH "python3 with matplotlib for the report tests (empty: search)")
+set(hart_report_python "${HART_REPORT_PYTHON}")
+foreach(candidate IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
+  if(NOT hart_report_python AND EXISTS "${candidate}")
+    execute_process(COMMAND "${candidate}" -c "import matplotlib" RESULT_VARIABLE hart_no_matplotlib OUTPUT_QUIET ERROR_QUIET)
+    if(hart_no_matplotlib EQUAL 0)
+      set(hart_report_python "${candidate}")
+    endif()
+  endif()
+endforeach()
+if(NOT hart_report_python)
+  message(WARNING "No python3 imports matplotlib: report.* and bench.output.plots will fail. Run tools/install-deps.sh "
+                  "or set -DHART_REPORT_PYTHON=/path/to/python3.")
+  set(hart_report_python python3)
+endif()
 
 # Each face's tests in a folder of its own: cli/ (hart render, hart-scenegen, goldens), bench/
 # (hart bench and its tools), demo/ (hart-demo under Xvfb); unit/ is the gtest binary above.
@@ -51,26 +72,9 @@ add_test(NAME layering.includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SO
 add_test(NAME layering.self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_check.py --self-test)
 
 # tools/bench_report.py: plots and report.md from a fixed results file (tests/data/bench_report/),
-# and a one-line failure that writes nothing on malformed ones. Both run on copies in the build tree.
-# It needs a python3 that imports matplotlib: Debian's python3-matplotlib lives in /usr/bin/python3,
-# which another python3 earlier on PATH (pyenv, a venv) may hide.
-find_package(Python3 COMPONENTS Interpreter)
-set(HART_REPORT_PYTHON "" CACHE FILEPATH "python3 with matplotlib for the report tests (empty: search)")
-set(hart_report_python "${HART_REPORT_PYTHON}")
-foreach(candidate IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
-  if(NOT hart_report_python AND EXISTS "${candidate}")
-    execute_process(COMMAND "${candidate}" -c "import matplotlib" RESULT_VARIABLE hart_no_matplotlib OUTPUT_QUIET ERROR_QUIET)
-    if(hart_no_matplotlib EQUAL 0)
-      set(hart_report_python "${candidate}")
-    endif()
-  endif()
-endforeach()
-if(NOT hart_report_python)
-  message(WARNING "No python3 imports matplotlib: report.* tests will fail. Run tools/install-deps.sh "
-                  "or set -DHART_REPORT_PYTHON=/path/to/python3.")
-  set(hart_report_python python3)
-endif()
-foreach(test IN ITEMS plots_from_fixed_results malformed_input_fails)
+# the plots alone as hart bench asks for them, and a one-line failure that writes nothing on
+# malformed ones. All run on copies in the build tree.
+foreach(test IN ITEMS plots_from_fixed_results plots_only malformed_input_fails)
   add_test(NAME report.${test}
     COMMAND "${hart_report_python}" ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_report_test.py ${test}
       --script ${PROJECT_SOURCE_DIR}/tools/bench_report.py --data ${CMAKE_CURRENT_SOURCE_DIR}/data/bench_report

@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """Plots and report.md for a `hart bench` output folder.
 
-    tools/bench_report.py OUT_DIR [--paper-reference FILE]
+    tools/bench_report.py OUT_DIR [--paper-reference FILE] [--plots-only]
 
 Reads OUT_DIR/results.json and the paper's numbers (tools/paper_reference.json), both validated
 strictly: a malformed file fails with one line on stderr naming the file and the field, and
 nothing is written. Then writes OUT_DIR/plots/*.png and OUT_DIR/report.md, each to a temporary
-name and renamed. Needs only python3 and matplotlib (Debian: python3-matplotlib).
+name and renamed; this report.md replaces the one `hart bench` wrote, with the plots embedded and
+the paper's numbers beside hart's. With --plots-only (how `hart bench` runs it at the end of a
+run) it writes the plots alone, names each on a line of its own ("plots/NAME.png"), and leaves
+report.md to hart. Needs only python3 and matplotlib (Debian: python3-matplotlib); without
+matplotlib it exits 3.
 """
 
 import argparse
@@ -28,6 +32,8 @@ NUMERIC_CONFIG_FIELDS = ("relaxation",)
 VALUE_ORDER = {"bounds": ["none", "sphere", "box", "scene"], "bvh": ["none", "sphere", "box"],
                "traversal": ["none", "paper", "pruned", "nearest", "ray"], "path": ["fragment", "compute"]}
 PLOT_PREFIXES = ("frame_time-", "speedup", "paper_medians", "paper_best_2core", "scaling-")
+# Exit status when matplotlib cannot be imported: hart bench says the plots were skipped, not failed.
+NO_MATPLOTLIB_STATUS = 3
 
 
 class InputError(Exception):
@@ -360,8 +366,10 @@ class Plotter:
             import matplotlib.pyplot as plt
             from matplotlib.ticker import FuncFormatter, LogFormatter, MaxNLocator, NullFormatter
         except ImportError as e:
-            sys.exit(f"bench_report: matplotlib is not importable by {sys.executable} ({e}): install python3-matplotlib "
-                     "(tools/install-deps.sh) or run the script with the python3 that has it (Debian: /usr/bin/python3)")
+            print(f"bench_report: matplotlib is not importable by {sys.executable} ({e}): install python3-matplotlib "
+                  "(tools/install-deps.sh) or run the script with the python3 that has it (Debian: /usr/bin/python3)",
+                  file=sys.stderr)
+            sys.exit(NO_MATPLOTLIB_STATUS)
         self.plt = plt
         self.no_labels = NullFormatter
         self.whole_numbers = lambda: MaxNLocator(integer=True)
@@ -667,6 +675,8 @@ def main():
     parser.add_argument("out_dir", type=Path, help="the folder holding results.json")
     parser.add_argument("--paper-reference", type=Path, default=Path(__file__).resolve().parent / "paper_reference.json",
                         help="the paper's numbers (default: tools/paper_reference.json)")
+    parser.add_argument("--plots-only", action="store_true",
+                        help="write plots/ only and name each plot on stdout, leaving report.md alone (hart bench's own)")
     args = parser.parse_args()
     try:
         run, cases = check_results(args.out_dir / "results.json")
@@ -676,7 +686,7 @@ def main():
         return 1
 
     rendered = render_plots(run, cases, ref)
-    report = write_report(run, cases, ref, {n: (kind, alt) for n, (_, kind, alt) in rendered.items()})
+    report = None if args.plots_only else write_report(run, cases, ref, {n: (kind, alt) for n, (_, kind, alt) in rendered.items()})
     plots_dir = args.out_dir / "plots"
     plots_dir.mkdir(exist_ok=True)
     for name, (png, _, _) in rendered.items():
@@ -684,6 +694,10 @@ def main():
     for old in plots_dir.glob("*.png"):  # plots of an earlier run that this one no longer has
         if old.name not in rendered and old.name.startswith(PLOT_PREFIXES):
             old.unlink()
+    if args.plots_only:
+        for name in rendered:
+            print(f"plots/{name}")
+        return 0
     write_atomically(args.out_dir / "report.md", report.encode("utf-8"))
     print(f"bench_report: wrote {args.out_dir / 'report.md'} and {len(rendered)} plots in {plots_dir}")
     return 0

@@ -7,7 +7,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-out/paper}
 seconds=${2:-2}
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
-"$root/build/hart" bench --suite paper --seconds "$seconds" --out "$out"
+# hart bench writes report.md (its tables) itself; bench_report.py below replaces it with the
+# fuller one, plots embedded and the paper's numbers beside hart's, so hart skips its own plots.
+"$root/build/hart" bench --suite paper --seconds "$seconds" --out "$out" --no-plots
 # Debian's matplotlib is in /usr/bin/python3, which a pyenv or venv python3 on PATH may hide.
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3

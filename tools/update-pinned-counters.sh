@@ -19,7 +19,7 @@ pin() {
     local pinned=$1
     shift
     rm -rf "$out/run"
-    "$build/hart" bench "$@" --out "$out/run" --validation
+    "$build/hart" bench "$@" --out "$out/run" --validation --no-plots
     python3 - "$out/run/results.json" "$pinned" "$@" <<'PY'
 import json, sys
 results_path, pinned_path, *bench_args = sys.argv[1:]

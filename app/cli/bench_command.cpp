@@ -11,6 +11,7 @@
 
 #include "cli/bench_compare.h"
 #include "cli/bench_plan.h"
+#include "cli/bench_plots.h"
 #include "cli/bench_progress.h"
 #include "cli/bench_resume.h"
 #include "measure/bench_report.h"
@@ -135,7 +136,7 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup));
     bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)")->check(nonEmptyFlag("a folder name"));
+    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/)")->check(nonEmptyFlag("a folder name"));
     bench->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
     bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
     // Every option above is about running; --against runs nothing, so it refuses them.
@@ -152,6 +153,8 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
         if (option->get_name() != "--validation") resume->excludes(option);
     }
     resume->excludes(against);
+    bench->add_flag("--no-plots", o.noPlots, "Do not run tools/bench_report.py for plots/ (report.md is written all the same)")
+        ->excludes(against);
     bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
         ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare);
     bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
@@ -177,17 +180,27 @@ BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resum
     }
 }
 
-// The end of a run that finished its cases: the fastest configuration per view on stdout,
-// report.md, and the files written.
-void reportRun(const std::filesystem::path& outDir, const nlohmann::json& run, const FinishedCases& finished,
+// The end of a run that finished its cases: the fastest configuration per view on stdout, then
+// the plots (seconds of matplotlib, so after the table), report.md, and the files written.
+void reportRun(const BenchCommandOptions& o, const std::filesystem::path& outDir, const nlohmann::json& run, const FinishedCases& finished,
                const std::vector<BenchRecord>& records) {
     std::vector<BenchReportCase> cases;
     for (const nlohmann::json& c : finished.cases) cases.push_back(benchReportCase(c));
     for (const BenchRecord& r : records) cases.push_back(benchReportCase(toJson(r)));
     std::printf("\n%s\n", formatBenchSummary(cases).c_str());
-    writeFileAtomically(outDir / "report.md", benchReportMarkdown(run, cases, {}));
-    std::printf("wrote %s, %s, %s\n", (outDir / "results.json").string().c_str(), (outDir / "results.csv").string().c_str(),
-                (outDir / "report.md").string().c_str());
+    std::fflush(stdout);
+
+    BenchPlots plots;
+    if (!o.noPlots) plots = makeBenchPlots(outDir);
+    if (!plots.skipped.empty()) std::printf("plots skipped: %s\n", plots.skipped.c_str());
+    std::fflush(stdout);
+    if (!plots.failed.empty()) std::fprintf(stderr, "hart: warning: plots failed: %s\n", plots.failed.c_str());
+    writeFileAtomically(outDir / "report.md", benchReportMarkdown(run, cases, plots.files));
+
+    std::string wrote = "wrote " + (outDir / "results.json").string() + ", " + (outDir / "results.csv").string() + ", " +
+                        (outDir / "report.md").string();
+    if (!plots.files.empty()) wrote += ", " + (outDir / "plots").string() + "/ (" + std::to_string(plots.files.size()) + " plots)";
+    std::printf("%s\n", wrote.c_str());
     std::fflush(stdout);
 }
 
@@ -287,7 +300,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                      plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return 1;
     }
-    reportRun(outDir, run, finished, records);
+    reportRun(o, outDir, run, finished, records);
     return compareWithOld(oldRun, finished, records, outDir, tolerance, o.verbose);
 }
 

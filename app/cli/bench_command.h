@@ -1,6 +1,8 @@
 // `hart bench`: a matrix of cases, each timed with GPU timestamps over many frames after warm-up,
-// then counted in a separate pass; results, images and heatmaps written as it goes. With
-// --compare, the results are then compared with an earlier run's (bench_compare.h).
+// then counted in a separate pass; results, images and heatmaps written as it goes, a line per
+// finished case on stderr (bench_progress.h). At the end: the fastest configuration of each view
+// on stdout, report.md and the plots (bench_plots.h), and with --compare the comparison with an
+// earlier run (bench_compare.h).
 #pragma once
 
 #include <string>
@@ -33,6 +35,7 @@ struct BenchCommandOptions {
     unsigned hitTolerance = 8;     // pixels a pixel count (hit_pixels, ...) may change before it fails
     bool verbose = false;          // --compare: every counter of every case, not only those that moved
     std::string resume;            // an interrupted run's folder: run its remaining cases with its settings
+    bool noPlots = false;          // skip tools/bench_report.py's plots (report.md is written all the same)
 };
 
 // Exit status of a run stopped by SIGINT or SIGTERM (its finished cases are on disk).

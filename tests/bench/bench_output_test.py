@@ -1,16 +1,21 @@
 #!/usr/bin/env python3
-"""What `hart bench` prints as it runs and at the end, on the quick suite at 16x16 with a --seconds
-too short for 10 frames:
+"""What `hart bench` prints and writes at the end, on the quick suite at 16x16 with a --seconds too
+short for 10 frames:
 
-    bench_output_test.py plain|terminal|no_brute_force --hart HART --work DIR
+    bench_output_test.py plain|terminal|no_brute_force|plots|plots_skipped --hart HART --work DIR [--python PY]
 
 plain: stderr not a terminal: one plain line per finished case (no carriage return, no escape
   sequence), every case timed for at least 10 frames; on stdout the fastest configuration of each
   view with its speedup over brute force, then "wrote DIR/results.json, DIR/results.csv,
-  DIR/report.md"; report.md has the summary and a row per case.
+  DIR/report.md"; report.md has the summary and a row per case; --no-plots leaves plots/ unmade.
 terminal: stderr a terminal: a status line rewritten in place while a case runs, and at the end one
   line per case still on the screen, then the summary.
 no_brute_force: a run without brute-force cases says "—" for their speedup.
+plots: with a python3 that has matplotlib (--python, as $HART_PYTHON), plots/ is made by
+  tools/bench_report.py, report.md embeds each plot, and the last line names them.
+plots_skipped: without a python3 ($HART_PYTHON naming none), or with a matplotlib that does not
+  import, one line says why the plots were skipped and report.md is written all the same; a
+  script that fails is a warning on stderr, and the run still succeeds.
 """
 import argparse
 import fcntl
@@ -119,7 +124,7 @@ def check_frames(results, failures):
 def plain(args):
     failures = []
     out = args.work / "plain"
-    done = run(args.hart, out)
+    done = run(args.hart, out, "--no-plots")
     if done.returncode != 0:
         return [f"exit {done.returncode}: {done.stderr}"]
     results = cases(out)
@@ -135,6 +140,10 @@ def plain(args):
     check_frames(results, failures)
     check_summary(done.stdout, out, results, failures)
     check_report(out, results, failures)
+    if (out / "plots").exists():
+        fail(failures, "--no-plots made plots/")
+    if "plots" in done.stdout:
+        fail(failures, f"--no-plots, yet stdout speaks of plots: {done.stdout!r}")
     return failures
 
 
@@ -154,7 +163,7 @@ def terminal(args):
     fcntl.ioctl(follower, termios.TIOCSWINSZ, struct.pack("HHHH", 40, 200, 0, 0))
     # Cases of 0.3 s, so that the status line is drawn while they are timed.
     tiny = [("0.3" if previous == "--seconds" else a) for previous, a in zip([None] + TINY, TINY)]
-    command = [args.hart, "bench", *tiny, "--out", str(out)]
+    command = [args.hart, "bench", *tiny, "--no-plots", "--out", str(out)]
     process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=follower)
     os.close(follower)
     raw = b""
@@ -186,7 +195,7 @@ def terminal(args):
 def no_brute_force(args):
     failures = []
     out = args.work / "no_brute_force"
-    done = run(args.hart, out, "--configs", "bounds=box")
+    done = run(args.hart, out, "--configs", "bounds=box", "--no-plots")
     if done.returncode != 0:
         return [f"exit {done.returncode}: {done.stderr}"]
     results = cases(out)
@@ -197,11 +206,72 @@ def no_brute_force(args):
     return failures
 
 
+def plots(args):
+    failures = []
+    if not args.python:
+        return ["--python: a python3 with matplotlib is needed"]
+    out = args.work / "plots"
+    env = dict(os.environ, HART_PYTHON=args.python)
+    done = run(args.hart, out, env=env)
+    if done.returncode != 0:
+        return [f"exit {done.returncode}: {done.stderr}"]
+    results = cases(out)
+    made = sorted(p.name for p in (out / "plots").glob("*.png")) if (out / "plots").is_dir() else []
+    if not made:
+        return [f"no plots were made: {done.stdout!r} {done.stderr!r}"]
+    check_summary(done.stdout, out, results, failures, plots_line=f", {out}/plots/ ({len(made)} plots)")
+    check_report(out, results, failures, plots=made)
+    if "plots skipped" in done.stdout or "plots failed" in done.stderr:
+        fail(failures, f"plots were made, yet a line says otherwise: {done.stdout!r} {done.stderr!r}")
+    return failures
+
+
+def plots_skipped(args):
+    failures = []
+    out = args.work / "skipped"
+    missing = args.work / "no-such-python3"
+    variants = [
+        ("no python3", dict(os.environ, HART_PYTHON=str(missing)), f"plots skipped: HART_PYTHON={missing} is not an executable file"),
+    ]
+    if args.python:
+        fake = args.work / "fake_site" / "matplotlib"
+        shutil.rmtree(fake.parent, ignore_errors=True)
+        fake.mkdir(parents=True)
+        (fake / "__init__.py").write_text('raise ImportError("matplotlib hidden by the test")\n')
+        variants.append(("no matplotlib", dict(os.environ, HART_PYTHON=args.python, PYTHONPATH=str(fake.parent)),
+                         "plots skipped: bench_report: matplotlib is not importable by"))
+    for name, env, expected in variants:
+        done = run(args.hart, out, env=env)
+        if done.returncode != 0:
+            fail(failures, f"{name}: exit {done.returncode}: {done.stderr}")
+            continue
+        results = cases(out)
+        before = len(failures)
+        check_summary(done.stdout, out, results, failures)
+        check_report(out, results, failures)
+        skipped = [l for l in done.stdout.splitlines() if l.startswith("plots skipped: ")]
+        if len(skipped) != 1 or not skipped[0].startswith(expected):
+            fail(failures, f"{name}: expected one line starting {expected!r}: {done.stdout!r}")
+        if (out / "plots").exists():
+            fail(failures, f"{name}: plots/ was made")
+        failures[before:] = [f"{name}: {f}" for f in failures[before:]]
+
+    # A python3 that fails (here /bin/false): a warning, not a failed run; its results and report stand.
+    done = run(args.hart, out, env=dict(os.environ, HART_PYTHON="/bin/false"))
+    warning = f"hart: warning: plots failed: /bin/false "
+    if done.returncode != 0 or not any(l.startswith(warning) and l.endswith("--plots-only exited 1") for l in done.stderr.splitlines()):
+        fail(failures, f"a failing script: exit {done.returncode} (expected 0), no line {warning!r}...: {done.stderr!r}")
+    elif "plots skipped" in done.stdout or not (out / "report.md").is_file():
+        fail(failures, f"a failing script: stdout {done.stdout!r}, report.md written: {(out / 'report.md').is_file()}")
+    return failures
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("test", choices=["plain", "terminal", "no_brute_force"])
+    parser.add_argument("test", choices=["plain", "terminal", "no_brute_force", "plots", "plots_skipped"])
     parser.add_argument("--hart", required=True)
     parser.add_argument("--work", required=True, type=Path)
+    parser.add_argument("--python", help="a python3 with matplotlib (plots, plots_skipped)")
     args = parser.parse_args()
     args.work.mkdir(parents=True, exist_ok=True)
     failures = globals()[args.test](args)

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """ctest driver for tools/bench_report.py, run on copies of tests/data/bench_report/ in WORK.
 
-    test_bench_report.py plots_from_fixed_results|malformed_input_fails --script S --data D --work WORK
+    test_bench_report.py plots_from_fixed_results|plots_only|malformed_input_fails --script S --data D --work WORK
 
 plots_from_fixed_results: the fixed results file gives report.md and every expected plot.
+plots_only: --plots-only (as hart bench runs it) writes the same plots, names each on stdout,
+and leaves report.md alone; without matplotlib it exits 3 with one line and writes nothing.
 malformed_input_fails: each broken variant exits non-zero with one stderr line naming the
 file and the field, and writes nothing.
 """
@@ -11,6 +13,7 @@ file and the field, and writes nothing.
 import argparse
 import copy
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -113,8 +116,8 @@ MALFORMED = [
 ]
 
 
-def run_report(script, out_dir, *extra):
-    return subprocess.run([sys.executable, str(script), str(out_dir), *extra], capture_output=True, text=True)
+def run_report(script, out_dir, *extra, env=None):
+    return subprocess.run([sys.executable, str(script), str(out_dir), *extra], capture_output=True, text=True, env=env)
 
 
 def png_size(path):
@@ -184,6 +187,40 @@ def plots_from_fixed_results(args):
     return failures
 
 
+def plots_only(args):
+    failures = []
+    out = fresh(args.work, "out")
+    shutil.copy(args.data / "results.json", out / "results.json")
+    hart_report = "# hart bench report\n(written by hart bench)\n"
+    (out / "report.md").write_text(hart_report, encoding="utf-8")
+    result = run_report(args.script, out, "--plots-only")
+    if result.returncode != 0:
+        return [f"exit status {result.returncode}, stderr:\n{result.stderr}"]
+    written = {p.name for p in (out / "plots").iterdir()}
+    if written != EXPECTED_PLOTS:
+        failures.append(f"plots: missing {sorted(EXPECTED_PLOTS - written)}, unexpected {sorted(written - EXPECTED_PLOTS)}")
+    named = result.stdout.splitlines()
+    if sorted(named) != sorted(f"plots/{name}" for name in EXPECTED_PLOTS):
+        failures.append(f"stdout should name each plot on a line, plots/NAME.png: {result.stdout!r}")
+    if (out / "report.md").read_text(encoding="utf-8") != hart_report:
+        failures.append("report.md was rewritten")
+
+    # A python3 whose matplotlib does not import: exit 3 (hart bench: plots skipped), one line, nothing written.
+    bare = fresh(args.work, "no_matplotlib")
+    shutil.copy(args.data / "results.json", bare / "results.json")
+    fake = fresh(args.work, "fake_site") / "matplotlib"
+    fake.mkdir()
+    (fake / "__init__.py").write_text('raise ImportError("matplotlib hidden by the test")\n')
+    env = dict(os.environ, PYTHONPATH=str(fake.parent))
+    result = run_report(args.script, bare, "--plots-only", env=env)
+    if result.returncode != 3 or result.stderr.count("\n") != 1 or "matplotlib is not importable" not in result.stderr:
+        failures.append(f"without matplotlib: exit {result.returncode} (expected 3), stderr {result.stderr!r}")
+    leftovers = sorted(p.name for p in bare.iterdir() if p.name != "results.json")
+    if leftovers:
+        failures.append(f"without matplotlib, it wrote {leftovers}")
+    return failures
+
+
 def malformed_input_fails(args):
     failures = []
     good = json.loads((args.data / "results.json").read_text(encoding="utf-8"))
@@ -219,7 +256,7 @@ def malformed_input_fails(args):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("test", choices=["plots_from_fixed_results", "malformed_input_fails"])
+    parser.add_argument("test", choices=["plots_from_fixed_results", "plots_only", "malformed_input_fails"])
     parser.add_argument("--script", type=Path, required=True)
     parser.add_argument("--data", type=Path, required=True)
     parser.add_argument("--work", type=Path, required=True)

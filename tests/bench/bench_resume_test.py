@@ -109,12 +109,14 @@ def main():
     shutil.rmtree(args.work, ignore_errors=True)
     whole, resumed = args.work / "whole", args.work / "resumed"
     if args.fault == "early-interrupt":
-        interrupt_first_case([args.hart, "bench", "--suite", "quick", "--seconds", "60", "--warmup", "0", "--validation"], resumed)
+        interrupt_first_case([args.hart, "bench", "--suite", "quick", "--seconds", "60", "--warmup", "0", "--validation", "--no-plots"],
+                             resumed)
         return
     # Interrupt: half a second per case, so that the signal lands while cases remain. Device lost:
     # a fixed number of frames, so that the failing submission falls in the same case every run.
     timing = ["--seconds", "0.5"] if args.fault == "interrupt" else ["--frames", "2"]
-    run = [args.hart, "bench", "--suite", "quick", *timing, "--warmup", "0", "--validation"]
+    # --no-plots: the plots are not what this test is about, and take seconds of matplotlib per run.
+    run = [args.hart, "bench", "--suite", "quick", *timing, "--warmup", "0", "--validation", "--no-plots"]
     subprocess.run(run + ["--out", str(whole)], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     expected = cases(whole)
 
@@ -123,7 +125,8 @@ def main():
     else:
         kept = lose_device(run, resumed, len(expected), args.submission)
 
-    subprocess.run([args.hart, "bench", "--resume", str(resumed)], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run([args.hart, "bench", "--resume", str(resumed), "--no-plots"], check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
     got = cases(resumed)
     if [c["id"] for c in got] != [c["id"] for c in expected]:
         fail(f"resumed cases {[c['id'] for c in got]} differ from {[c['id'] for c in expected]}")

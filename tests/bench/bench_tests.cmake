@@ -38,6 +38,9 @@ function(hart_add_bench_test name)
   endif()
 endfunction()
 
+# The fixture of the --compare tests below, with hart bench's defaults at the end of a run: the
+# summary, report.md and (python3 with matplotlib permitting) the plots. Runs below that check
+# other things skip the plots (--no-plots): seconds of matplotlib each, on two shared cores.
 hart_add_bench_test(quick.run CLEAN_DIR ${bench_out}/bench-quick
   ARGS "bench|--suite|quick|--frames|5|--warmup|1|--out|${bench_out}/bench-quick" TIMEOUT 120
   STDOUT "Fastest configuration per view.*wrote ${bench_out}/bench-quick/results.json, ${bench_out}/bench-quick/results.csv, ${bench_out}/bench-quick/report.md")
@@ -48,7 +51,7 @@ add_test(NAME bench.quick.results
 set_tests_properties(bench.quick.results PROPERTIES FIXTURES_REQUIRED bench_quick)
 # Both trace paths side by side: every case once per path, the compute one named so.
 hart_add_bench_test(quick.both_paths CLEAN_DIR ${bench_out}/bench-quick-paths
-  ARGS "bench|--suite|quick|--configs|path=fragment,compute|--frames|1|--warmup|0|--out|${bench_out}/bench-quick-paths"
+  ARGS "bench|--suite|quick|--configs|path=fragment,compute|--frames|1|--warmup|0|--no-plots|--out|${bench_out}/bench-quick-paths"
   TIMEOUT 120)
 set_tests_properties(bench.quick.both_paths PROPERTIES FIXTURES_SETUP bench_quick_paths)
 add_test(NAME bench.quick.both_paths.results
@@ -65,7 +68,7 @@ foreach(min_frames IN ITEMS default 40)
     set(expected_min_frames ${min_frames})
   endif()
   hart_add_bench_test(quick.min_frames_${min_frames} CLEAN_DIR ${bench_out}/bench-min-frames-${min_frames}
-    ARGS "bench|--suite|quick|--seconds|0.01${min_frames_flag}|--warmup|0|--out|${bench_out}/bench-min-frames-${min_frames}"
+    ARGS "bench|--suite|quick|--seconds|0.01${min_frames_flag}|--warmup|0|--no-plots|--out|${bench_out}/bench-min-frames-${min_frames}"
     TIMEOUT 120)
   set_tests_properties(bench.quick.min_frames_${min_frames} PROPERTIES FIXTURES_SETUP bench_min_frames_${min_frames})
   add_test(NAME bench.quick.min_frames_${min_frames}.results
@@ -77,11 +80,12 @@ endforeach()
 # What a run prints and writes (bench_output_test.py): a line per finished case that stays (plain
 # lines when stderr is not a terminal, a status line rewritten in place when it is), every case
 # timed for at least 10 frames, the fastest configuration per view with its speedup over brute
-# force ("—" without one), and report.md.
-foreach(test IN ITEMS plain terminal no_brute_force)
+# force ("—" without one), report.md, and the plots through tools/bench_report.py, or one line
+# saying why not.
+foreach(test IN ITEMS plain terminal no_brute_force plots plots_skipped)
   add_test(NAME bench.output.${test}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_output_test.py ${test} --hart $<TARGET_FILE:hart>
-                   --work ${bench_out}/bench-output-${test})
+                   --work ${bench_out}/bench-output-${test} --python ${hart_report_python})
   set_tests_properties(bench.output.${test} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 180)
 endforeach()
 
@@ -123,7 +127,7 @@ hart_add_bench_test(compare.hit_tolerance_option FIXTURE bench_quick
   STDOUT "${compared}, 0 counter regression")
 hart_add_bench_test(compare.after_a_run FIXTURE bench_quick CLEAN_DIR ${bench_out}/bench-quick-again
   EDIT evals_after_run.json EDIT_FIELD "cases|0|counters|sdf_evals_per_pixel" EDIT_VALUE 1000
-  ARGS "bench|--suite|quick|--frames|1|--warmup|0|--out|${bench_out}/bench-quick-again|--compare|${edited_dir}/evals_after_run.json"
+  ARGS "bench|--suite|quick|--frames|1|--warmup|0|--no-plots|--out|${bench_out}/bench-quick-again|--compare|${edited_dir}/evals_after_run.json"
   STATUS 3 STDERR "hart: 1 counter regression(s) beyond tolerance" STDOUT "${compared}" TIMEOUT 120)
 
 # A bad old file: one line naming the file and the field, exit 1, before anything runs.
@@ -136,6 +140,8 @@ hart_add_bench_test(compare.malformed_old FIXTURE bench_quick
   STDERR "no_id.json: cases[1].id: missing")
 hart_add_bench_test(compare.against_runs_nothing
   ARGS "bench|--compare|a.json|--against|b.json|--suite|quick" STATUS 2 ONE_LINE ON STDERR "--suite excludes --against")
+hart_add_bench_test(compare.against_makes_no_plots
+  ARGS "bench|--compare|a.json|--against|b.json|--no-plots" STATUS 2 ONE_LINE ON STDERR "--against excludes --no-plots")
 
 # Nothing to compare is not a match: no case in common fails (a pinned check must check something).
 hart_add_bench_test(compare.no_case_in_common FIXTURE bench_quick
@@ -149,7 +155,7 @@ hart_add_bench_test(compare.counter_tolerance_nan FIXTURE bench_quick
 # Requests that would run a case twice under one id (its images overwritten, its results.json
 # refused by --compare), or that are not numbers: refused up front, exit 2, nothing written.
 set(refused ${bench_out}/bench-refused)
-set(tiny "--frames|1|--warmup|0|--width|16|--height|16")
+set(tiny "--frames|1|--warmup|0|--width|16|--height|16|--no-plots")
 set(minimal_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json)
 foreach(refusal
     "value_twice|bounds=none,none|--configs bounds: none listed twice"
@@ -190,7 +196,6 @@ hart_add_bench_test(refused.frames_and_min_frames CLEAN_DIR ${refused}/frames_an
 hart_add_bench_test(refused.min_frames_zero CLEAN_DIR ${refused}/min_frames_zero
   ARGS "bench|--suite|quick|--min-frames|0|--out|${refused}/min_frames_zero" STATUS 2 ONE_LINE ON
   STDERR "--min-frames" ABSENT ${refused}/min_frames_zero)
-
 
 # --resume: a malformed results.json is one line naming the file and the field, as --compare's;
 # settings it holds that the command line would refuse are refused naming it, not a flag.
@@ -247,7 +252,7 @@ function(hart_add_pinned_counters_test name file)
     string(APPEND pinned_args "|${arg}")
   endforeach()
   hart_add_bench_test(pinned_${name}_counters CLEAN_DIR ${bench_out}/bench-pinned-${name}
-    ARGS "bench${pinned_args}|--out|${bench_out}/bench-pinned-${name}|--compare|${file}"
+    ARGS "bench${pinned_args}|--no-plots|--out|${bench_out}/bench-pinned-${name}|--compare|${file}"
     STDOUT "${compared}, 0 counter regression.*, 0 case.s. only in old, 0 only in new" TIMEOUT 300)
 endfunction()
 hart_add_pinned_counters_test(paper ${HART_PINNED_COUNTERS})
@@ -281,7 +286,7 @@ set_tests_properties(bench.device_lost_run_resumes PROPERTIES ENVIRONMENT "${HAR
 set(interleaved ${CMAKE_CURRENT_SOURCE_DIR}/../tools/interleaved_bench.py)
 add_test(NAME bench.interleaved_same_build
          COMMAND ${CMAKE_COMMAND} -DHART=${Python3_EXECUTABLE}
-                 "-DARGS=${interleaved}|--a|$<TARGET_FILE:hart>|--b|$<TARGET_FILE:hart>|--rounds|2|--out|${bench_out}/interleaved|--|--suite|quick|--frames|1|--warmup|0"
+                 "-DARGS=${interleaved}|--a|$<TARGET_FILE:hart>|--b|$<TARGET_FILE:hart>|--rounds|2|--out|${bench_out}/interleaved|--|--suite|quick|--frames|1|--warmup|0|--no-plots"
                  -DCLEAN_DIR=${bench_out}/interleaved "-DSTDOUT=[1-9][0-9]* case.s.; B/A median [0-9.]+, range [0-9.]+-[0-9.]+; counters: [1-9][0-9]* case.s. compared, 0 counter regression.s. beyond tolerance .0% relative"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
 add_test(NAME bench.interleaved_missing_binary
