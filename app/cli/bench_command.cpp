@@ -192,6 +192,7 @@ void reportRun(const BenchCommandOptions& o, const std::filesystem::path& outDir
 
     BenchPlots plots;
     if (!o.noPlots) plots = makeBenchPlots(outDir);
+    if (g_interrupted) plots = {.files = {}, .skipped = "interrupted", .failed = ""}; // Ctrl-C reached the script too
     if (!plots.skipped.empty()) std::printf("plots skipped: %s\n", plots.skipped.c_str());
     std::fflush(stdout);
     if (!plots.failed.empty()) std::fprintf(stderr, "hart: warning: plots failed: %s\n", plots.failed.c_str());

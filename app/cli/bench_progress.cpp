@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string_view>
 
 #include <sys/ioctl.h>
@@ -40,10 +41,16 @@ std::size_t terminalColumns(std::FILE* stream) {
 
 constexpr std::string_view kEraseLine = "\r\033[K"; // to the start of the line, then erase it
 
+// A terminal that can take "\r" and erase-to-end-of-line: not one that says it is dumb (an editor's shell).
+bool liveTerminal(std::FILE* stream) {
+    const char* term = std::getenv("TERM");
+    return ::isatty(::fileno(stream)) != 0 && !(term && std::string_view(term) == "dumb");
+}
+
 } // namespace
 
 BenchProgress::BenchProgress(std::size_t total_, std::size_t done_, BenchTiming timing_, std::FILE* stream_)
-    : BenchProgress(total_, done_, timing_, stream_, ::isatty(::fileno(stream_)) != 0) {}
+    : BenchProgress(total_, done_, timing_, stream_, liveTerminal(stream_)) {}
 
 BenchProgress::BenchProgress(std::size_t total_, std::size_t done_, BenchTiming timing_, std::FILE* stream_, bool statusLine_)
     : total(total_), done(done_), timing(timing_), stream(stream_), statusLine(statusLine_) {}

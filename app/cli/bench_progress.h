@@ -28,7 +28,8 @@ public:
     using Clock = std::chrono::steady_clock;
 
     // total: the cases of the plan; done: those an interrupted run had finished already.
-    // statusLine: whether to keep a live status line (stderr is a terminal, by default).
+    // statusLine: whether to keep a live status line (by default, when the stream is a terminal and
+    // TERM is not "dumb").
     BenchProgress(std::size_t total, std::size_t done, BenchTiming timing, std::FILE* stream = stderr);
     BenchProgress(std::size_t total, std::size_t done, BenchTiming timing, std::FILE* stream, bool statusLine);
     ~BenchProgress(); // erases a status line left on the screen (a failure's message comes next)
