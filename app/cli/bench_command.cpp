@@ -9,12 +9,14 @@
 #include <ctime>
 #include <thread>
 
-#include <unistd.h>
-
 #include "cli/bench_compare.h"
 #include "cli/bench_plan.h"
+#include "cli/bench_plots.h"
+#include "cli/bench_progress.h"
 #include "cli/bench_resume.h"
+#include "measure/bench_report.h"
 #include "measure/bench_results.h"
+#include "util/atomic_file.h"
 #include "util/build_info.h"
 #include "measure/cost_heatmap.h"
 #include "util/flag_checks.h"
@@ -48,31 +50,8 @@ std::string utcNow() {
     return buffer;
 }
 
-// One line per case; on a terminal it rewrites itself and estimates the time left.
-class Progress {
-public:
-    explicit Progress(std::size_t caseCount) : total(caseCount), terminal(::isatty(STDERR_FILENO) != 0) {}
-
-    void caseDone(std::size_t done, const std::string& id, double medianMs) const {
-        const double elapsed = secondsSince(start);
-        const double remaining = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
-        if (terminal) {
-            std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %.2f ms  elapsed %.0f s, about %.0f s left", done, total, id.c_str(),
-                         medianMs, elapsed, remaining);
-            if (done == total) std::fprintf(stderr, "\n");
-        } else {
-            std::fprintf(stderr, "hart bench: [%zu/%zu] %s median %.3f ms (%.0f s elapsed)\n", done, total, id.c_str(), medianMs, elapsed);
-        }
-    }
-
-private:
-    std::size_t total;
-    bool terminal;
-    Clock::time_point start = Clock::now();
-};
-
 BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
-                    const std::filesystem::path& outDir) {
+                    const std::filesystem::path& outDir, BenchProgress& progress) {
     AccelerationOptions acceleration;
     if (c.bounds == "auto") acceleration.autoBounds = true;
     else if (c.bounds != "scene") acceleration.bounds = parseOption<BoundKind>(c.bounds, "--configs bounds");
@@ -117,18 +96,22 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     const TracePath path = parseOption<TracePath>(c.path, "--configs path");
     const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
+    progress.phase("warming up");
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
+    progress.phase("timing");
     const Clock::time_point start = Clock::now();
-    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.empty() || secondsSince(start) < o.seconds)) {
+    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.size() < o.minFrames || secondsSince(start) < o.seconds)) {
         stopIfInterrupted();
         const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
         r.gpuMs.push_back(f.gpuMs);
         r.wallMs.push_back(f.wallMs);
+        progress.timedFrame(r.gpuMs.size());
     }
     r.gpu = frameStatistics(r.gpuMs);
     r.wall = frameStatistics(r.wallMs);
 
     // The counting pass: never timed, so counters cannot perturb the frames above.
+    progress.phase("counting");
     const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal, .path = path});
     r.cost = summarizeCosts(counted.costs, c.width);
     r.image = "images/" + r.id + ".png";
@@ -146,11 +129,14 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
     bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
     CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kBenchMinSeconds, kBenchMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
-    bench->add_option("--frames", o.frames, "Timed frames per case (instead of --seconds)")->check(CLI::Range(1u, kBenchMaxFrames))->excludes(seconds);
+    CLI::Option* frames = bench->add_option("--frames", o.frames, "Exactly this many timed frames per case (instead of --seconds)")
+                              ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(seconds);
+    bench->add_option("--min-frames", o.minFrames, "With --seconds: time at least this many frames per case (default 10)")
+        ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(frames);
     bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup));
     bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, images/, heatmaps/)")->check(nonEmptyFlag("a folder name"));
+    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/)")->check(nonEmptyFlag("a folder name"));
     bench->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
     bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
     // Every option above is about running; --against runs nothing, so it refuses them.
@@ -167,10 +153,13 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
         if (option->get_name() != "--validation") resume->excludes(option);
     }
     resume->excludes(against);
+    bench->add_flag("--no-plots", o.noPlots, "Do not run tools/bench_report.py for plots/ (report.md is written all the same)")
+        ->excludes(against);
     bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
         ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare);
     bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
         ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare);
+    bench->add_flag("--verbose", o.verbose, "With --compare: every counter of every case, not only those that moved")->needs(compare);
 }
 
 namespace {
@@ -191,14 +180,40 @@ BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resum
     }
 }
 
+// The end of a run that finished its cases: the fastest configuration per view on stdout, then
+// the plots (seconds of matplotlib, so after the table), report.md, and the files written.
+void reportRun(const BenchCommandOptions& o, const std::filesystem::path& outDir, const nlohmann::json& run, const FinishedCases& finished,
+               const std::vector<BenchRecord>& records) {
+    std::vector<BenchReportCase> cases;
+    for (const nlohmann::json& c : finished.cases) cases.push_back(benchReportCase(c));
+    for (const BenchRecord& r : records) cases.push_back(benchReportCase(toJson(r)));
+    std::printf("\n%s\n", formatBenchSummary(cases).c_str());
+    std::fflush(stdout);
+
+    BenchPlots plots;
+    if (!o.noPlots) plots = makeBenchPlots(outDir);
+    if (g_interrupted) plots = {.files = {}, .skipped = "interrupted", .failed = ""}; // Ctrl-C reached the script too
+    if (!plots.skipped.empty()) std::printf("plots skipped: %s\n", plots.skipped.c_str());
+    std::fflush(stdout);
+    if (!plots.failed.empty()) std::fprintf(stderr, "hart: warning: plots failed: %s\n", plots.failed.c_str());
+    writeFileAtomically(outDir / "report.md", benchReportMarkdown(run, cases, plots.files));
+
+    std::string wrote = "wrote " + (outDir / "results.json").string() + ", " + (outDir / "results.csv").string() + ", " +
+                        (outDir / "report.md").string();
+    if (!plots.files.empty()) wrote += ", " + (outDir / "plots").string() + "/ (" + std::to_string(plots.files.size()) + " plots)";
+    std::printf("%s\n", wrote.c_str());
+    std::fflush(stdout);
+}
+
 // --compare after a run: every case of the folder, the finished ones first.
 int compareWithOld(const std::optional<BenchResultsFile>& oldRun, const FinishedCases& finished, const std::vector<BenchRecord>& records,
-                   const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance) {
+                   const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance, bool verbose) {
     if (!oldRun) return 0;
     nlohmann::json cases = nlohmann::json::array();
     for (const nlohmann::json& c : finished.cases) cases.push_back(c);
     for (const BenchRecord& r : records) cases.push_back(toJson(r));
-    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance);
+    return reportComparison(*oldRun, parseBenchResults(nlohmann::json{{"cases", cases}}, (outDir / "results.json").string()), tolerance,
+                            verbose);
 }
 
 } // namespace
@@ -207,7 +222,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     // Read the old file first: a typo in its name should not cost a whole run.
     const std::optional<BenchResultsFile> oldRun = o.compare.empty() ? std::nullopt : std::optional(loadBenchResults(o.compare));
     const BenchCompareTolerance tolerance{.relative = o.counterTolerance / 100.0, .pixels = o.hitTolerance};
-    if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance);
+    if (!o.against.empty()) return reportComparison(*oldRun, loadBenchResults(o.against), tolerance, o.verbose);
 
     // A resumed run takes every setting from the interrupted run's results.json.
     BenchCommandOptions settings = o;
@@ -224,7 +239,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         std::count_if(plan.cases.begin(), plan.cases.end(), [&](const BenchCase& c) { return !done.count(c.id(plan.scenes)); }));
     if (!o.resume.empty() && remaining == 0) {
         std::fprintf(stderr, "hart bench: all %zu case(s) in %s were already done; nothing to run\n", plan.cases.size(), outDir.string().c_str());
-        return compareWithOld(oldRun, finished, {}, outDir, tolerance);
+        return compareWithOld(oldRun, finished, {}, outDir, tolerance, o.verbose);
     }
 
     GpuContext gpu({.deviceSelector = settings.device, .validation = settings.validation});
@@ -239,8 +254,9 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"hart_version", HART_VERSION},
                              {"hart_commit", gitCommit()},
                              {"date", utcNow()},
-                             {"seconds_per_case", o.frames ? 0.0 : o.seconds},
-                             {"frames_per_case", o.frames},
+                             {"seconds_per_case", settings.frames ? 0.0 : settings.seconds},
+                             {"min_frames_per_case", settings.frames ? 0u : settings.minFrames},
+                             {"frames_per_case", settings.frames},
                              {"warmup_frames", settings.warmup},
                              {"settings", benchSettingsJson(settings)}};
     if (!resumedRun.is_null()) {
@@ -249,22 +265,25 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     }
     std::vector<BenchRecord> records;
     std::size_t onDisk = finished.cases.size(); // cases results.json holds: what a resume keeps
-    const Progress progress(plan.cases.size());
+    BenchProgress progress(plan.cases.size(), finished.cases.size(),
+                           {.seconds = settings.seconds, .minFrames = settings.minFrames, .frames = settings.frames});
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     try {
         for (const BenchCase& c : plan.cases) {
             if (done.count(c.id(plan.scenes))) continue;
             stopIfInterrupted();
-            records.push_back(runCase(gpu, plan, c, settings, outDir));
+            progress.startCase(c.id(plan.scenes));
+            records.push_back(runCase(gpu, plan, c, settings, outDir, progress));
             if (gpu.validationMessages() > 0) {
                 throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above");
             }
             writeBenchResults(outDir, run, finished, records);
             onDisk = finished.cases.size() + records.size();
-            progress.caseDone(finished.cases.size() + records.size(), records.back().id, records.back().gpu.median);
+            progress.finishCase(records.back());
         }
     } catch (const Interrupted&) {
+        progress.clear();
         // Before the first case of a fresh run there is no results.json, so nothing to resume.
         if (onDisk == 0 && o.resume.empty()) {
             std::fprintf(stderr, "hart: interrupted before the first of %zu cases finished; nothing was written to %s\n", plan.cases.size(),
@@ -276,12 +295,14 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
         return kBenchInterruptedStatus;
     } catch (const std::exception& e) {
         // A case failed (a lost device, a validation message, ...): the finished ones are on disk.
+        progress.clear();
         if (onDisk == 0 && o.resume.empty()) throw; // nothing to resume: the plain error
         std::fprintf(stderr, "hart: %s; %zu of %zu cases are in %s; continue with: hart bench --resume %s\n", e.what(), onDisk,
                      plan.cases.size(), outDir.string().c_str(), outDir.string().c_str());
         return 1;
     }
-    return compareWithOld(oldRun, finished, records, outDir, tolerance);
+    reportRun(o, outDir, run, finished, records);
+    return compareWithOld(oldRun, finished, records, outDir, tolerance, o.verbose);
 }
 
 } // namespace hart

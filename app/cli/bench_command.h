@@ -1,6 +1,8 @@
 // `hart bench`: a matrix of cases, each timed with GPU timestamps over many frames after warm-up,
-// then counted in a separate pass; results, images and heatmaps written as it goes. With
-// --compare, the results are then compared with an earlier run's (bench_compare.h).
+// then counted in a separate pass; results, images and heatmaps written as it goes, a line per
+// finished case on stderr (bench_progress.h). At the end: the fastest configuration of each view
+// on stdout, report.md and the plots (bench_plots.h), and with --compare the comparison with an
+// earlier run (bench_compare.h).
 #pragma once
 
 #include <string>
@@ -10,12 +12,17 @@
 
 namespace hart {
 
+// Timed frames every case gets at least, past --seconds if need be: p5 and p95 of fewer frames
+// are the extremes, not percentiles.
+inline constexpr unsigned kBenchDefaultMinFrames = 10;
+
 struct BenchCommandOptions {
     std::string suite;
     std::vector<std::string> scenes;
     std::string configs;
     double seconds = 2.0;   // timed seconds per case (wall clock), unless frames is set
-    unsigned frames = 0;    // exact timed frame count; 0: use seconds
+    unsigned minFrames = kBenchDefaultMinFrames; // with seconds: timing goes on until this many frames
+    unsigned frames = 0;    // exact timed frame count; 0: use seconds (and minFrames)
     unsigned warmup = 3;    // untimed frames first: the first pays for the shader JIT
     unsigned width = 0;
     unsigned height = 0;
@@ -26,7 +33,9 @@ struct BenchCommandOptions {
     std::string against;           // a results.json to compare instead of running anything
     double counterTolerance = 0.1; // percent a per-pixel counter may change before it fails
     unsigned hitTolerance = 8;     // pixels a pixel count (hit_pixels, ...) may change before it fails
+    bool verbose = false;          // --compare: every counter of every case, not only those that moved
     std::string resume;            // an interrupted run's folder: run its remaining cases with its settings
+    bool noPlots = false;          // skip tools/bench_report.py's plots (report.md is written all the same)
 };
 
 // Exit status of a run stopped by SIGINT or SIGTERM (its finished cases are on disk).
