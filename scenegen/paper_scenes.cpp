@@ -13,14 +13,19 @@ namespace {
 
 // The paper's camera origins O_k = (3, 2, 8) + (2 - k) * 3 * F, written out.
 constexpr std::array<glm::vec3, 4> kOrigins{{{0.9f, 0.8f, 2.0f}, {1.95f, 1.4f, 5.0f}, {3.0f, 2.0f, 8.0f}, {4.05f, 2.6f, 11.0f}}};
-// Deliberately not unit length: the paper's effective vertical FOV is about 85.7 deg, not 90.
+// The paper's F, not unit length: its length is the paper's focal length, so its 90 degrees
+// show about 85.7.
 constexpr glm::vec3 kForward{-0.35f, -0.2f, -1.0f};
 
 constexpr glm::vec3 kRed{1, 0, 0}, kGreen{0, 1, 0}, kBlue{0, 0, 1};
 constexpr glm::vec3 kYellow{1, 1, 0}, kMagenta{1, 0, 1}, kCyan{0, 1, 1};
 
+// The paper's camera in hart's fields: focal length |F| as the float the renderer computes, so
+// that its factor focal_length / |F| is exactly 1 and the device gets F bit for bit, and the
+// paper's mirrored basis. The file writes the float in its shortest form, which reads back exactly.
 Camera paperCamera(const char* name, std::size_t originIndex) {
-    return {.name = name, .position = kOrigins.at(originIndex), .forward = kForward, .up = {0, 1, 0}, .fovYDegrees = 90.0f};
+    return {.name = name, .position = kOrigins.at(originIndex), .forward = kForward, .up = {0, 1, 0}, .fovYDegrees = 90.0f,
+            .focalLength = glm::length(kForward), .mirrored = true};
 }
 
 SceneObject object(PrimitiveType type, std::initializer_list<float> params, glm::vec3 position, glm::vec3 color) {

@@ -30,6 +30,10 @@ constexpr float kQuantum = 1.0f / kStepsPerUnit;
 constexpr float kCameraFovY = 60.0f;
 constexpr float kSinHalfFov = 0.5f;        // sin(kCameraFovY / 2): a sphere of radius R fits at distance R / this
 constexpr float kCameraMargin = 1.05f;
+// The paper's mirrored image, which every scaling run so far and tests/pinned/tiled_counters.json
+// were made with: unmirrored, the same wall would give counters a rounding away (a grazing ray).
+// The forwards are unit length in float, so focal length 1 keeps their field of view exact.
+constexpr bool kMirrored = true;
 constexpr float kWallHalfDepth = 2.5f;         // wall scenes: z in +-this
 constexpr float kWallObjectsPerArea = 0.22f;   // per unit of wall face: about a quarter of it covered
 
@@ -303,7 +307,8 @@ Camera framingCamera(const char* name, glm::vec3 towardsCamera, float boundingRa
     // Rounded up to centimetres: the radius comes through libm's tan for cones, the file should not.
     const float distance = std::ceil(boundingRadius * kCameraMargin / kSinHalfFov * 100.0f) / 100.0f;
     const glm::vec3 forward = glm::vec3(0.0f) - direction;   // not -direction, which writes -0
-    return {.name = name, .position = direction * distance, .forward = forward, .up = {0, 1, 0}, .fovYDegrees = kCameraFovY};
+    return {.name = name, .position = direction * distance, .forward = forward, .up = {0, 1, 0}, .fovYDegrees = kCameraFovY,
+            .mirrored = kMirrored};
 }
 
 } // namespace
@@ -350,7 +355,7 @@ Scene randomScene(const RandomSceneOptions& options) {
     }
     const float wallDistance = std::ceil((kWallHalfDepth + faceHalfExtent * kCameraMargin * std::sqrt(3.0f)) * 100.0f) / 100.0f;
     const Camera wallCamera{.name = "main", .position = {0.0f, 0.0f, wallDistance}, .forward = {0.0f, 0.0f, -1.0f}, .up = {0, 1, 0},
-                            .fovYDegrees = kCameraFovY};
+                            .fovYDegrees = kCameraFovY, .mirrored = kMirrored};
     scene.cameras = {options.layout == Layout::Wall ? wallCamera : framingCamera("main", {0.6f, 0.5f, 1.0f}, boundingRadius),
                      // Not straight down: the paper's camera basis takes world up (0, 1, 0).
                      framingCamera("top", {0.0f, 1.0f, 0.2f}, boundingRadius)};

@@ -1,5 +1,6 @@
-// Primary rays with the paper's camera: forward is NOT normalized, so its length narrows the
-// effective field of view (|F| = 1.075 for the paper's F gives about 85.7 degrees, not 90).
+// Primary rays of a pinhole camera: through the image plane at cameraForward (the view direction
+// at the focal length, render/camera.cpp), whose half-height is tan(fov_y / 2). With focal length
+// 1 the image spans fov_y; the paper's cameras have focal length |F| = 1.078, about 85.7 degrees.
 #ifndef HART_CAMERA_RAY_GLSL
 #define HART_CAMERA_RAY_GLSL
 

@@ -155,7 +155,7 @@ struct FrameParams {
     vec4 cameraOrigin;  // xyz, w = tan(fovY / 2)
     vec4 cameraRight;   // xyz unit, w = width / height
     vec4 cameraUp;      // xyz unit
-    vec4 cameraForward; // xyz as given by the scene: NOT normalized (the paper's camera)
+    vec4 cameraForward; // xyz: the view direction at the camera's focal length (the paper's F as given)
     vec4 background;    // rgb
     vec4 march;         // x = hit epsilon, y = max distance, z = early-out bound threshold, w = over-relaxation
     uvec4 sizes;        // x = width, y = height, z = object count, w = max steps

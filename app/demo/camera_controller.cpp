@@ -29,12 +29,13 @@ void CameraController::turn(glm::vec2 radians) {
     const float length = glm::length(current.forward);
     const glm::vec3 up = glm::normalize(current.up);
     glm::vec3 direction = current.forward / length;
-    // cross(up, d) is the image's right (cameraBasis), so a positive angle about up turns right.
-    direction = rotate(direction, up, radians.x);
+    // A positive angle about up turns d towards cross(up, d): the image's right when mirrored
+    // (the paper's basis), its left otherwise (cameraBasis).
+    direction = rotate(direction, up, current.mirrored ? radians.x : -radians.x);
     const float elevation = std::asin(std::clamp(glm::dot(direction, up), -1.0f, 1.0f));
     const float target = std::clamp(elevation + radians.y, -kMaxElevation, kMaxElevation);
-    const glm::vec3 right = glm::normalize(glm::cross(up, direction));
-    direction = glm::normalize(rotate(direction, -right, target - elevation)); // about -right: towards up
+    const glm::vec3 side = glm::normalize(glm::cross(up, direction));
+    direction = glm::normalize(rotate(direction, -side, target - elevation)); // about -cross(up, d): towards up
     current.forward = direction * length;
     hasMoved = true;
 }
@@ -49,9 +50,8 @@ void CameraController::look(glm::vec2 radians) { turn(radians); }
 
 void CameraController::pan(glm::vec2 pixels, float viewportHeight) {
     const CameraBasis basis = cameraBasis(current);
-    // The image's half-height at unit distance along the view is tan(fov / 2) / |forward|.
-    const float tanHalfFov = std::tan(glm::radians(current.fovYDegrees) * 0.5f);
-    const float worldPerPixel = 2.0f * distance * tanHalfFov / (glm::length(current.forward) * std::max(viewportHeight, 1.0f));
+    // The image's half-height at unit distance along the view is tan(fov / 2) / focal length.
+    const float worldPerPixel = 2.0f * distance * tanHalfViewAngle(current) / std::max(viewportHeight, 1.0f);
     current.position -= (basis.right * pixels.x - basis.up * pixels.y) * worldPerPixel;
     hasMoved = true;
 }

@@ -1,5 +1,5 @@
-// Orbit, pan, zoom, look and fly for the paper's camera model. The start camera comes back bit for
-// bit until the first move, and |forward| (which narrows the field of view) never changes.
+// Orbit, pan, zoom, look and fly. The start camera comes back bit for bit until the first move;
+// the field of view, focal length, mirroring and forward's length never change.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -35,12 +35,17 @@ struct SceneObject {
     glm::vec3 color{1.0f};
 };
 
+// A pinhole camera. fov_y is the true vertical field of view unless focalLength says otherwise;
+// the paper's camera (forward's length as a focal length, a mirrored basis) is focalLength =
+// |F| and mirrored = true, which hart-scenegen paper writes (docs/scene-format.md, Cameras).
 struct Camera {
     std::string name;
     glm::vec3 position{0.0f};
-    glm::vec3 forward{0.0f, 0.0f, -1.0f};   // not necessarily unit length: the paper's F is not
+    glm::vec3 forward{0.0f, 0.0f, -1.0f};   // the view direction; its length means nothing (kept as given, so files round-trip)
     glm::vec3 up{0.0f, 1.0f, 0.0f};         // world up used to build the basis
-    float fovYDegrees = 90.0f;              // of the image plane at |forward| = 1, as in the paper
+    float fovYDegrees = 90.0f;              // the image plane at focalLength has half-height tan(fovY / 2)
+    float focalLength = 1.0f;               // 1: fovYDegrees is the field of view; the paper's is |F|
+    bool mirrored = false;                  // the paper's basis right = cross(up, F): +x on the image's left
 };
 
 struct MarchSettings {

@@ -42,7 +42,7 @@ constexpr double kMinUpForwardSine = 1e-4;
 constexpr std::string_view kSceneFields[] = {"name", "image", "march", "background", "cameras", "objects"};
 constexpr std::string_view kImageFields[] = {"width", "height"};
 constexpr std::string_view kMarchFields[] = {"hit_epsilon", "max_distance", "max_steps", "bound_threshold", "relaxation"};
-constexpr std::string_view kCameraFields[] = {"name", "position", "forward", "look_at", "up", "fov_y"};
+constexpr std::string_view kCameraFields[] = {"name", "position", "forward", "look_at", "up", "fov_y", "focal_length", "mirrored"};
 constexpr std::string_view kObjectFields[] = {"type", "params", "position", "rotation", "scale", "color", "bound"};
 
 bool isFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -125,6 +125,8 @@ constexpr NumberRange kPositive{0.0f, false};
 constexpr NumberRange kUnitInterval{0.0f, true, 1.0f, true};
 constexpr NumberRange kFieldOfView{0.0f, false, 180.0f, false};
 constexpr NumberRange kRelaxation{0.0f, true, 1.0f, false};
+// The forward the device gets is the view direction at this length: the limits on a direction's.
+constexpr NumberRange kFocalLength{static_cast<float>(kMinDirectionLength), true, static_cast<float>(kMaxDirectionLength), true};
 
 // "1 number", "3 numbers".
 std::string countOf(std::size_t count, std::string_view noun) {
@@ -230,6 +232,12 @@ private:
         // 1e-300 > 0 holds in the file; it is the float it becomes that is refused.
         if (!range.contains(result)) refuse("", result == 0.0f && number > 0.0 ? ", which is 0 in float" : "");
         return result;
+    }
+
+    // true or false only: 0, 1 and "true" are refused, as a number is never a string here.
+    bool readBool(const Json& value, const JsonPath& path) const {
+        if (!value.is_boolean()) fail(path, "expected true or false, got " + describe(value));
+        return value.get<bool>();
     }
 
     std::uint32_t readCount(const Json& value, const JsonPath& path, std::uint32_t lower, std::uint32_t upper) const {
@@ -343,6 +351,10 @@ private:
                                                  : "required here: the default [0, 1, 0] is parallel to the view direction");
         }
         camera.fovYDegrees = readFloat(requiredField(value, path, "fov_y"), path.field("fov_y"), kFieldOfView);
+        if (const Json* focalLength = optionalField(value, "focal_length")) {
+            camera.focalLength = readFloat(*focalLength, path.field("focal_length"), kFocalLength);
+        }
+        if (const Json* mirrored = optionalField(value, "mirrored")) camera.mirrored = readBool(*mirrored, path.field("mirrored"));
         return camera;
     }
 

@@ -59,7 +59,9 @@ void appendCamera(std::string& out, const Camera& camera) {
     appendVec3(out, camera.up);
     out += ", \"fov_y\": ";
     appendNumber(out, camera.fovYDegrees);
-    out += '}';
+    out += ", \"focal_length\": ";
+    appendNumber(out, camera.focalLength);
+    out += camera.mirrored ? ", \"mirrored\": true}" : ", \"mirrored\": false}";
 }
 
 void appendObject(std::string& out, const SceneObject& object) {

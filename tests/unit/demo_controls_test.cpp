@@ -15,9 +15,20 @@
 namespace hart {
 namespace {
 
+// The paper's close camera as hart-scenegen writes it: focal length |F|, mirrored.
 Camera paperCamera() {
-    return Camera{.name = "close", .position = {0.9f, 0.8f, 2.0f}, .forward = {-0.35f, -0.2f, -1.0f}, .up = {0.0f, 1.0f, 0.0f},
-                  .fovYDegrees = 90.0f};
+    const glm::vec3 forward{-0.35f, -0.2f, -1.0f};
+    return Camera{.name = "close", .position = {0.9f, 0.8f, 2.0f}, .forward = forward, .up = {0.0f, 1.0f, 0.0f},
+                  .fovYDegrees = 90.0f, .focalLength = glm::length(forward), .mirrored = true};
+}
+
+// The same place and view with hart's own camera: focal length 1, not mirrored.
+Camera plainCamera() {
+    Camera camera = paperCamera();
+    camera.name = "plain";
+    camera.focalLength = 1.0f;
+    camera.mirrored = false;
+    return camera;
 }
 
 void expectNear(glm::vec3 a, glm::vec3 b, float tolerance = 1e-4f) {
@@ -31,9 +42,11 @@ TEST(DemoCameraController, UntouchedGivesTheStartCameraBitForBit) {
     const CameraController controller(start, 2.0f);
     EXPECT_FALSE(controller.moved());
     EXPECT_EQ(controller.camera().position, start.position);
-    EXPECT_EQ(controller.camera().forward, start.forward); // |F| = 1.075 sets the paper's field of view
+    EXPECT_EQ(controller.camera().forward, start.forward);
     EXPECT_EQ(controller.camera().up, start.up);
     EXPECT_EQ(controller.camera().fovYDegrees, start.fovYDegrees);
+    EXPECT_EQ(controller.camera().focalLength, start.focalLength); // |F| = 1.078 sets the paper's field of view
+    EXPECT_EQ(controller.camera().mirrored, start.mirrored);
 }
 
 TEST(DemoCameraController, OrbitKeepsThePivotItsDistanceAndTheFieldOfView) {
@@ -49,17 +62,20 @@ TEST(DemoCameraController, OrbitKeepsThePivotItsDistanceAndTheFieldOfView) {
     EXPECT_GT(glm::distance(c.position, start.position), 0.5f);
 }
 
+// Mirrored or not, a turn to the right turns towards what the image shows on its right.
 TEST(DemoCameraController, TurningRightAndUpFollowsTheImage) {
-    CameraController controller(paperCamera(), 2.0f);
-    const CameraBasis before = cameraBasis(controller.camera());
-    const glm::vec3 d0 = glm::normalize(before.forward);
-    controller.look({0.1f, 0.0f});
-    EXPECT_GT(glm::dot(glm::normalize(controller.camera().forward) - d0, before.right), 0.0f); // the image's right
-    const glm::vec3 d1 = glm::normalize(controller.camera().forward);
-    const CameraBasis mid = cameraBasis(controller.camera());
-    controller.look({0.0f, 0.1f});
-    EXPECT_GT(glm::dot(glm::normalize(controller.camera().forward) - d1, mid.up), 0.0f); // the image's top
-    expectNear(controller.camera().position, paperCamera().position); // look turns in place
+    for (const Camera& start : {paperCamera(), plainCamera()}) {
+        CameraController controller(start, 2.0f);
+        const CameraBasis before = cameraBasis(controller.camera());
+        const glm::vec3 d0 = glm::normalize(before.forward);
+        controller.look({0.1f, 0.0f});
+        EXPECT_GT(glm::dot(glm::normalize(controller.camera().forward) - d0, before.right), 0.0f) << start.name; // the image's right
+        const glm::vec3 d1 = glm::normalize(controller.camera().forward);
+        const CameraBasis mid = cameraBasis(controller.camera());
+        controller.look({0.0f, 0.1f});
+        EXPECT_GT(glm::dot(glm::normalize(controller.camera().forward) - d1, mid.up), 0.0f) << start.name; // the image's top
+        expectNear(controller.camera().position, start.position); // look turns in place
+    }
 }
 
 TEST(DemoCameraController, PitchStopsShortOfTheUpAxis) {
@@ -86,14 +102,16 @@ TEST(DemoCameraController, ZoomMovesAlongTheViewTowardsThePivot) {
 }
 
 TEST(DemoCameraController, PanMovesThePointAtThePivotWithTheCursor) {
-    const Camera start = paperCamera();
-    CameraController controller(start, 2.0f);
-    const CameraBasis basis = cameraBasis(start);
-    controller.pan({100.0f, 0.0f}, 200.0f); // half the view's height to the right
-    EXPECT_EQ(controller.camera().forward, start.forward);
-    // The view is 2 * tan(45 deg) / |F| high at unit distance: 100 of 200 pixels at distance 2 is 2 / |F|.
-    const glm::vec3 moved = controller.camera().position - start.position;
-    expectNear(moved, -basis.right * (2.0f / glm::length(start.forward)));
+    for (const Camera& start : {paperCamera(), plainCamera()}) {
+        CameraController controller(start, 2.0f);
+        const CameraBasis basis = cameraBasis(start);
+        controller.pan({100.0f, 0.0f}, 200.0f); // half the view's height to the right
+        EXPECT_EQ(controller.camera().forward, start.forward);
+        // The view is 2 * tan(45 deg) / focal length high at unit distance: 100 of 200 pixels at
+        // distance 2 is 2 / focal length (the paper's |F|, or 1).
+        const glm::vec3 moved = controller.camera().position - start.position;
+        expectNear(moved, -basis.right * (2.0f / start.focalLength));
+    }
 }
 
 TEST(DemoCameraController, FlyMovesInPivotDistancesPerSecond) {

@@ -78,6 +78,8 @@ void expectSameScene(const Scene& actual, const Scene& expected) {
         expectSameBits(actual.cameras[i].forward, expected.cameras[i].forward, at + "forward");
         expectSameBits(actual.cameras[i].up, expected.cameras[i].up, at + "up");
         expectSameBits(actual.cameras[i].fovYDegrees, expected.cameras[i].fovYDegrees, at + "fov_y");
+        expectSameBits(actual.cameras[i].focalLength, expected.cameras[i].focalLength, at + "focal_length");
+        EXPECT_EQ(actual.cameras[i].mirrored, expected.cameras[i].mirrored) << at << "mirrored";
     }
     ASSERT_EQ(actual.objects.size(), expected.objects.size());
     for (std::size_t i = 0; i < expected.objects.size(); ++i) {
@@ -113,7 +115,9 @@ const ErrorCase kErrorCases[] = {
      "objetcs: unknown field (expected one of: name, image, march, background, cameras, objects)"},
     {"UnknownObjectField", [](Json& s) { s["objects"][0]["colour"] = {1, 0, 0}; }, "objects[0].colour: unknown field " + kObjectFieldList},
     {"UnknownCameraField", [](Json& s) { s["cameras"][0]["fov"] = 60; },
-     "cameras[0].fov: unknown field (expected one of: name, position, forward, look_at, up, fov_y)"},
+     "cameras[0].fov: unknown field (expected one of: name, position, forward, look_at, up, fov_y, focal_length, mirrored)"},
+    {"HandednessIsNotAField", [](Json& s) { s["cameras"][0]["handedness"] = "left"; },
+     "cameras[0].handedness: unknown field (expected one of: name, position, forward, look_at, up, fov_y, focal_length, mirrored)"},
     {"UnknownImageField", [](Json& s) { s["image"] = {{"w", 1}}; }, "image.w: unknown field (expected one of: width, height)"},
     {"UnknownMarchField", [](Json& s) { s["march"] = {{"epsilon", 1}}; },
      "march.epsilon: unknown field (expected one of: hit_epsilon, max_distance, max_steps, bound_threshold, relaxation)"},
@@ -264,6 +268,32 @@ const ErrorCase kErrorCases[] = {
     {"FovZero", [](Json& s) { s["cameras"][0]["fov_y"] = 0; }, "cameras[0].fov_y: expected a number in (0, 180), got 0"},
     {"FovNegative", [](Json& s) { s["cameras"][0]["fov_y"] = -30; }, "cameras[0].fov_y: expected a number in (0, 180), got -30"},
     {"FovString", [](Json& s) { s["cameras"][0]["fov_y"] = "60"; }, "cameras[0].fov_y: expected a number in (0, 180), got \"60\""},
+    // focal length and mirroring
+    {"FocalLengthZero", [](Json& s) { s["cameras"][0]["focal_length"] = 0; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18], got 0"},
+    {"FocalLengthNegative", [](Json& s) { s["cameras"][0]["focal_length"] = -1.5; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18], got -1.5"},
+    {"FocalLengthTooLong", [](Json& s) { s["cameras"][0]["focal_length"] = 1e19; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18], got 1e+19"},
+    {"FocalLengthTooShort", [](Json& s) { s["cameras"][0]["focal_length"] = 1e-19; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18], got 1e-19"},
+    {"FocalLengthOverflowsFloat", [](Json& s) { s["cameras"][0]["focal_length"] = 1e300; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18] within float range, got 1e+300"},
+    {"FocalLengthString", [](Json& s) { s["cameras"][0]["focal_length"] = "1"; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18], got \"1\""},
+    {"FocalLengthNull", [](Json& s) { s["cameras"][0]["focal_length"] = nullptr; },
+     "cameras[0].focal_length: expected a number in [1e-18, 1e+18], got null"},
+    {"MirroredNumber", [](Json& s) { s["cameras"][0]["mirrored"] = 1; }, "cameras[0].mirrored: expected true or false, got 1"},
+    {"MirroredString", [](Json& s) { s["cameras"][0]["mirrored"] = "true"; },
+     "cameras[0].mirrored: expected true or false, got \"true\""},
+    {"MirroredNull", [](Json& s) { s["cameras"][0]["mirrored"] = nullptr; }, "cameras[0].mirrored: expected true or false, got null"},
+    {"MirroredOnSecondCamera",
+     [](Json& s) {
+         s["cameras"].push_back(s["cameras"][0]);
+         s["cameras"][1]["name"] = "other";
+         s["cameras"][1]["mirrored"] = "left";
+     },
+     "cameras[1].mirrored: expected true or false, got \"left\""},
     // sizes and places that overflow float, which bounds and BVHs are computed in
     {"ExtentTimesScaleOverflowsFloat", [](Json& s) { s["objects"][0] = {{"type", "sphere"}, {"params", {3e38}}, {"scale", 3e38}}; },
      "objects[0]: extent 1.8e+77 (2 x bounding radius x scale) is not finite in float"},
@@ -473,7 +503,8 @@ TEST(SceneValues, AllFieldsAreRead) {
         "name": "all", "image": {"width": 320, "height": 16384},
         "march": {"hit_epsilon": 0.0005, "max_distance": 50, "max_steps": 10000000, "bound_threshold": 0.125},
         "background": [0, 0.5, 1],
-        "cameras": [{"name": "c", "position": [1, 2, 3], "forward": [0, 0, -2], "up": [1, 0, 0], "fov_y": 179.5}],
+        "cameras": [{"name": "c", "position": [1, 2, 3], "forward": [0, 0, -2], "up": [1, 0, 0], "fov_y": 179.5,
+                     "focal_length": 2.5, "mirrored": true}],
         "objects": [{"type": "round_box", "params": [1, 2, 3, 0], "position": [4, 5, 6], "rotation": [10, 20, 30],
                      "scale": 0.5, "color": [0.25, 0.5, 0.75], "bound": "box"}]
     })"));
@@ -487,9 +518,11 @@ TEST(SceneValues, AllFieldsAreRead) {
     EXPECT_EQ(scene.background, glm::vec3(0.0f, 0.5f, 1.0f));
     const Camera& camera = scene.cameras.at(0);
     EXPECT_EQ(camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
-    EXPECT_EQ(camera.forward, glm::vec3(0.0f, 0.0f, -2.0f)) << "forward is kept unnormalized, as the paper's F";
+    EXPECT_EQ(camera.forward, glm::vec3(0.0f, 0.0f, -2.0f)) << "forward is kept as written, so that it writes back the same";
     EXPECT_EQ(camera.up, glm::vec3(1.0f, 0.0f, 0.0f));
     EXPECT_EQ(camera.fovYDegrees, 179.5f);
+    EXPECT_EQ(camera.focalLength, 2.5f);
+    EXPECT_TRUE(camera.mirrored);
     const SceneObject& object = scene.objects.at(0);
     EXPECT_EQ(object.type, PrimitiveType::RoundBox);
     EXPECT_EQ(object.params, (std::vector<float>{1.0f, 2.0f, 3.0f, 0.0f}));
@@ -569,6 +602,8 @@ TEST(SceneValues, LookAtBecomesForwardFromPosition) {
     const Camera& camera = scene.cameras.at(0);
     EXPECT_EQ(camera.forward, glm::vec3(3.0f, 4.0f, 0.0f));
     EXPECT_EQ(camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
+    EXPECT_EQ(camera.focalLength, 1.0f) << "look_at - position gives a direction, not a focal length";
+    EXPECT_FALSE(camera.mirrored);
 }
 
 // Straight down with a small tilt (the link scene's "top" camera) is not "parallel".
@@ -604,9 +639,11 @@ Scene awkwardScene() {
     scene.march = {.hitEpsilon = 1e-7f, .maxDistance = 3.4e38f, .maxSteps = 10000000, .boundThreshold = 7.038531e-26f};
     scene.background = {0.1f, 0.0f, 1.0f};
     scene.cameras.push_back({.name = "a", .position = {0.9f, -0.35f, 1e-7f}, .forward = {-0.35f, -0.2f, -1.0f},
-                             .up = {0.1f, 1.0f, 0.0f}, .fovYDegrees = 0.1f});
+                             .up = {0.1f, 1.0f, 0.0f}, .fovYDegrees = 0.1f, .focalLength = glm::length(glm::vec3(-0.35f, -0.2f, -1.0f)),
+                             .mirrored = true});
     scene.cameras.push_back({.name = "b", .position = {-0.0f, 1e30f, -1e-38f}, .forward = {1e-18f, 1e18f, 0.3f},
-                             .up = {0.0f, 0.0f, -1.0f}, .fovYDegrees = 179.99f});
+                             .up = {0.0f, 0.0f, -1.0f}, .fovYDegrees = 179.99f, .focalLength = 1e-18f});
+    scene.cameras.push_back({.name = "c", .forward = {0.0f, 0.0f, -1.0f}, .focalLength = 1e18f});
     scene.objects.push_back({.type = PrimitiveType::Cone, .bound = BoundKind::Box, .params = {89.99999f, 1e-7f}, .position = {0.1f, 0.2f, 0.3f},
                              .rotationDegrees = {-0.35f, 359.9f, 1e-45f}, .scale = 0.1f, .color = {0.1f, 0.7f, 1.0f}});
     // 7.038531e-26f is the float whose shortest decimal form reads back wrong through a double.
@@ -638,6 +675,14 @@ TEST(SceneWriter, RoundTripIsExactForRandomFloats) {
         object.position = {randomFinite(), randomFinite(), randomFinite()};
         object.rotationDegrees = {randomFinite(), randomFinite(), randomFinite()};
     }
+    for (int i = 0; i < 1000; ++i) {
+        Camera camera = scene.cameras[0];
+        camera.name = "c" + std::to_string(i);
+        do camera.focalLength = std::abs(randomFinite());
+        while (!(camera.focalLength >= 1e-18f && camera.focalLength <= 1e18f));
+        camera.mirrored = i % 2 == 0;
+        scene.cameras.push_back(camera);
+    }
     expectSameScene(parseScene(sceneToJson(scene), "t.json"), scene);
 }
 
@@ -654,7 +699,9 @@ TEST(SceneWriter, WritesEveryFieldAndForwardNotLookAt) {
     EXPECT_EQ(keysOf(written), (Keys{"name", "image", "march", "background", "cameras", "objects"}));
     EXPECT_EQ(keysOf(written["image"]), (Keys{"width", "height"}));
     EXPECT_EQ(keysOf(written["march"]), (Keys{"hit_epsilon", "max_distance", "max_steps", "bound_threshold", "relaxation"}));
-    EXPECT_EQ(keysOf(written["cameras"][0]), (Keys{"name", "position", "forward", "up", "fov_y"}));
+    EXPECT_EQ(keysOf(written["cameras"][0]), (Keys{"name", "position", "forward", "up", "fov_y", "focal_length", "mirrored"}));
+    EXPECT_EQ(written["cameras"][0]["focal_length"], 1) << "the default is written too";
+    EXPECT_EQ(written["cameras"][0]["mirrored"], false);
     EXPECT_EQ(written["cameras"][0]["forward"], Json::parse("[0, 0, -5]"));
     EXPECT_EQ(keysOf(written["objects"][0]), (Keys{"type", "params", "position", "rotation", "scale", "color", "bound"}));
     EXPECT_EQ(written["objects"][0]["type"], "sphere");
@@ -670,6 +717,8 @@ TEST(SceneWriter, ShortFormsOneCameraAndOneObjectPerLine) {
     scene.march.boundThreshold = 0.05f;
     scene.cameras.push_back(scene.cameras[0]);
     scene.cameras[1].name = "second";
+    scene.cameras[1].focalLength = 2.5f;
+    scene.cameras[1].mirrored = true;
     EXPECT_EQ(sceneToJson(scene),
               "{\n"
               "  \"name\": \"t\",\n"
@@ -677,8 +726,10 @@ TEST(SceneWriter, ShortFormsOneCameraAndOneObjectPerLine) {
               "  \"march\": {\"hit_epsilon\": 0.001, \"max_distance\": 1000, \"max_steps\": 100000, \"bound_threshold\": 0.05, \"relaxation\": 0},\n"
               "  \"background\": [1, 1, 1],\n"
               "  \"cameras\": [\n"
-              "    {\"name\": \"main\", \"position\": [0, 0, 3], \"forward\": [0, 0, -1], \"up\": [0, 1, 0], \"fov_y\": 60},\n"
-              "    {\"name\": \"second\", \"position\": [0, 0, 3], \"forward\": [0, 0, -1], \"up\": [0, 1, 0], \"fov_y\": 60}\n"
+              "    {\"name\": \"main\", \"position\": [0, 0, 3], \"forward\": [0, 0, -1], \"up\": [0, 1, 0], \"fov_y\": 60, "
+              "\"focal_length\": 1, \"mirrored\": false},\n"
+              "    {\"name\": \"second\", \"position\": [0, 0, 3], \"forward\": [0, 0, -1], \"up\": [0, 1, 0], \"fov_y\": 60, "
+              "\"focal_length\": 2.5, \"mirrored\": true}\n"
               "  ],\n"
               "  \"objects\": [\n"
               "    {\"type\": \"sphere\", \"params\": [1], \"position\": [0.1, -0.35, 1e-07], \"rotation\": [0, 0, 0], "

@@ -15,6 +15,7 @@
 #include "scene/object_transform.h"
 #include "scenegen/paper_scenes.h"
 #include "scene/primitive_extent.h"
+#include "render/camera.h"
 #include "scenegen/random_scene.h"
 #include "scene/scene_json.h"
 #include "temporary_directory.h"
@@ -190,9 +191,13 @@ TEST(PaperScenes, ShareThePapersImageMarchAndBackground) {
         EXPECT_EQ(scene.cameras[0].name, "close");
         EXPECT_EQ(scene.cameras[1].name, "normal");
         for (const Camera& camera : scene.cameras) {
-            EXPECT_EQ(camera.forward, glm::vec3(-0.35f, -0.2f, -1.0f));   // not normalized
+            EXPECT_EQ(camera.forward, glm::vec3(-0.35f, -0.2f, -1.0f));
             EXPECT_EQ(camera.up, glm::vec3(0, 1, 0));
             EXPECT_EQ(camera.fovYDegrees, 90.0f);
+            // The paper's F's length is its focal length, as the float the renderer computes: the
+            // device gets F itself (render/camera.cpp), and the paper's mirrored basis.
+            EXPECT_EQ(camera.focalLength, glm::length(camera.forward));
+            EXPECT_TRUE(camera.mirrored);
         }
     }
 }
@@ -437,16 +442,13 @@ TEST(RandomScene, OverlappingIsAllowedWithoutTheOption) {
     EXPECT_GT(overlapping, 0u);
 }
 
-// Whether p projects inside the image of the paper's camera model (aspect 1).
+// Whether p projects inside the camera's image (aspect 1).
 bool inView(const Camera& camera, const glm::vec3& p) {
-    const glm::vec3 forward = glm::normalize(camera.forward);
-    const glm::vec3 right = glm::normalize(glm::cross(camera.up, camera.forward));
-    const glm::vec3 up = glm::normalize(glm::cross(camera.forward, right));
+    const CameraBasis basis = cameraBasis(camera);
     const glm::vec3 v = p - camera.position;
-    const float depth = glm::dot(v, forward);
-    // Directions are cx * right + cy * up + forward (unnormalized), |cx|, |cy| <= tan(fov / 2).
-    const float limit = std::tan(glm::radians(camera.fovYDegrees) / 2.0f) / glm::length(camera.forward) * depth;
-    return depth > 0.0f && std::abs(glm::dot(v, right)) <= limit && std::abs(glm::dot(v, up)) <= limit;
+    const float depth = glm::dot(v, glm::normalize(basis.forward));
+    const float limit = tanHalfViewAngle(camera) * depth;
+    return depth > 0.0f && std::abs(glm::dot(v, basis.right)) <= limit && std::abs(glm::dot(v, basis.up)) <= limit;
 }
 
 TEST(RandomScene, CamerasFrameEveryObject) {
@@ -458,6 +460,9 @@ TEST(RandomScene, CamerasFrameEveryObject) {
             ASSERT_NE(scene.findCamera("top"), nullptr);
             for (const Camera& camera : scene.cameras) {
                 EXPECT_EQ(camera.fovYDegrees, 60.0f);
+                EXPECT_EQ(camera.focalLength, 1.0f);
+                EXPECT_EQ(glm::length(camera.forward), 1.0f) << "so that the device gets forward as written";
+                EXPECT_TRUE(camera.mirrored) << "as every scaling run so far";
                 std::size_t outside = 0;
                 float farthest = 0.0f;
                 for (const SceneObject& object : scene.objects) {
