@@ -10,6 +10,7 @@ add_executable(hart_tests
   unit/bvh_builder_test.cpp
   unit/bvh_traversal_test.cpp
   unit/camera_test.cpp
+  unit/camera_view_test.cpp
   unit/cost_summary_test.cpp
   unit/demo_controls_test.cpp
   unit/distance_probe_test.cpp
