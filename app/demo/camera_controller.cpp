@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/camera.h"
+#include "scene/scene_json.h"
 
 namespace hart {
 namespace {
@@ -68,6 +69,12 @@ void CameraController::fly(glm::vec3 move, float seconds) {
     const glm::vec3 step = basis.right * move.x + glm::normalize(current.up) * move.y + glm::normalize(current.forward) * move.z;
     current.position += step * distance * seconds;
     hasMoved = true;
+}
+
+std::string sceneCameraLine(const CameraController& controller) {
+    Camera camera = controller.camera();
+    if (controller.moved()) camera.name += "_free";
+    return cameraToJson(camera);
 }
 
 float defaultPivotDistance(const Scene& scene, const Camera& camera) {

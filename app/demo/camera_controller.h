@@ -2,6 +2,8 @@
 // the field of view, focal length, mirroring and forward's length never change.
 #pragma once
 
+#include <string>
+
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
@@ -35,6 +37,11 @@ private:
     float distance;
     bool hasMoved = false;
 };
+
+// The controller's camera as a line of a scene file's "cameras" (sceneToJson's form: one JSON
+// object, every field). Moved, it is named after the camera it came from plus "_free", so that it
+// can join that file beside it.
+std::string sceneCameraLine(const CameraController& controller);
 
 // How far ahead the scene's objects are: the centroid of their positions along the view (or its
 // distance when behind the camera), at least a small positive value.

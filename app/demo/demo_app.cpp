@@ -92,6 +92,7 @@ private:
     void applyKeys(const KeyActions& keys);
     PanelFacts panelFacts(vk::Extent2D window, vk::Extent2D trace) const;
     void saveScreenshot(const Rgba8Image& image);
+    void printCamera();
     void reportError(const std::string& error);
 
     const DemoOptions& options;
@@ -116,6 +117,7 @@ private:
     bool showOverlay = true;
     std::string sceneError;
     std::string status;
+    std::string cameraLine; // the last one printed
     double lastPrepareMs = 0.0;
     unsigned screenshotCount = 0;
 };
@@ -188,6 +190,7 @@ void Demo::applyKeys(const KeyActions& keys) {
     if (keys.nextCamera) goToCamera(cameraIndex + 1);
     if (keys.previousCamera) goToCamera(cameraIndex + count - 1);
     if (keys.resetCamera) goToCamera(cameraIndex);
+    if (keys.printCamera) printCamera();
     if (keys.toggleOverlay) showOverlay = !showOverlay;
     if (keys.quit) window.requestClose();
 }
@@ -207,7 +210,15 @@ PanelFacts Demo::panelFacts(vk::Extent2D windowExtent, vk::Extent2D trace) const
     facts.lastPrepareMs = lastPrepareMs;
     facts.sceneError = sceneError;
     facts.status = status;
+    facts.cameraLine = cameraLine;
     return facts;
+}
+
+// Bare, without "hart-demo: ", so that the line can be pasted into a scene file's cameras.
+void Demo::printCamera() {
+    cameraLine = sceneCameraLine(controller);
+    std::printf("%s\n", cameraLine.c_str());
+    std::fflush(stdout);
 }
 
 void Demo::saveScreenshot(const Rgba8Image& image) {
@@ -246,6 +257,7 @@ int Demo::run() {
         const AccelerationOptions before = settings.acceleration;
         if (showOverlay) requests = drawPanel(panelFacts(shownExtent, traceGuess), settings);
         if (requests.camera >= 0) goToCamera(static_cast<std::size_t>(requests.camera));
+        if (requests.printCamera) printCamera();
         if (needsPrepare(before, settings.acceleration)) builder.prepare(settings.acceleration);
         applyCameraInput(controller, static_cast<float>(std::max(shownExtent.height, 1u)));
 

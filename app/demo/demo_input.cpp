@@ -20,6 +20,7 @@ constexpr std::array kBindings{
     KeyBinding{"W A S D, Q E", "fly forward, left, back, right, down, up (shift: faster)"},
     KeyBinding{"C, shift + C", "next, previous named camera"},
     KeyBinding{"R", "back to the named camera"},
+    KeyBinding{"V", "print the camera as a scene-file camera line (stdout and overlay)"},
     KeyBinding{"P", "screenshot of the trace (no overlay): <scene>_shot_<N>.png"},
     KeyBinding{"H", "hide or show the overlay"},
     KeyBinding{"Esc", "quit"},
@@ -49,6 +50,7 @@ KeyActions keyActions(std::span<const KeyPress> presses) {
         switch (p.key) {
         case GLFW_KEY_C: (shift ? actions.previousCamera : actions.nextCamera) = true; break;
         case GLFW_KEY_R: actions.resetCamera = true; break;
+        case GLFW_KEY_V: actions.printCamera = true; break;
         case GLFW_KEY_P: actions.screenshot = true; break;
         case GLFW_KEY_H: actions.toggleOverlay = !actions.toggleOverlay; break;
         case GLFW_KEY_ESCAPE: actions.quit = true; break;

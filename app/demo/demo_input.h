@@ -22,6 +22,7 @@ struct KeyActions {
     bool nextCamera = false;
     bool previousCamera = false;
     bool resetCamera = false;
+    bool printCamera = false;
     bool screenshot = false;
     bool toggleOverlay = false;
     bool quit = false;

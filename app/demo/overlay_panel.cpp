@@ -68,6 +68,8 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
         }
         ImGui::EndCombo();
     }
+    if (ImGui::Button("print camera (V)")) requests.printCamera = true;
+    if (!facts.cameraLine.empty()) ImGui::TextWrapped("%s", facts.cameraLine.c_str());
     combo("shading", s.shading);
 
     // "scene" keeps each object's own bound from the file.

@@ -45,11 +45,13 @@ struct PanelFacts {
     double lastPrepareMs = 0.0;
     std::string sceneError;        // why the file on disk is not shown; empty when it is
     std::string status;            // e.g. where the last screenshot went
+    std::string cameraLine;        // the camera as a scene-file line, once printed (V)
 };
 
 struct PanelRequests {
     int camera = -1;               // index of a named camera to go to
     bool screenshot = false;
+    bool printCamera = false;      // as the V key
 };
 
 PanelRequests drawPanel(const PanelFacts& facts, DemoSettings& settings);

@@ -25,6 +25,9 @@ Scene loadScene(const std::filesystem::path& path);
 // Serializes a scene so that parseScene(sceneToJson(s)) == s (floats printed round-trip exact).
 std::string sceneToJson(const Scene& scene);
 
+// One camera as sceneToJson writes it: a JSON object on one line, every field given.
+std::string cameraToJson(const Camera& camera);
+
 // Writes sceneToJson(scene) to path atomically (temporary file, then rename). Throws std::runtime_error.
 void saveScene(const Scene& scene, const std::filesystem::path& path);
 

@@ -118,6 +118,12 @@ std::string sceneToJson(const Scene& scene) {
     return out;
 }
 
+std::string cameraToJson(const Camera& camera) {
+    std::string out;
+    appendCamera(out, camera);
+    return out;
+}
+
 void saveScene(const Scene& scene, const std::filesystem::path& path) { writeFileAtomically(path, sceneToJson(scene)); }
 
 } // namespace hart

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "demo/camera_controller.h"
 #include "demo/demo_settings.h"
 #include "demo/file_watch.h"
+#include "scene/scene_json.h"
 
 namespace hart {
 namespace {
@@ -121,6 +123,32 @@ TEST(DemoCameraController, FlyMovesInPivotDistancesPerSecond) {
     expectNear(controller.camera().position, start.position + glm::normalize(start.forward) * 1.0f);
     controller.fly({0.0f, 1.0f, 0.0f}, 1.0f);
     expectNear(controller.camera().position, start.position + glm::normalize(start.forward) + glm::vec3(0.0f, 2.0f, 0.0f));
+}
+
+// V prints the camera as sceneToJson writes it: the paper's close camera untouched, and a moved
+// one under a name of its own; either line, pasted into a scene file, gives the camera back.
+TEST(DemoCameraLine, IsTheSceneFileCameraLine) {
+    const CameraController untouched(paperCamera(), 2.0f);
+    EXPECT_EQ(sceneCameraLine(untouched),
+              "{\"name\": \"close\", \"position\": [0.9, 0.8, 2], \"forward\": [-0.35, -0.2, -1], \"up\": [0, 1, 0], "
+              "\"fov_y\": 90, \"focal_length\": 1.078193, \"mirrored\": true}");
+    CameraController moved(plainCamera(), 2.0f);
+    moved.fly({0.0f, 0.0f, 1.0f}, 0.25f);
+    const std::string line = sceneCameraLine(moved);
+    EXPECT_TRUE(line.starts_with("{\"name\": \"plain_free\", \"position\": [")) << line;
+    EXPECT_TRUE(line.ends_with(", \"up\": [0, 1, 0], \"fov_y\": 90, \"focal_length\": 1, \"mirrored\": false}")) << line;
+    EXPECT_EQ(line.find('\n'), std::string::npos);
+    for (const CameraController* controller : {&untouched, static_cast<const CameraController*>(&moved)}) {
+        const std::string text = "{\"cameras\": [" + sceneCameraLine(*controller) + "], \"objects\": [{\"type\": \"sphere\", \"params\": [1]}]}";
+        const Camera back = parseScene(text, "pasted.json").cameras.at(0);
+        const Camera& c = controller->camera();
+        EXPECT_EQ(back.position, c.position);
+        EXPECT_EQ(back.forward, c.forward);
+        EXPECT_EQ(back.up, c.up);
+        EXPECT_EQ(back.fovYDegrees, c.fovYDegrees);
+        EXPECT_EQ(back.focalLength, c.focalLength);
+        EXPECT_EQ(back.mirrored, c.mirrored);
+    }
 }
 
 TEST(DemoCameraController, DefaultPivotIsTheObjectsCentroidAhead) {
