@@ -9,7 +9,7 @@ packages=(
   libvulkan-dev vulkan-validationlayers vulkan-tools glslang-tools spirv-tools
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libgtest-dev
-  libimgui-dev xvfb xauth
+  libimgui-dev xvfb xauth libxtst6
   clang libclang-rt-14-dev
   python3 python3-matplotlib
 )

@@ -1,7 +1,8 @@
 # hart-demo. Flag and file errors need no display. Under Xvfb: its --screenshot must match hart
-# render of the same scene, camera and size (hart-imgdiff's default tolerance), and a bad edit of
-# its scene file must be reported while it keeps running on the last good scene. Window tests are
-# skipped, with a message, where xvfb-run is missing; CI has it (tools/install-deps.sh).
+# render of the same scene, camera and size (hart-imgdiff's default tolerance), a bad edit of its
+# scene file must be reported while it keeps running on the last good scene, and V must print the
+# camera as a scene-file line. Window tests are skipped, with a message, where xvfb-run is
+# missing; CI has it (tools/install-deps.sh).
 
 # Adds test demo.error.NAME: hart-demo ARGS (a|b|c) must fail with one line holding EXPECTED.
 function(hart_add_demo_error_test name args expected status)
@@ -29,7 +30,7 @@ set_property(TEST demo.error.no_display APPEND PROPERTY ENVIRONMENT "DISPLAY=" "
 
 add_test(NAME demo.help_lists_keys COMMAND hart-demo --help)
 set_tests_properties(demo.help_lists_keys PROPERTIES
-  PASS_REGULAR_EXPRESSION "Keys and mouse:.*left drag +orbit.*wheel +zoom.*W A S D.*C, shift \\+ C.*P +screenshot")
+  PASS_REGULAR_EXPRESSION "Keys and mouse:.*left drag +orbit.*wheel +zoom.*W A S D.*C, shift \\+ C.*V +print the camera as a scene-file camera line.*P +screenshot")
 
 find_program(HART_XVFB_RUN xvfb-run)
 if(NOT HART_XVFB_RUN)
@@ -65,3 +66,10 @@ add_test(NAME demo.reload_keeps_last_good_scene
           ${paper_scene_dir}/link.json ${paper_scene_dir}/low.json ${CMAKE_BINARY_DIR}/test-output/demo/reload)
 set_tests_properties(demo.reload_keeps_last_good_scene PROPERTIES ENVIRONMENT "${HART_TEST_ENV}"
   FIXTURES_REQUIRED paper_scenes RESOURCE_LOCK xvfb TIMEOUT 400)
+
+# V prints the camera as the scene file's camera line (sent through XTEST; skipped without libXtst).
+add_test(NAME demo.camera_line_key
+  COMMAND ${HART_XVFB} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_camera_line_test.py $<TARGET_FILE:hart-demo>
+          ${paper_scene_dir}/link.json close ${CMAKE_BINARY_DIR}/test-output/demo/camera_line)
+set_tests_properties(demo.camera_line_key PROPERTIES ENVIRONMENT "${HART_TEST_ENV}"
+  FIXTURES_REQUIRED paper_scenes RESOURCE_LOCK xvfb TIMEOUT 300 SKIP_RETURN_CODE 77)
