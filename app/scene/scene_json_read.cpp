@@ -234,7 +234,7 @@ private:
         return result;
     }
 
-    // true or false only: 0, 1 and "true" are refused, as a number is never a string here.
+    // JSON's true or false only: 0, 1 and "true" are refused.
     bool readBool(const Json& value, const JsonPath& path) const {
         if (!value.is_boolean()) fail(path, "expected true or false, got " + describe(value));
         return value.get<bool>();
