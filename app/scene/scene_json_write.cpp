@@ -59,7 +59,9 @@ void appendCamera(std::string& out, const Camera& camera) {
     appendVec3(out, camera.up);
     out += ", \"fov_y\": ";
     appendNumber(out, camera.fovYDegrees);
-    out += '}';
+    out += ", \"focal_length\": ";
+    appendNumber(out, camera.focalLength);
+    out += camera.mirrored ? ", \"mirrored\": true}" : ", \"mirrored\": false}";
 }
 
 void appendObject(std::string& out, const SceneObject& object) {
@@ -113,6 +115,12 @@ std::string sceneToJson(const Scene& scene) {
         appendObject(out, scene.objects[i]);
     }
     out += "\n  ]\n}\n";
+    return out;
+}
+
+std::string cameraToJson(const Camera& camera) {
+    std::string out;
+    appendCamera(out, camera);
     return out;
 }
 
