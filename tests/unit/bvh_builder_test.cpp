@@ -411,7 +411,7 @@ std::vector<BvhInput> spreadInputs(std::size_t count) {
     return inputs;
 }
 
-// Issue 4: 10^6 objects in seconds, not minutes, on 2 cores. Invariants are checked on the largest tree.
+// The scaling requirement: 10^6 objects built in seconds, not minutes, on 2 cores. Invariants are checked on the largest tree.
 TEST(BvhBuilderBinned, MillionObjectsInSeconds) {
     for (std::size_t count : {10'000u, 100'000u, 1'000'000u}) {
         const std::vector<BvhInput> inputs = spreadInputs(count);
