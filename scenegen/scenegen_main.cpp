@@ -5,12 +5,14 @@
 #include <exception>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
 
-#include "util/message_text.h"
+#include "util/command_line.h"
+#include "util/flag_checks.h"
 #include "scenegen/paper_scenes.h"
 #include "scenegen/random_scene.h"
 #include "scene/scene_json.h"
@@ -36,10 +38,8 @@ std::string seedError(const std::string& text) {
 
 int run(int argc, char** argv) {
     CLI::App app{"Writes the paper's scenes, or a random scene, as hart scene files."};
-    app.name(kProgram);
+    hart::setUpCommandLine(app, kProgram);
     app.require_subcommand(1);
-    // One line per error; CLI11's default adds a second "Run with --help" line.
-    app.failure_message([](const CLI::App*, const CLI::Error& error) { return std::string(kProgram) + ": " + error.what() + "\n"; });
 
     std::filesystem::path paperOut;
     CLI::App* paper = app.add_subcommand("paper", "write the paper's nine scenes as DIR/<name>.json");
@@ -64,22 +64,17 @@ int run(int argc, char** argv) {
         ->check(CLI::Validator(seedError, std::string(kSeedRange)))
         ->capture_default_str();
     random->add_option("--layout", layout, "where objects go")
-        ->check(CLI::IsMember({"grid", "uniform", "clustered", "wall"}))
+        ->check(hart::oneOfFlag({"grid", "uniform", "clustered", "wall"}))
         ->capture_default_str();
     random->add_flag("--non-overlapping", options.nonOverlapping, "no two objects' bounding boxes intersect");
     random->add_option("--out", randomOut, "scene file to write")->required();
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& error) {
-        const int status = app.exit(error); // prints the help, or the one-line error
-        return status == 0 ? 0 : 2;         // flag errors exit 2, as in hart (CLI11's own codes vary)
-    }
+    if (const std::optional<int> done = hart::parseCommandLine(app, argc, argv)) return *done;
 
     if (paper->parsed()) {
         writePaperScenes(paperOut);
     } else {
-        options.layout = *hart::findLayout(layout);   // IsMember above admits only known names
+        options.layout = *hart::findLayout(layout);   // oneOfFlag above admits only known names
         hart::saveScene(hart::randomScene(options), randomOut);
         std::printf("%s\n", randomOut.string().c_str());
     }
@@ -92,7 +87,6 @@ int main(int argc, char** argv) {
     try {
         return run(argc, argv);
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "%s\n", hart::printableMessage(std::string(kProgram) + ": " + error.what()).c_str());
-        return 1;
+        return hart::printFailure(kProgram, error.what(), hart::kExitFailure);
     }
 }

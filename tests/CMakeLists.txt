@@ -13,6 +13,7 @@ add_executable(hart_tests
   unit/bvh_traversal_test.cpp
   unit/camera_test.cpp
   unit/camera_view_test.cpp
+  unit/command_line_test.cpp
   unit/cost_summary_test.cpp
   unit/demo_controls_test.cpp
   unit/distance_probe_test.cpp
@@ -24,6 +25,7 @@ add_executable(hart_tests
   unit/render_test.cpp
   unit/scene_json_test.cpp
   unit/scenegen_test.cpp
+  unit/suggest_test.cpp
   unit/tile_bands_test.cpp
   unit/trace_path_test.cpp
 )

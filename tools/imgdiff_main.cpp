@@ -1,6 +1,7 @@
 // hart-imgdiff: compares two images with a named metric and a tolerance, as the golden tests do.
 // Exit status: 0 within tolerance, 1 not, 2 on any error (so a script can tell "differs" from "broken").
 #include "tools/image_diff.h"
+#include "util/command_line.h"
 #include "util/message_text.h"
 
 #include <cmath>
@@ -16,7 +17,7 @@ namespace {
 
 constexpr int kExitPass = 0;
 constexpr int kExitFail = 1;
-constexpr int kExitError = 2;
+constexpr int kExitError = hart::kExitUsage; // also for an unreadable image: "broken", not "differs"
 
 using namespace hart::imgdiff;
 
@@ -31,6 +32,7 @@ void requireNonNegative(const char* flag, double value) {
 int main(int argc, char** argv) {
     CLI::App app{"Compares two images; exit 0 when the chosen metric is within the tolerance, "
                  "1 when not, 2 on error."};
+    hart::setUpCommandLine(app, "hart-imgdiff");
     std::string pathA;
     std::string pathB;
     std::string metricText{metricName(kDefaultMetric)};
@@ -60,8 +62,7 @@ int main(int argc, char** argv) {
         return app.exit(helpRequested);
     } catch (const CLI::ParseError& error) {
         // One line, not CLI11's two; and status 2, not CLI11's own codes, for every bad flag.
-        std::cerr << hart::printableMessage(std::string("hart-imgdiff: ") + error.what()) << "\n";
-        return kExitError;
+        return hart::printFailure("hart-imgdiff", hart::usageErrorText(app, argc, argv, error), kExitError);
     }
 
     try {

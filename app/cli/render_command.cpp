@@ -11,6 +11,7 @@
 
 #include "util/atomic_file.h"
 #include "util/build_info.h"
+#include "util/command_line.h"
 #include "util/file_name.h"
 #include "measure/cost_summary.h"
 #include "util/flag_checks.h"
@@ -23,14 +24,29 @@
 namespace hart {
 namespace {
 
-// The image must be a PNG, and neither output may be the scene or the other output: each would be
-// replaced by what is written last.
+// "--stats -": the statistics on stdout, for a pipe, and the success line on stderr.
+constexpr const char* kStdout = "-";
+
+// A file goes into a folder that is there: a mistyped folder is a mistake to report, not one to
+// create.
+void checkFolderExists(const char* flag, const std::filesystem::path& file) {
+    const std::filesystem::path folder = file.parent_path();
+    std::error_code error;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, error)) {
+        throw UsageError(std::string(flag) + " " + file.string() + ": no folder " + folder.string() + " (create it first)");
+    }
+}
+
+// The image must be a PNG in a folder that exists, and neither output may be the scene or the
+// other output: each would be replaced by what is written last.
 void checkOutputPaths(const RenderCommandOptions& o, const std::filesystem::path& out) {
     checkPngOutputName("--out", out);
-    if (sameFile(out, o.scenePath)) throw std::runtime_error("--out " + out.string() + ": is the scene file; expected another file name");
-    if (o.stats.empty()) return;
-    if (sameFile(o.stats, o.scenePath)) throw std::runtime_error("--stats " + o.stats + ": is the scene file; expected another file name");
-    if (sameFile(o.stats, out)) throw std::runtime_error("--stats " + o.stats + ": is also the image (--out); expected another file name");
+    checkFolderExists("--out", out);
+    if (sameFile(out, o.scenePath)) throw UsageError("--out " + out.string() + ": is the scene file; expected another file name");
+    if (o.stats.empty() || o.stats == kStdout) return;
+    checkFolderExists("--stats", o.stats);
+    if (sameFile(o.stats, o.scenePath)) throw UsageError("--stats " + o.stats + ": is the scene file; expected another file name");
+    if (sameFile(o.stats, out)) throw UsageError("--stats " + o.stats + ": is also the image (--out); expected another file name");
 }
 
 nlohmann::json deviceJson(const DeviceInfo& info) {
@@ -45,15 +61,15 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     addCameraFlag(*render, o.camera, "Named camera (default: the scene's first)");
     render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    render->add_option("--shading", o.shading, offeredHelp<Shading>())->check(CLI::IsMember(offeredNames<Shading>()));
+    render->add_option("--shading", o.shading, offeredHelp<Shading>())->check(oneOfFlag(offeredNames<Shading>()))->capture_default_str();
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)")->check(nonEmptyFlag("a file name"));
-    render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device")->check(nonEmptyFlag("a file name"));
+    render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device; - for stdout")->check(nonEmptyFlag("a file name"));
     addAccelerationFlags(*render, o.acceleration);
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(floatFlag(0.0, 1.0, false, true, "a number in [0, 1)"));
     addDeviceFlags(*render, o.device, o.validation);
-    render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u));
+    render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u))->capture_default_str();
 }
 
 int runRenderCommand(const RenderCommandOptions& o) {
@@ -61,18 +77,13 @@ int runRenderCommand(const RenderCommandOptions& o) {
     AccelerationOptions acceleration = parseAccelerationFlags(o.acceleration);
     if (o.relaxation) {
         if (acceleration.traversal == Traversal::Ray) {
-            throw std::runtime_error("--relaxation: over-relaxation applies to the per-step queries, not to ray culling (--bvh-traversal ray" +
+            throw UsageError("--relaxation: over-relaxation applies to the per-step queries, not to ray culling (--bvh-traversal ray" +
                                      std::string(o.acceleration.bvhTraversal.empty() ? ", chosen by --accel " + o.acceleration.accel : "") +
                                      "); add --bvh-traversal pruned, paper or nearest, or --accel paper");
         }
         acceleration.relaxation = *o.relaxation;
     }
-    const Camera* camera = o.camera.empty() ? &scene.cameras.front() : scene.findCamera(o.camera);
-    if (!camera) {
-        std::string names;
-        for (const Camera& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
-        throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
-    }
+    const Camera* camera = &scene.cameras[scene.cameraIndex(o.camera, o.scenePath)];
     const Shading shading = parseOption<Shading>(o.shading, "--shading");
     const std::uint32_t width = o.width ? o.width : scene.width;
     const std::uint32_t height = o.height ? o.height : scene.height;
@@ -82,7 +93,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     checkOutputPaths(o, out);
     TracePath path = resolveTracePath(o.acceleration.path, acceleration.traversal, scene.objects.size(), "--path");
     if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
-        throw std::runtime_error("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
+        throw UsageError("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
     }
 
     GpuContext gpu({.deviceSelector = o.device, .validation = o.validation});
@@ -142,15 +153,22 @@ int runRenderCommand(const RenderCommandOptions& o) {
     // All or nothing: both files are written whole under temporary names before either replaces
     // what is there, so a statistics path that cannot be written leaves an earlier image in place.
     PendingFile image(out, [&](const std::filesystem::path& tmp) { writePngFile(tmp, frame.image); });
+    const bool statsToStdout = o.stats == kStdout;
     std::optional<PendingFile> statsFile;
-    if (!statsText.empty()) statsFile.emplace(o.stats, statsText);
+    if (!statsText.empty() && !statsToStdout) statsFile.emplace(o.stats, statsText);
     image.commit();
     if (statsFile) statsFile->commit();
+    if (statsToStdout) {
+        std::fputs(statsText.c_str(), stdout);
+        std::fflush(stdout);
+    }
     // One line on success: what was written, how it was traced and why, and the frame's GPU time.
+    // On stderr when the statistics took stdout, so that a pipe gets JSON alone.
     const std::string choice = accelerationChoice(o.acceleration);
-    std::printf("hart render: wrote %s%s: bvh %s, traversal %s, path %s%s; %.2f ms GPU\n", out.string().c_str(),
-                o.stats.empty() ? "" : (" and " + o.stats).c_str(), optionName(acceleration.bvh), optionName(prepared.traversal),
-                optionName(path), choice.empty() ? "" : (" (" + choice + ")").c_str(), frame.gpuMs);
+    const std::string statsPart = o.stats.empty() ? "" : statsToStdout ? " and statistics to stdout" : " and " + o.stats;
+    std::fprintf(statsToStdout ? stderr : stdout, "hart render: wrote %s%s: bvh %s, traversal %s, path %s%s; %.2f ms GPU\n",
+                 out.string().c_str(), statsPart.c_str(), optionName(acceleration.bvh), optionName(prepared.traversal), optionName(path),
+                 choice.empty() ? "" : (" (" + choice + ")").c_str(), frame.gpuMs);
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "demo/demo_input.h"
+#include "util/command_line.h"
 #include "util/flag_checks.h"
 
 namespace hart {
@@ -29,11 +30,12 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     addCameraFlag(app, o.camera, "Named camera to start at (default: the scene's first)");
     app.add_option("--size", o.size, "Window size WxH, also the trace size at --scale 1 (default: the scene's image size)");
     app.add_option("--scale", o.scale, "Resolution scale: trace size = window size x this")
-        ->check(floatFlag(kMinResolutionScale, kMaxResolutionScale, false, false, "a number in [" + scaleText(kMinResolutionScale) + ", " + scaleText(kMaxResolutionScale) + "]"));
-    app.add_option("--shading", o.shading, offeredHelp<DemoShading>())->check(CLI::IsMember(offeredNames<DemoShading>()));
+        ->check(floatFlag(kMinResolutionScale, kMaxResolutionScale, false, false, "a number in [" + scaleText(kMinResolutionScale) + ", " + scaleText(kMaxResolutionScale) + "]"))
+        ->capture_default_str();
+    app.add_option("--shading", o.shading, offeredHelp<DemoShading>())->check(oneOfFlag(offeredNames<DemoShading>()))->capture_default_str();
     addAccelerationFlags(app, o.acceleration);
     addDeviceFlags(app, o.device, o.validation);
-    app.add_option("--frames", o.frames, "Exit (status 0) after this many frames")->check(CLI::Range(1u, 100'000'000u));
+    app.add_option("--frames", o.frames, "Exit (status 0) after this many frames (default: when the window closes)")->check(CLI::Range(1u, 100'000'000u));
     app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
     app.add_option("--screenshot", o.screenshot, "With --frames or --seconds: save the last frame's trace (no overlay) to this PNG");
     app.add_flag("--hidden", o.hidden, "Do not show the window (with --frames or --seconds)");
@@ -60,20 +62,12 @@ WindowSize windowSize(const DemoOptions& o, const Scene& scene) {
                                 ? WindowSize{}
                                 : WindowSize{parseSide(std::string_view(o.size).substr(0, x)), parseSide(std::string_view(o.size).substr(x + 1))};
     if (size.width == 0 || size.height == 0) {
-        throw std::runtime_error("--size " + o.size + ": expected WxH, each side 1.." + std::to_string(kMaxImageSide) + " (e.g. 320x180)");
+        throw UsageError("--size " + o.size + ": expected WxH, each side 1.." + std::to_string(kMaxImageSide) + " (e.g. 320x180)");
     }
     return size;
 }
 
-std::size_t startCameraIndex(const DemoOptions& o, const Scene& scene) {
-    if (o.camera.empty()) return 0;
-    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
-        if (scene.cameras[i].name == o.camera) return i;
-    }
-    std::string names;
-    for (const Camera& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
-    throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
-}
+std::size_t startCameraIndex(const DemoOptions& o, const Scene& scene) { return scene.cameraIndex(o.camera, o.scenePath); }
 
 CalibrationShot calibrationShot(const DemoOptions& o, const Scene& scene) {
     const WindowSize window = windowSize(o, scene);
@@ -84,13 +78,13 @@ CalibrationShot calibrationShot(const DemoOptions& o, const Scene& scene) {
 void checkRunFlags(const DemoOptions& o) {
     const bool limited = o.frames > 0 || o.seconds > 0.0;
     if (!o.screenshot.empty()) {
-        if (!limited) throw std::runtime_error("--screenshot " + o.screenshot + ": needs --frames or --seconds (the P key saves screenshots otherwise)");
+        if (!limited) throw UsageError("--screenshot " + o.screenshot + ": needs --frames or --seconds (the P key saves screenshots otherwise)");
         const std::filesystem::path path(o.screenshot);
-        if (path.extension() != ".png") throw std::runtime_error("--screenshot " + o.screenshot + ": expected a .png file name");
+        if (path.extension() != ".png") throw UsageError("--screenshot " + o.screenshot + ": expected a .png file name");
         const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-        if (!std::filesystem::is_directory(dir)) throw std::runtime_error("--screenshot " + o.screenshot + ": no such directory " + dir.string());
+        if (!std::filesystem::is_directory(dir)) throw UsageError("--screenshot " + o.screenshot + ": no such directory " + dir.string());
     }
-    if (o.hidden && !limited) throw std::runtime_error("--hidden: needs --frames or --seconds, or nothing could close the window");
+    if (o.hidden && !limited) throw UsageError("--hidden: needs --frames or --seconds, or nothing could close the window");
 }
 
 } // namespace hart

@@ -10,6 +10,9 @@
 #include <string_view>
 #include <vector>
 
+#include "util/command_line.h"
+#include "util/suggest.h"
+
 namespace hart {
 
 template <class Enum>
@@ -56,7 +59,7 @@ std::vector<Enum> offeredValues() {
     return values;
 }
 
-// Their names, and after them `extra` (a flag's own words, such as "auto"): CLI::IsMember's list.
+// Their names, and after them `extra` (a flag's own words, such as "auto"): oneOfFlag's list.
 template <class Enum>
 std::vector<std::string> offeredNames(std::initializer_list<std::string_view> extra = {}) {
     std::vector<std::string> names;
@@ -93,11 +96,11 @@ std::string offeredHelp() {
     return wordList(words);
 }
 
-// The value named `name`, or std::runtime_error "<flag> <name>: expected a, b or c".
+// The value named `name`, or a UsageError "<flag> <name>: expected a, b or c" with the closest.
 template <class Enum>
 Enum parseOption(const std::string& name, const std::string& flag) {
     if (const std::optional<Enum> value = findOption<Enum>(name)) return *value;
-    throw std::runtime_error(flag + " " + name + ": expected " + offeredList<Enum>());
+    throw UsageError(flag + " " + name + ": expected " + offeredList<Enum>() + didYouMean(name, offeredNames<Enum>()));
 }
 
 } // namespace hart

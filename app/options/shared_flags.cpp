@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "util/command_line.h"
 #include "util/flag_checks.h"
 
 namespace hart {
@@ -18,26 +19,26 @@ const char* presetTraversal(AccelPreset preset) { return preset == AccelPreset::
 
 void addAccelerationFlags(CLI::App& app, AccelerationFlags& f) {
     app.add_option("--accel", f.accel,
-                   "What the acceleration flags left out mean: " + offeredHelp<AccelPreset>() + " (default: auto)")
-        ->check(CLI::IsMember(offeredNames<AccelPreset>()));
+                   "What the acceleration flags left out mean: " + offeredHelp<AccelPreset>())
+        ->check(oneOfFlag(offeredNames<AccelPreset>()))->capture_default_str();
     app.add_option("--bounds", f.bounds,
                    "Early-out bound for every object: " + offeredList<BoundKind>() +
                        ", or auto (per primitive type, by a cost model on small counting renders of this view) (default: each object's)")
-        ->check(CLI::IsMember(offeredNames<BoundKind>({"auto"})));
+        ->check(oneOfFlag(offeredNames<BoundKind>({"auto"})));
     app.add_option("--bound-estimator", f.boundEstimator, offeredHelp<BoundEstimator>())
-        ->check(CLI::IsMember(offeredNames<BoundEstimator>()));
+        ->check(oneOfFlag(offeredNames<BoundEstimator>()))->capture_default_str();
     app.add_option("--bound-threshold", f.boundThreshold, "Early-out threshold (default: the scene's, 0.001)")
         ->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
     app.add_option("--bvh", f.bvh, "Scene BVH node bounds: " + offeredHelp<BvhKind>() + " (default: by --accel: auto box, paper none)")
-        ->check(CLI::IsMember(offeredNames<BvhKind>()));
+        ->check(oneOfFlag(offeredNames<BvhKind>()));
     app.add_option("--bvh-traversal", f.bvhTraversal, offeredHelp<Traversal>() + " (default: by --accel: auto ray, paper pruned)")
-        ->check(CLI::IsMember(offeredNames<Traversal>()));
-    app.add_option("--bvh-build", f.bvhBuild, offeredHelp<BvhBuildMethod>() + " (default: binned)")->check(CLI::IsMember(offeredNames<BvhBuildMethod>()));
+        ->check(oneOfFlag(offeredNames<Traversal>()));
+    app.add_option("--bvh-build", f.bvhBuild, offeredHelp<BvhBuildMethod>() + " (default: binned)")->check(oneOfFlag(offeredNames<BvhBuildMethod>()));
     app.add_option("--bvh-leaf-size", f.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     app.add_option("--path", f.path,
-                   "Trace pipeline: auto (default: tiled for --bvh-traversal ray with 4 or more objects; else fragment), " +
+                   "Trace pipeline: auto (tiled for --bvh-traversal ray with 4 or more objects; else fragment), " +
                        offeredHelp<TracePath>())
-        ->check(CLI::IsMember(offeredNames<TracePath>({"auto"})));
+        ->check(oneOfFlag(offeredNames<TracePath>({"auto"})))->capture_default_str();
 }
 
 AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
@@ -50,11 +51,11 @@ AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
     a.bvhLeafSize = flags.bvhLeafSize;
     // A build flag without a BVH would be accepted and do nothing.
     if (a.bvh == BvhKind::None && !flags.bvhBuild.empty()) {
-        throw std::runtime_error("--bvh-build " + flags.bvhBuild + ": builds a BVH, and there is none (--bvh none" +
+        throw UsageError("--bvh-build " + flags.bvhBuild + ": builds a BVH, and there is none (--bvh none" +
                                  (flags.bvh.empty() ? " by --accel " + flags.accel : std::string()) + "); add --bvh sphere or box");
     }
     if (a.bvh == BvhKind::None && flags.bvhLeafSize) {
-        throw std::runtime_error("--bvh-leaf-size " + std::to_string(flags.bvhLeafSize) + ": sizes a BVH's leaves, and there is none (--bvh none" +
+        throw UsageError("--bvh-leaf-size " + std::to_string(flags.bvhLeafSize) + ": sizes a BVH's leaves, and there is none (--bvh none" +
                                  (flags.bvh.empty() ? " by --accel " + flags.accel : std::string()) + "); add --bvh sphere or box");
     }
     if (flags.bounds == "auto") a.autoBounds = true;

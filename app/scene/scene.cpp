@@ -1,5 +1,8 @@
 #include "scene/scene.h"
 
+#include "util/command_line.h"
+#include "util/suggest.h"
+
 namespace hart {
 
 const Camera* Scene::findCamera(const std::string& cameraName) const {
@@ -7,6 +10,20 @@ const Camera* Scene::findCamera(const std::string& cameraName) const {
         if (camera.name == cameraName) return &camera;
     }
     return nullptr;
+}
+
+std::size_t Scene::cameraIndex(const std::string& cameraName, const std::string& sceneFile) const {
+    if (cameraName.empty()) return 0;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        if (cameras[i].name == cameraName) return i;
+        names.push_back(cameras[i].name);
+    }
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    const std::string closest = closestName(cameraName, names);
+    throw UsageError("--camera " + cameraName + ": " + sceneFile + " has no such camera (" + (closest.empty() ? "" : "did you mean " + closest + "? ") +
+                     "it has: " + list + ")");
 }
 
 } // namespace hart

@@ -66,6 +66,9 @@ struct Scene {
     std::vector<SceneObject> objects;       // at least one
 
     const Camera* findCamera(const std::string& cameraName) const;
+    // The index of the camera a --camera flag names (0, the first, for ""); a name this scene
+    // (read from sceneFile) lacks is a UsageError that suggests the closest and lists them all.
+    std::size_t cameraIndex(const std::string& cameraName, const std::string& sceneFile) const;
 };
 
 } // namespace hart

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/message_text.h"
+#include "util/suggest.h"
 #include "scene/json_document.h"
 #include "scene/primitive_extent.h"
 #include "util/text_file.h"
@@ -191,7 +192,8 @@ private:
         for (const auto& [key, value] : object.items()) {
             if (std::find(known.begin(), known.end(), key) == known.end()) {
                 const std::string shownKey = truncated(key, kMaxEchoedChars);
-                fail(path.field(shownKey), "unknown field (expected one of: " + joined(known) + ")");
+                const std::vector<std::string> names(known.begin(), known.end());
+                fail(path.field(shownKey), "unknown field" + didYouMean(key, names) + " (expected one of: " + joined(known) + ")");
             }
         }
     }
@@ -379,7 +381,12 @@ private:
         const Json& type = requiredField(value, path, "type");
         if (!type.is_string()) fail(typePath, "expected a primitive type name, got " + describe(type));
         const std::optional<PrimitiveType> found = findPrimitive(type.get_ref<const std::string&>());
-        if (!found) fail(typePath, "unknown primitive type " + describe(type) + " (expected one of: " + primitiveNames() + ")");
+        if (!found) {
+            std::vector<std::string> names;
+            for (const PrimitiveInfo& info : allPrimitives()) names.emplace_back(info.name);
+            fail(typePath, "unknown primitive type " + describe(type) + didYouMean(type.get_ref<const std::string&>(), names) +
+                               " (expected one of: " + primitiveNames() + ")");
+        }
         object.type = *found;
         object.params = readParams(value, path, primitiveInfo(object.type));
         if (const Json* position = optionalField(value, "position")) object.position = readVec3(*position, path.field("position"));
@@ -418,7 +425,8 @@ private:
         if (value.is_string()) {
             if (const std::optional<BoundKind> bound = findOption<BoundKind>(value.get_ref<const std::string&>())) return *bound;
         }
-        fail(path, "expected one of " + wordList(offeredNames<BoundKind>(), ", ") + ", got " + describe(value));
+        const std::string suggestion = value.is_string() ? didYouMean(value.get_ref<const std::string&>(), offeredNames<BoundKind>()) : "";
+        fail(path, "expected one of " + wordList(offeredNames<BoundKind>(), ", ") + ", got " + describe(value) + suggestion);
     }
 
     std::vector<float> readParams(const Json& object, const JsonPath& objectPath, const PrimitiveInfo& info) const {

@@ -7,8 +7,13 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include <algorithm>
 
 #include <CLI/CLI.hpp>
+
+#include "util/suggest.h"
 
 namespace hart {
 
@@ -40,6 +45,24 @@ inline CLI::Validator floatFlag(double low, double high, bool lowOpen, bool high
 inline CLI::Validator nonEmptyFlag(const std::string& what) {
     return CLI::Validator([=](std::string& text) -> std::string { return text.empty() ? "expected " + what + ", got an empty value" : ""; },
                           what);
+}
+
+// Accepts one of names. CLI::IsMember's refusal ("lit2 not in {paper,lit,steps}") names no
+// likely intent; this one says "expected paper, lit or steps, got lit2 (did you mean lit?)". The
+// help shows the names as CLI11 shows a set, {a,b,c}.
+inline CLI::Validator oneOfFlag(const std::vector<std::string>& names) {
+    std::string list;
+    std::string set;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+        set += (i == 0 ? "" : ",") + names[i];
+    }
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            if (std::find(names.begin(), names.end(), text) != names.end()) return "";
+            return "expected " + list + ", got " + (text.empty() ? std::string("an empty value") : text) + didYouMean(text, names);
+        },
+        "{" + set + "}");
 }
 
 } // namespace hart

@@ -1,5 +1,7 @@
 #include "util/image_io.h"
 
+#include "util/command_line.h"
+
 #include <cctype>
 #include <memory>
 #include <stdexcept>
@@ -32,7 +34,7 @@ void checkPngOutputName(const std::string& flag, const std::filesystem::path& pa
     std::error_code ec;
     const std::filesystem::file_status status = std::filesystem::status(path, ec);
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status)) return;
-    throw std::runtime_error(flag + " " + path.string() + ": expected a file name ending in .png");
+    throw UsageError(flag + " " + path.string() + ": expected a file name ending in .png");
 }
 
 } // namespace hart

@@ -49,10 +49,15 @@ hart_add_cli_error_test(missing_scene_file ${CMAKE_CURRENT_BINARY_DIR}/cli_out/n
 set(good_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json)
 hart_add_cli_error_test(width_zero ${good_scene} "--width: Value 0 not in range" EXTRA_ARGS "--width|0" STATUS 2)
 hart_add_cli_error_test(height_too_large ${good_scene} "--height: Value 16385 not in range" EXTRA_ARGS "--height|16385" STATUS 2)
-hart_add_cli_error_test(tiled_path_without_ray_culling ${good_scene} "--path tiled: expected --bvh-traversal ray" EXTRA_ARGS "--path|tiled|--bvh-traversal|pruned")
-hart_add_cli_error_test(unknown_shading ${good_scene} "--shading: blob not in" EXTRA_ARGS "--shading|blob" STATUS 2)
-hart_add_cli_error_test(unknown_flag ${good_scene} "--colour" EXTRA_ARGS "--colour|red" STATUS 2)
-hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: " EXTRA_ARGS "--camera|nosuch")
+hart_add_cli_error_test(tiled_path_without_ray_culling ${good_scene} "--path tiled: expected --bvh-traversal ray" EXTRA_ARGS "--path|tiled|--bvh-traversal|pruned" STATUS 2)
+hart_add_cli_error_test(unknown_shading ${good_scene} "--shading: expected paper, lit or steps, got blob" EXTRA_ARGS "--shading|blob" STATUS 2)
+hart_add_cli_error_test(mistyped_shading ${good_scene} "--shading: expected paper, lit or steps, got lit2 (did you mean lit?)" EXTRA_ARGS "--shading|lit2" STATUS 2)
+hart_add_cli_error_test(mistyped_traversal ${good_scene} "--bvh-traversal: expected paper, pruned, nearest or ray, got prunned (did you mean pruned?)" EXTRA_ARGS "--bvh-traversal|prunned" STATUS 2)
+hart_add_cli_error_test(unknown_flag ${good_scene} "unknown flag --colour for render" EXTRA_ARGS "--colour|red" STATUS 2)
+hart_add_cli_error_test(mistyped_flag ${good_scene} "unknown flag --shadng for render (did you mean --shading?)" EXTRA_ARGS "--shadng|lit" STATUS 2)
+hart_add_cli_error_test(mistyped_flag_with_value ${good_scene} "unknown flag --widht for render (did you mean --width?)" EXTRA_ARGS "--widht=8" STATUS 2)
+hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: ${good_scene} has no such camera (it has: main)" EXTRA_ARGS "--camera|nosuch" STATUS 2)
+hart_add_cli_error_test(mistyped_camera ${good_scene} "--camera mian: ${good_scene} has no such camera (did you mean main? it has: main)" EXTRA_ARGS "--camera|mian" STATUS 2)
 hart_add_cli_error_test(device_index_out_of_range ${good_scene} "--device 99: no device with that index" EXTRA_ARGS "--device|99")
 hart_add_cli_error_test(device_name_unknown ${good_scene} "--device no-such-gpu: no device name contains it" EXTRA_ARGS "--device|no-such-gpu")
 # Out of device memory at each allocation a render makes (objects, BVH nodes, cost buffers, colour
@@ -114,7 +119,7 @@ hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--h
 hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--height|96|--bounds|box|--bvh|sphere|--bvh-traversal|ray|--path|compute")
 
 # --version names the commit the tree is at (taken at build time, cmake/write_git_commit.cmake).
-foreach(exe hart hart-demo)
+foreach(exe hart hart-demo hart-scenegen hart-imgdiff)
   add_test(NAME cli.version_names_commit.${exe}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_check.cmake)
@@ -134,3 +139,42 @@ foreach(args "uniform_60|--count|60|--seed|3|--layout|uniform" "clustered_200|--
       -DMAX_HIT_DELTA=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/default_vs_brute.cmake)
   set_tests_properties(cli.default_equals_brute_force.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 300)
 endforeach()
+
+# One convention for usage errors in every executable (util/command_line.h): one line naming the
+# mistake, the closest known word where there is one, exit 2, and nothing written.
+function(hart_add_usage_test name exe prefix args expected)
+  cmake_parse_arguments(PARSE_ARGV 5 arg "" "ABSENT" "")
+  add_test(NAME cli.usage.${name}
+    COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:${exe}> "-DARGS=${args}" -DSTATUS=2 "-DPREFIX=${prefix}: " -DONE_LINE=ON
+            "-DSTDERR=${expected}" "-DABSENT=${arg_ABSENT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+  set_tests_properties(cli.usage.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)
+endfunction()
+hart_add_usage_test(hart_unknown_command hart hart "rendr|${good_scene}" "unknown command rendr (did you mean render?): expected render or bench")
+hart_add_usage_test(hart_mistyped_version hart hart "--verison" "unknown flag --verison (did you mean --version?)")
+hart_add_usage_test(hart_no_command hart hart "--" "no command given: expected render or bench (try --help)")
+hart_add_usage_test(hart_mistyped_bench_flag hart hart "bench|--sute|paper" "unknown flag --sute for bench (did you mean --suite?)")
+hart_add_usage_test(hart_mistyped_suite hart hart "bench|--suite|papr" "--suite: expected paper, quick or scaling, got papr (did you mean paper?)")
+hart_add_usage_test(scenegen_unknown_command hart-scenegen hart-scenegen "randm|--count|2" "unknown command randm (did you mean random?): expected paper or random")
+hart_add_usage_test(scenegen_mistyped_layout hart-scenegen hart-scenegen "random|--count|2|--layout|wal|--out|x.json" "--layout: expected grid, uniform, clustered or wall, got wal (did you mean wall?)")
+hart_add_usage_test(imgdiff_mistyped_flag hart-imgdiff hart-imgdiff "a.png|b.png|--metrc|rmse" "unknown flag --metrc (did you mean --metric?)")
+
+# Help shows each fixed default and, for --configs, its keys and values.
+add_test(NAME cli.help.render_shows_defaults COMMAND hart render --help)
+set_tests_properties(cli.help.render_shows_defaults PROPERTIES
+  PASS_REGULAR_EXPRESSION "--shading TEXT:{paper,lit,steps}=paper.*--accel TEXT:{auto,paper}=auto.*--bound-estimator TEXT:{auto,analytic,numerical}=auto.*--path TEXT:{fragment,compute,tiled,auto}=auto.*--warmup UINT:UINT in \\[0 - 1000\\]=1")
+add_test(NAME cli.help.bench_shows_defaults_and_configs COMMAND hart bench --help)
+set_tests_properties(cli.help.bench_shows_defaults_and_configs PROPERTIES
+  PASS_REGULAR_EXPRESSION "--configs TEXT.*bounds \\(none, sphere, box, auto or scene\\), bvh \\(none, sphere or box\\), traversal \\(paper, pruned, nearest or ray\\), relaxation \\(numbers in \\[0, 1\\)\\) and path \\(fragment, compute, tiled or auto\\).*--seconds FLOAT[^=]*=2.*--min-frames UINT[^=]*=10.*--warmup UINT[^=]*=3.*--out TEXT[^=]*=bench-out")
+
+# --stats -: the statistics on stdout alone (JSON for a pipe), the success line on stderr.
+add_test(NAME cli.stats_to_stdout
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/stats_to_stdout
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/stats_to_stdout.cmake)
+set_tests_properties(cli.stats_to_stdout PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)
+
+# Outputs go into folders that exist: a mistyped folder is reported, not created.
+set(missing_folder ${CMAKE_CURRENT_BINARY_DIR}/cli_out/no_such_folder)
+hart_add_usage_test(out_folder_missing hart hart "render|${good_scene}|--out|${missing_folder}/x.png"
+  "--out ${missing_folder}/x.png: no folder ${missing_folder} (create it first)" ABSENT ${missing_folder})
+hart_add_usage_test(stats_folder_missing hart hart "render|${good_scene}|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/stats_folder_missing.png|--stats|${missing_folder}/x.json"
+  "--stats ${missing_folder}/x.json: no folder ${missing_folder} (create it first)" ABSENT ${missing_folder})

@@ -53,24 +53,26 @@ function(render_case name status expected)
   endif()
 endfunction()
 
-# A statistics path that cannot be written must not cost the image already at --out.
-render_case(stats_unwritable_keeps_old_image 1 "keep.png/s.json: cannot create directory keep.png" scene.json --out keep.png --stats keep.png/s.json)
-render_case(stats_onto_scene 1 "--stats scene.json: is the scene file" scene.json --out new.png --stats scene.json)
+# A statistics path that cannot be written must not cost the image already at --out; a folder
+# that is not there is refused before anything renders.
+render_case(stats_unwritable_keeps_old_image 1 "hart: .: is a directory, expected a file name" scene.json --out keep.png --stats .)
+render_case(stats_folder_is_a_file 2 "--stats keep.png/s.json: no folder keep.png (create it first)" scene.json --out new.png --stats keep.png/s.json)
+render_case(stats_onto_scene 2 "--stats scene.json: is the scene file" scene.json --out new.png --stats scene.json)
 fresh_out_dir() # a scene file may be called anything, even x.png
 file(COPY_FILE "${SCENE}" "${OUT_DIR}/odd.png")
 execute_process(COMMAND "${HART}" render odd.png --width 8 --height 8 --out ./odd.png
   WORKING_DIRECTORY "${OUT_DIR}" RESULT_VARIABLE status ERROR_VARIABLE stderr)
 file(READ "${OUT_DIR}/odd.png" odd)
 file(READ "${SCENE}" original)
-if(NOT status EQUAL 1 OR NOT stderr MATCHES "--out ./odd.png: is the scene file" OR NOT odd STREQUAL original)
+if(NOT status EQUAL 2 OR NOT stderr MATCHES "--out ./odd.png: is the scene file" OR NOT odd STREQUAL original)
   string(APPEND failures "\n  out_onto_scene: exit ${status}, scene kept: odd.png\n    ${stderr}")
 endif()
-render_case(stats_onto_image 1 "--stats keep.png: is also the image (--out)" scene.json --out keep.png --stats keep.png)
-render_case(out_not_png 1 "--out image.txt: expected a file name ending in .png" scene.json --out image.txt)
+render_case(stats_onto_image 2 "--stats keep.png: is also the image (--out)" scene.json --out keep.png --stats keep.png)
+render_case(out_not_png 2 "--out image.txt: expected a file name ending in .png" scene.json --out image.txt)
 if(EXISTS "${OUT_DIR}/image.txt")
   string(APPEND failures "\n  out_not_png: image.txt was written")
 endif()
-render_case(camera_name_with_newline 1 "--camera a\\x0Ab:" scene.json --camera "a\nb")
+render_case(camera_name_with_newline 2 "--camera a\\x0Ab:" scene.json --camera "a\nb")
 render_case(relaxation_nan 2 "--relaxation: expected a number in [0, 1), got nan" scene.json --relaxation nan)
 render_case(bound_threshold_beyond_float 2 "--bound-threshold: expected a number > 0 that a float holds, got 1e40" scene.json --bound-threshold 1e40)
 

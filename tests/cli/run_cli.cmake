@@ -7,6 +7,7 @@
 #   -DPREFIX=text          the program's prefix on stderr (default "hart: ")
 #   -DABSENT=path          must not exist after the run (a refused run writes nothing)
 #   -DONE_LINE=ON          ... and it is the only line on stderr (nothing was run)
+#   -DSTDERR_MATCHES=regex stderr (all of it) must match
 #   -DSTDOUT=regex         stdout must match
 #   -DNOT_STDOUT=regex     stdout must not match
 #   -DCLEAN_DIR=dir        removed before the run
@@ -62,6 +63,9 @@ if(NOT "${STDERR}" STREQUAL "")
   if(ONE_LINE AND NOT stderr STREQUAL "${last_line}\n")
     string(APPEND failures "\n  stderr is not exactly one newline-terminated line")
   endif()
+endif()
+if(NOT "${STDERR_MATCHES}" STREQUAL "" AND NOT stderr MATCHES "${STDERR_MATCHES}")
+  string(APPEND failures "\n  stderr does not match: ${STDERR_MATCHES}")
 endif()
 if(ABSENT AND EXISTS "${ABSENT}")
   string(APPEND failures "\n  ${ABSENT} was written")

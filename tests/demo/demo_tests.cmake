@@ -16,19 +16,25 @@ set(demo_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/link.json)
 hart_add_demo_error_test(missing_scene_file "${CMAKE_CURRENT_BINARY_DIR}/no_such_scene.json"
   "no_such_scene.json: cannot read file: No such file or directory" 1)
 hart_add_demo_error_test(bad_scene "${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/not_json.json" "not_json.json: " 1)
-hart_add_demo_error_test(bad_size "${demo_scene}|--size|160by120" "--size 160by120: expected WxH" 1)
-hart_add_demo_error_test(zero_size "${demo_scene}|--size|0x120" "--size 0x120: expected WxH" 1)
-hart_add_demo_error_test(unknown_camera "${demo_scene}|--camera|nosuch" "--camera nosuch: " 1)
-hart_add_demo_error_test(unknown_shading "${demo_scene}|--shading|blob" "--shading: blob not in" 2)
+hart_add_demo_error_test(bad_size "${demo_scene}|--size|160by120" "--size 160by120: expected WxH" 2)
+hart_add_demo_error_test(zero_size "${demo_scene}|--size|0x120" "--size 0x120: expected WxH" 2)
+hart_add_demo_error_test(unknown_camera "${demo_scene}|--camera|clse" "--camera clse: ${demo_scene} has no such camera (did you mean close? it has: close, top)" 2)
+hart_add_demo_error_test(unknown_shading "${demo_scene}|--shading|blob" "--shading: expected paper, lit, steps or evaluations, got blob" 2)
+hart_add_demo_error_test(mistyped_shading "${demo_scene}|--shading|stpes" "--shading: expected paper, lit, steps or evaluations, got stpes (did you mean steps?)" 2)
+hart_add_demo_error_test(mistyped_flag "${demo_scene}|--shadng|lit" "unknown flag --shadng (did you mean --shading?)" 2)
+hart_add_demo_error_test(relaxation_is_no_demo_flag "${demo_scene}|--relaxation|0.5" "unknown flag --relaxation" 2)
 hart_add_demo_error_test(scale_out_of_range "${demo_scene}|--scale|3" "--scale: expected a number in [0.05, 2], got 3" 2)
-hart_add_demo_error_test(screenshot_needs_a_limit "${demo_scene}|--screenshot|out.png" "--screenshot out.png: needs --frames or --seconds" 1)
-hart_add_demo_error_test(screenshot_not_png "${demo_scene}|--frames|1|--screenshot|out.jpg" "--screenshot out.jpg: expected a .png" 1)
-hart_add_demo_error_test(hidden_needs_a_limit "${demo_scene}|--hidden" "--hidden: needs --frames or --seconds" 1)
+hart_add_demo_error_test(screenshot_needs_a_limit "${demo_scene}|--screenshot|out.png" "--screenshot out.png: needs --frames or --seconds" 2)
+hart_add_demo_error_test(screenshot_not_png "${demo_scene}|--frames|1|--screenshot|out.jpg" "--screenshot out.jpg: expected a .png" 2)
+hart_add_demo_error_test(hidden_needs_a_limit "${demo_scene}|--hidden" "--hidden: needs --frames or --seconds" 2)
 # No display: one line saying what to do, not a crash.
 hart_add_demo_error_test(no_display "${demo_scene}|--frames|1" "cannot open a window" 1)
 set_property(TEST demo.error.no_display APPEND PROPERTY ENVIRONMENT "DISPLAY=" "WAYLAND_DISPLAY=")
 
 add_test(NAME demo.help_lists_keys COMMAND hart-demo --help)
+add_test(NAME demo.help_shows_defaults COMMAND hart-demo --help)
+set_tests_properties(demo.help_shows_defaults PROPERTIES
+  PASS_REGULAR_EXPRESSION "--scale FLOAT:a number in \\[0.05, 2\\]=1.*--shading TEXT:{paper,lit,steps,evaluations}=paper.*--accel TEXT:{auto,paper}=auto")
 set_tests_properties(demo.help_lists_keys PROPERTIES
   PASS_REGULAR_EXPRESSION "Keys and mouse:.*left drag +orbit.*wheel +zoom.*W A S D.*C, shift \\+ C.*V +print the camera as a scene-file camera line.*P +screenshot")
 
