@@ -15,6 +15,7 @@ Only the standard library: runs wherever the tests run.
 """
 import argparse
 import json
+import shutil
 import os
 import statistics
 import subprocess
@@ -50,6 +51,9 @@ def parse_args(argv):
 
 
 def run(binary, bench_args, out_dir):
+    # The run folders are this script's own: a second call replaces them (hart bench refuses a
+    # folder that holds files, and an older build may not know --force).
+    shutil.rmtree(out_dir, ignore_errors=True)
     command = [binary, "bench", *bench_args, "--out", str(out_dir)]
     done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:

@@ -125,18 +125,27 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
 
 void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     CLI::App* bench = app.add_subcommand("bench", "Time a matrix of scenes and configurations with GPU timestamps");
-    bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(CLI::IsMember({"paper", "quick", "scaling"}));
+    bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(oneOfFlag({"paper", "quick", "scaling"}));
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
-    bench->add_option("--configs", o.configs, "Axes, e.g. \"bounds=none,sphere,box\"");
-    CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")->check(floatFlag(kBenchMinSeconds, kBenchMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"));
+    bench->add_option("--configs", o.configs,
+                      "The matrix's axes, words key=value,value: bounds (" + offeredList<BoundKind>({"auto", "scene"}) + "), bvh (" +
+                          offeredList<BvhKind>() + "), traversal (" + offeredList<Traversal>() +
+                          "), relaxation (numbers in [0, 1)) and path (" + offeredList<TracePath>({"auto"}) +
+                          "); e.g. \"bvh=none,box traversal=pruned,ray\" (default: the suite's; each axis left out too)");
+    CLI::Option* seconds = bench->add_option("--seconds", o.seconds, "Timed seconds per case")
+                               ->check(floatFlag(kBenchMinSeconds, kBenchMaxSeconds, false, false, "a number of seconds in [0.01, 3600]"))
+                               ->capture_default_str();
     CLI::Option* frames = bench->add_option("--frames", o.frames, "Exactly this many timed frames per case (instead of --seconds)")
                               ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(seconds);
-    bench->add_option("--min-frames", o.minFrames, "With --seconds: time at least this many frames per case (default 10)")
-        ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(frames);
-    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup));
-    bench->add_option("--width", o.width, "Image width for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    bench->add_option("--height", o.height, "Image height for every case")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
-    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/)")->check(nonEmptyFlag("a folder name"));
+    bench->add_option("--min-frames", o.minFrames, "With --seconds: time at least this many frames per case")
+        ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(frames)->capture_default_str();
+    bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup))->capture_default_str();
+    bench->add_option("--width", o.width, "Image width for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    bench->add_option("--height", o.height, "Image height for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/); "
+                                      "one with files in it only with --force")
+        ->check(nonEmptyFlag("a folder name"))->capture_default_str();
+    bench->add_flag("--force", o.force, "Replace what an earlier run left in --out (its results, report, images, heatmaps and plots)");
     bench->add_option("--device", o.device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
     bench->add_flag("--validation", o.validation, "Enable the Khronos validation layer; any message fails the run");
     // Every option above is about running; --against runs nothing, so it refuses them.
@@ -155,17 +164,17 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     resume->excludes(against);
     bench->add_flag("--no-plots", o.noPlots, "Do not run tools/bench_report.py for plots/ (report.md is written all the same)")
         ->excludes(against);
-    bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change (default 0.1)")
-        ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare);
-    bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change (default 8)")
-        ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare);
+    bench->add_option("--counter-tolerance", o.counterTolerance, "Percent a per-pixel counter may change")
+        ->check(floatFlag(0.0, 100.0, false, false, "a percentage in [0, 100]"))->needs(compare)->capture_default_str();
+    bench->add_option("--hit-tolerance", o.hitTolerance, "Pixels hit_pixels and other pixel counts may change")
+        ->check(CLI::Range(0u, unsigned{kMaxImageSide} * unsigned{kMaxImageSide}))->needs(compare)->capture_default_str();
     bench->add_flag("--verbose", o.verbose, "With --compare: every counter of every case, not only those that moved")->needs(compare);
 }
 
 namespace {
 
 // The plan of a fresh run or of a resumed one. A bad request typed on the command line throws
-// BenchRequestError, the user's mistake (exit 2, hart_main.cpp); a resumed run's settings come from
+// UsageError, the user's mistake (exit 2, hart_main.cpp); a resumed run's settings come from
 // its results.json, so their errors name that file instead.
 BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resume) {
     const auto make = [&] {
@@ -205,6 +214,37 @@ void reportRun(const BenchCommandOptions& o, const std::filesystem::path& outDir
     std::fflush(stdout);
 }
 
+// What hart bench writes into --out; --force removes these and nothing else.
+const std::vector<std::string> kRunOutputs{"results.json", "results.csv", "report.md", "images", "heatmaps", "plots"};
+
+// A fresh run goes into a folder that is not there or holds nothing: a second run into an old
+// folder would mix its images with the old ones, or replace a finished run the user still wants.
+void prepareOutputFolder(const std::filesystem::path& outDir, bool force) {
+    std::error_code error;
+    if (std::filesystem::exists(outDir, error) && !std::filesystem::is_directory(outDir, error)) {
+        throw UsageError("--out " + outDir.string() + ": is a file; expected a folder");
+    }
+    if (!std::filesystem::is_directory(outDir, error) || std::filesystem::is_empty(outDir, error)) return;
+    if (!force) {
+        const bool hasRun = std::filesystem::exists(outDir / "results.json", error);
+        throw UsageError("--out " + outDir.string() + ": " + (hasRun ? "holds an earlier run (results.json)" : "is not empty") +
+                         "; add --force to replace it, choose another folder" +
+                         (hasRun ? ", or continue an interrupted run with --resume " + outDir.string() : ""));
+    }
+    for (const std::string& name : kRunOutputs) {
+        std::filesystem::remove_all(outDir / name, error);
+        if (error) throw std::runtime_error("--force: cannot remove " + (outDir / name).string() + ": " + error.message());
+    }
+}
+
+// The combinations of --configs' axes that run no case of their own, one line per reason, so a
+// matrix never shrinks silently.
+void announceSkipped(const BenchPlan& plan) {
+    for (const auto& [reason, count] : plan.skipped) {
+        std::fprintf(stderr, "hart bench: --configs: %zu combination(s) run no case of their own: %s\n", count, reason.c_str());
+    }
+}
+
 // --compare after a run: every case of the folder, the finished ones first.
 int compareWithOld(const std::optional<BenchResultsFile>& oldRun, const FinishedCases& finished, const std::vector<BenchRecord>& records,
                    const std::filesystem::path& outDir, const BenchCompareTolerance& tolerance, bool verbose) {
@@ -233,6 +273,8 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     const BenchPlan plan = makePlan(settings, o.resume);
     if (!o.resume.empty()) checkFinishedCases(o.resume, finished);
     const std::filesystem::path outDir = settings.out;
+    if (o.resume.empty()) prepareOutputFolder(outDir, o.force);
+    if (o.resume.empty() && !settings.configs.empty()) announceSkipped(plan);
     std::set<std::string> done;
     for (const nlohmann::json& c : finished.cases) done.insert(c.at("id").get<std::string>());
     const std::size_t remaining = static_cast<std::size_t>(

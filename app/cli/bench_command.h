@@ -36,6 +36,7 @@ struct BenchCommandOptions {
     bool verbose = false;          // --compare: every counter of every case, not only those that moved
     std::string resume;            // an interrupted run's folder: run its remaining cases with its settings
     bool noPlots = false;          // skip tools/bench_report.py's plots (report.md is written all the same)
+    bool force = false;            // replace what an earlier run left in `out` (else a folder with files is refused)
 };
 
 // Exit status of a run stopped by SIGINT or SIGTERM (its finished cases are on disk).

@@ -12,6 +12,7 @@
 #include "scenegen/random_scene.h"
 #include "scene/scene_json.h"
 #include "render/trace_pipeline.h"
+#include "util/suggest.h"
 
 namespace hart {
 namespace {
@@ -37,7 +38,9 @@ std::vector<std::string> splitValues(const std::string& text) {
     return out;
 }
 
-[[noreturn]] void badRequest(const std::string& message) { throw BenchRequestError(message); }
+const std::vector<std::string> kConfigKeys{"bounds", "bvh", "traversal", "relaxation", "path"};
+
+[[noreturn]] void badRequest(const std::string& message) { throw UsageError(message); }
 
 // The part of a case id a relaxation gives; two values with the same part would share ids.
 std::string relaxationIdPart(float relaxation) {
@@ -48,12 +51,15 @@ std::string relaxationIdPart(float relaxation) {
 }
 
 // Every camera x bounds x BVH configuration. The distance queries (paper, pruned, nearest) need a
-// BVH, so "none" BVH runs them once as brute force; ray culling runs with or without one, and
+// BVH, so "none" BVH runs them once as brute force (also for traversal=ray alone: the baseline
+// every speedup is over); ray culling runs with or without one, and
 // once per BVH whatever the bounds (it uses both of every object's bounds, not the early out).
+// What a combination of the axes does not run is counted in plan.skipped, by reason.
 void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>& cameras, const std::vector<std::string>& bounds,
               const std::vector<std::string>& bvhs, const std::vector<std::string>& traversals, std::uint32_t width,
               std::uint32_t height) {
     const bool withRay = std::find(traversals.begin(), traversals.end(), "ray") != traversals.end();
+    const std::size_t queryCount = traversals.size() - (withRay ? 1 : 0);
     for (const std::string& camera : cameras) {
         for (const std::string& bvh : bvhs) {
             std::vector<std::string> queries{"none"};
@@ -62,11 +68,16 @@ void addCases(BenchPlan& plan, std::size_t scene, const std::vector<std::string>
                 for (const std::string& t : traversals) {
                     if (t != "ray") queries.push_back(t);
                 }
+            } else if (queryCount > 1) {
+                plan.skipped[kSkipBruteForceOnce] += (queryCount - 1) * bounds.size();
             }
             for (const std::string& traversal : queries) {
                 for (const std::string& b : bounds) plan.cases.push_back({scene, camera, b, bvh, traversal, width, height});
             }
-            if (withRay) plan.cases.push_back({scene, camera, bounds.front(), bvh, "ray", width, height});
+            if (withRay) {
+                plan.cases.push_back({scene, camera, bounds.front(), bvh, "ray", width, height});
+                if (bounds.size() > 1) plan.skipped[kSkipRayOncePerBvh] += bounds.size() - 1;
+            }
         }
     }
 }
@@ -87,7 +98,7 @@ void checkValues(const std::string& word, const std::string& key, const std::vec
         if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
             std::string list;
             for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-            badRequest("--configs " + word + ": " + key + " " + v + " is not one of " + list);
+            badRequest("--configs " + word + ": " + key + " " + v + " is not one of " + list + didYouMean(v, allowed));
         }
     }
 }
@@ -149,7 +160,7 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
             checkValues(word, key, values, offeredNames<TracePath>({"auto"}));
             axes.path = values;
         } else {
-            badRequest("--configs " + word + ": unknown key " + key + " (expected bounds, bvh, traversal, relaxation or path)");
+            badRequest("--configs " + word + ": unknown key " + key + didYouMean(key, kConfigKeys) + " (expected bounds, bvh, traversal, relaxation or path)");
         }
         // A value twice would run its cases twice, under one id.
         for (auto v = values.begin(); v != values.end(); ++v) {
@@ -252,19 +263,24 @@ void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, cons
     std::vector<BenchCase> cases;
     for (const BenchCase& c : plan.cases) {
         const bool ray = c.traversal == "ray";
-        std::vector<std::string> casePaths;
-        for (const std::string& path : paths) {
-            const std::string resolved = path != "auto" ? path
-                : optionName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, plan.scenes[c.scene].objects.size()));
-            if (resolved == "tiled" && !ray) continue; // tile lists serve ray culling only
-            if (std::find(casePaths.begin(), casePaths.end(), resolved) == casePaths.end()) casePaths.push_back(resolved);
-        }
+        const std::size_t first = cases.size();
         for (float relaxation : relaxations) {
-            if (ray && relaxation != relaxations.front()) continue;
-            for (const std::string& path : casePaths) {
+            for (const std::string& path : paths) {
+                const std::string resolved = path != "auto" ? path
+                    : optionName(chooseTracePath(ray ? Traversal::Ray : Traversal::Pruned, plan.scenes[c.scene].objects.size()));
+                const char* skip = ray && relaxation != relaxations.front() ? kSkipRelaxedRay
+                                 : resolved == "tiled" && !ray             ? kSkipTiledQueries
+                                 : std::any_of(cases.begin() + static_cast<std::ptrdiff_t>(first), cases.end(),
+                                               [&](const BenchCase& k) { return k.path == resolved && k.relaxation == (ray ? 0.0f : relaxation); })
+                                     ? kSkipAutoListed
+                                     : nullptr;
+                if (skip) {
+                    ++plan.skipped[skip];
+                    continue;
+                }
                 cases.push_back(c);
                 cases.back().relaxation = ray ? 0.0f : relaxation;
-                cases.back().path = path;
+                cases.back().path = resolved;
             }
         }
     }
@@ -277,6 +293,12 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     BenchPlan plan = makeSuitePlan(request);
     expandVariants(plan, request.axes.relaxation.empty() ? std::vector<float>{0.0f} : request.axes.relaxation,
                    orDefault(request.axes.path, {"fragment"}));
+    if (plan.cases.empty()) {
+        std::string why;
+        for (const auto& [reason, count] : plan.skipped) why += (why.empty() ? "" : "; ") + reason;
+        badRequest("--configs: no case to run (" + (why.empty() ? std::string("the axes list no traversal") : why) +
+                   "); add traversal=ray, or a traversal of paper, pruned or nearest with path=fragment or compute");
+    }
     refuseRepeatedIds(plan);
     return plan;
 }

@@ -2,20 +2,15 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "scene/scene.h"
+#include "util/command_line.h"
 
 namespace hart {
-
-// A request that cannot run as asked (a bad --configs word, a scene listed twice, ...): the user's
-// mistake, so hart bench exits 2 for it, before anything is written.
-class BenchRequestError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 struct BenchCase {
     std::size_t scene = 0;      // index into BenchPlan::scenes
@@ -34,10 +29,18 @@ struct BenchCase {
     std::string id(const std::vector<Scene>& scenes) const;
 };
 
+// Why a combination of the axes runs no case of its own, as hart bench reports it.
+inline constexpr const char* kSkipBruteForceOnce = "without a BVH, paper, pruned and nearest are one brute-force case";
+inline constexpr const char* kSkipRayOncePerBvh = "ray culling runs once per BVH, with the first bounds listed";
+inline constexpr const char* kSkipRelaxedRay = "ray culling ignores relaxation and runs once, unrelaxed";
+inline constexpr const char* kSkipTiledQueries = "the tiled path serves ray culling only";
+inline constexpr const char* kSkipAutoListed = "path auto chose a path listed too";
+
 struct BenchPlan {
     std::string suite;          // the named suite, or "custom"
     std::vector<Scene> scenes;
     std::vector<BenchCase> cases;
+    std::map<std::string, std::size_t> skipped; // combinations of the axes that run no case, by reason
 };
 
 // Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned path=fragment,compute
@@ -51,7 +54,7 @@ struct BenchConfigAxes {
     std::vector<float> relaxation;
 };
 
-// Parses --configs; throws BenchRequestError naming the offending word. A key given twice, a value
+// Parses --configs; throws UsageError naming the offending word. A key given twice, a value
 // listed twice and an empty value are refused: each would run a case twice under one id, or
 // silently drop what was asked.
 BenchConfigAxes parseConfigAxes(const std::string& text);
@@ -66,7 +69,7 @@ struct BenchPlanRequest {
 
 // The paper suite: its six shapes x {none, sphere, box} bounds and Low/Medium/High, each with
 // cameras close and normal, at 600x600. quick: a few 64x64 cases for tests. scaling: random
-// scenes of growing object count. Throws BenchRequestError on bad requests (two scenes of one name
+// scenes of growing object count. Throws UsageError on bad requests (two scenes of one name
 // included: case ids, and so image names, must be unique), SceneError on unreadable scene files.
 BenchPlan makeBenchPlan(const BenchPlanRequest& request);
 

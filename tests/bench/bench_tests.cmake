@@ -14,7 +14,7 @@ set(HART_PINNED_COUNTERS ${CMAKE_CURRENT_SOURCE_DIR}/pinned/paper_counters.json)
 # Adds test bench.NAME: run_cli.cmake with hart ARGS ('|'-separated) and its other options, run in
 # DIR (default: the build folder).
 function(hart_add_bench_test name)
-  set(options ARGS STATUS STDERR PREFIX ONE_LINE ABSENT STDOUT NOT_STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
+  set(options ARGS STATUS STDERR STDERR_MATCHES PREFIX ONE_LINE ABSENT STDOUT NOT_STDOUT CLEAN_DIR EDIT_FIELD EDIT_ADD EDIT_VALUE EDIT_REMOVE)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "${options};EDIT;FIXTURE;TIMEOUT;DIR" "")
   set(defines "")
   foreach(option ${options})
@@ -164,7 +164,10 @@ foreach(refusal
     "empty_value|bounds=none,,box|--configs bounds=none,,box: an empty value"
     "leading_empty_value|bounds=,none|--configs bounds=,none: an empty value"
     "trailing_empty_value|bounds=none,|--configs bounds=none,: an empty value"
-    "relaxation_nan|relaxation=0,nan|relaxation nan is not a number in")
+    "relaxation_nan|relaxation=0,nan|relaxation nan is not a number in"
+    "mistyped_key|bonds=none|--configs bonds=none: unknown key bonds (did you mean bounds?)"
+    "mistyped_value|bvh=none,bx|--configs bvh=none,bx: bvh bx is not one of none, sphere, box (did you mean box?)"
+    "no_case|path=tiled traversal=pruned|--configs: no case to run (the tiled path serves ray culling only)")
   string(REPLACE "|" ";" refusal "${refusal}")
   list(GET refusal 0 test)
   list(GET refusal 1 configs)
@@ -196,6 +199,25 @@ hart_add_bench_test(refused.frames_and_min_frames CLEAN_DIR ${refused}/frames_an
 hart_add_bench_test(refused.min_frames_zero CLEAN_DIR ${refused}/min_frames_zero
   ARGS "bench|--suite|quick|--min-frames|0|--out|${refused}/min_frames_zero" STATUS 2 ONE_LINE ON
   STDERR "--min-frames" ABSENT ${refused}/min_frames_zero)
+
+# A matrix never shrinks silently: each combination of the axes that runs no case of its own is
+# announced with its reason (here 2 of 8: ray culling once per BVH, unrelaxed).
+hart_add_bench_test(configs.skipped_combinations_announced CLEAN_DIR ${bench_out}/bench-skipped
+  ARGS "bench|--suite|quick|--configs|relaxation=0,0.5 traversal=ray,pruned|${tiny}|--out|${bench_out}/bench-skipped"
+  STDERR_MATCHES "hart bench: --configs: 3 combination.s. run no case of their own: ray culling ignores relaxation and runs once, unrelaxed.*hart bench: --configs: 1 combination.s. run no case of their own: ray culling runs once per BVH, with the first bounds listed"
+  TIMEOUT 120)
+
+# A second run into a folder that holds one is refused, naming --force and --resume; --force
+# replaces it.
+hart_add_bench_test(refused.out_holds_a_run FIXTURE bench_quick
+  ARGS "bench|--suite|quick|${tiny}|--out|${bench_out}/bench-quick" STATUS 2 ONE_LINE ON
+  STDERR "--out ${bench_out}/bench-quick: holds an earlier run (results.json); add --force to replace it, choose another folder, or continue an interrupted run with --resume ${bench_out}/bench-quick")
+hart_add_bench_test(force.first_run CLEAN_DIR ${bench_out}/bench-force
+  ARGS "bench|--scenes|${minimal_scene}|${tiny}|--out|${bench_out}/bench-force")
+set_tests_properties(bench.force.first_run PROPERTIES FIXTURES_SETUP bench_force)
+hart_add_bench_test(force.replaces FIXTURE bench_force
+  ARGS "bench|--scenes|${minimal_scene}|${tiny}|--force|--out|${bench_out}/bench-force"
+  STDOUT "wrote ${bench_out}/bench-force/results.json")
 
 # --resume: a malformed results.json is one line naming the file and the field, as --compare's;
 # settings it holds that the command line would refuse are refused naming it, not a flag.

@@ -286,7 +286,7 @@ TEST(BenchCompare, ARealQuickRunMatchesItselfExactly) {
 std::string configsError(const std::string& configs) {
     try {
         parseConfigAxes(configs);
-    } catch (const BenchRequestError& e) {
+    } catch (const UsageError& e) {
         return e.what();
     }
     return "(no error)";
@@ -297,7 +297,7 @@ std::string planError(const std::vector<std::string>& sceneFiles) {
     request.sceneFiles = sceneFiles;
     try {
         makeBenchPlan(request);
-    } catch (const BenchRequestError& e) {
+    } catch (const UsageError& e) {
         return e.what();
     }
     return "(no error)";
