@@ -73,9 +73,9 @@ add_test(NAME layering.includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SO
 add_test(NAME layering.self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_check.py --self-test)
 
 # tools/bench_report.py: plots and report.md from a fixed results file (tests/data/bench_report/),
-# the plots alone as hart bench asks for them, and a one-line failure that writes nothing on
-# malformed ones. All run on copies in the build tree.
-foreach(test IN ITEMS plots_from_fixed_results plots_only malformed_input_fails)
+# the plots alone as hart bench asks for them, a one-line failure that writes nothing on
+# malformed ones, and page-sized plots of a run too big for one page. All run on copies in the build tree.
+foreach(test IN ITEMS plots_from_fixed_results plots_only malformed_input_fails page_sized_plots)
   add_test(NAME report.${test}
     COMMAND "${hart_report_python}" ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_report_test.py ${test}
       --script ${PROJECT_SOURCE_DIR}/tools/bench_report.py --data ${CMAKE_CURRENT_SOURCE_DIR}/data/bench_report

@@ -32,6 +32,10 @@ NUMERIC_CONFIG_FIELDS = ("relaxation",)
 VALUE_ORDER = {"bounds": ["none", "sphere", "box", "scene"], "bvh": ["none", "sphere", "box"],
                "traversal": ["none", "paper", "pruned", "nearest", "ray"], "path": ["fragment", "compute"]}
 PLOT_PREFIXES = ("frame_time-", "speedup", "paper_medians", "paper_best_2core", "scaling-")
+# The largest figure, in inches at 100 dpi (1000 × 1300 pixels): a page, read without zooming.
+# Tables of more rows or columns than fit continue on further pages (speedup-2.png, ...).
+PAGE_WIDTH, PAGE_HEIGHT = 10, 13
+TABLE_ROWS, TABLE_COLUMNS = 32, 10
 # Exit status when matplotlib cannot be imported: hart bench says the plots were skipped, not failed.
 NO_MATPLOTLIB_STATUS = 3
 
@@ -287,6 +291,11 @@ def config_label(case):
     return label
 
 
+def table_label(case):
+    """config_label on short lines, for a table's column heading."""
+    return config_label(case).replace(" ", "\n").replace("/", "/\n")
+
+
 def is_baseline(case):
     return case["bounds"] == "none" and case["bvh"] == "none" and case["traversal"] == "none" and case["path"] == "fragment" and case["relaxation"] == "0"
 
@@ -347,6 +356,25 @@ def in_order(cases):
                                         c["width"], config_sort_key(c)))
 
 
+def nice_log_ticks(lo, hi):
+    """Round values between lo and hi for a log axis, 3 to 8 of them where a 1-3 or 1-2-5 ladder
+    (or a finer one) has that many, else evenly spaced round values: 40 42 44 46, never 10^x."""
+    ladders = ((1,), (1, 3), (1, 2, 5), (1, 1.5, 2, 3, 5, 7), (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8))
+    best = None
+    for ladder in ladders:  # the finest ladder that gives at most 8 ticks
+        ticks = [m * 10 ** e for e in range(math.floor(math.log10(lo)) - 1, math.ceil(math.log10(hi)) + 1)
+                 for m in ladder if lo <= m * 10 ** e <= hi]
+        if len(ticks) > 8:
+            break
+        if len(ticks) >= 3:
+            best = ticks
+    if best:
+        return [float(f"{t:.6g}") for t in best]
+    step = 10 ** math.floor(math.log10((hi - lo) / 4))
+    step *= next(m for m in (1, 2, 5, 10) if (hi - lo) / (step * m) <= 6)
+    return [float(f"{i * step:.6g}") for i in range(math.ceil(lo / step), math.floor(hi / step) + 1)]
+
+
 def safe_name(text):
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("._") or "x"
 
@@ -364,13 +392,15 @@ class Plotter:
             import matplotlib
             matplotlib.use("Agg")
             import matplotlib.pyplot as plt
-            from matplotlib.ticker import FuncFormatter, LogFormatter, MaxNLocator, NullFormatter
+            from matplotlib.colors import LogNorm
+            from matplotlib.ticker import FixedLocator, FuncFormatter, LogFormatter, MaxNLocator, NullFormatter
         except ImportError as e:
             print(f"bench_report: matplotlib is not importable by {sys.executable} ({e}): install python3-matplotlib "
                   "(tools/install-deps.sh) or run the script with the python3 that has it (Debian: /usr/bin/python3)",
                   file=sys.stderr)
             sys.exit(NO_MATPLOTLIB_STATUS)
         self.plt = plt
+        self.LogNorm, self.FixedLocator = LogNorm, FixedLocator
         self.no_labels = NullFormatter
         self.whole_numbers = lambda: MaxNLocator(integer=True)
         self.plain = FuncFormatter(lambda v, _: f"{v:g}")  # 20, not 2x10^1, on log axes
@@ -414,8 +444,15 @@ class Plotter:
             ax.plot(range(1, len(frames) + 1), frames, label=label, color=self.colors[config_label(case)],
                     linewidth=1, marker="o" if len(frames) < 3 else None)
         ax.set(title=f"{scene}, camera {camera}, {w}×{h}: GPU time of every timed frame",
-               xlabel="timed frame (after warm-up)", ylabel="GPU ms (timestamp queries)")
-        ax.set_ylim(0, 1.08 * max(f for c in cases for f in c["gpu_frame_ms"]))
+               xlabel="timed frame (after warm-up)", ylabel="GPU ms (timestamp queries, log scale)")
+        # Log scale: configurations 10% apart stay apart however fast the slowest one is.
+        lo = min(f for c in cases for f in c["gpu_frame_ms"]) / 1.1
+        hi = max(f for c in cases for f in c["gpu_frame_ms"]) * 1.1
+        ax.set_yscale("log")
+        ax.set_ylim(lo, hi)
+        ax.yaxis.set_major_locator(self.FixedLocator(nice_log_ticks(lo, hi)))
+        ax.yaxis.set_major_formatter(self.plain)
+        ax.yaxis.set_minor_formatter(self.no_labels())
         ax.xaxis.set_major_locator(self.whole_numbers())
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
@@ -425,42 +462,101 @@ class Plotter:
         self.save(fig, name, ("frame", scene), f"GPU frame time over the run, {scene} {camera}")
 
     def speedups(self, cases, base):
-        """One horizontal bar per case that has a none case beside it; a gap between scenes and cameras."""
-        groups = {}
+        """A view × configuration table of speedups over the view's none case, coloured on a log scale."""
+        cells = {}
         for case in in_order(cases):
             if not is_baseline(case) and view_key(case) in base:
-                groups.setdefault(view_key(case), []).append(case)
-        if not groups:
+                value = speedup(case, base)
+                cells[(view_key(case), config_sort_key(case), table_label(case))] = \
+                    (value, f"{value:.3g}×")
+        if not cells:
             return
-        several_sizes = len({(w, h) for _, _, w, h in groups}) > 1
-        rows, y = [], 0.0
-        for (scene, camera, w, h), members in groups.items():
-            for case in members:
-                view = f"{scene} {camera}" + (f" {size_text(w, h)}" if several_sizes else "")
-                rows.append((y, f"{view}: {config_label(case)}", config_label(case), speedup(case, base)))
-                y += 1
-            y += 0.5
-        height = 1.9 + 0.3 * y  # inches: title, axis and footnote, then the rows
-        fig, ax = self.plt.subplots(figsize=(9, height))
-        for y, _, label, value in rows:
-            ax.barh(y, value, 0.8, color=self.colors[label], label=label)
-            ax.annotate(f"{value:.3g}×", (value, y), va="center", fontsize=7, xytext=(3, 0), textcoords="offset points")
-        values = [r[3] for r in rows]
-        if max(values) / min(values) > 8:
-            self.plain_log(ax, "x")
-            ax.set_xlim(min(values + [1]) / 1.5, max(values + [1]) * 2)
-        else:
-            ax.set_xlim(0, max(values + [1]) * 1.15)
-        ax.axvline(1, color="0.2", linewidth=0.8, linestyle="--")
-        ax.set_yticks([r[0] for r in rows])
-        ax.set_yticklabels([r[1] for r in rows], fontsize=8)
-        ax.set_ylim(rows[-1][0] + 0.7, -0.7)
-        ax.set_xlabel("speedup: median(none) / median(case)")
-        ax.grid(axis="x", alpha=0.3)
-        self.title(fig, "Speedup over bounds=none of the same scene, camera and size (GPU medians)", height)
-        fig.tight_layout(rect=(0, 0.45 / height, 1, 1 - 0.4 / height))
-        self.footnote(fig, "Right of the dashed line the configuration is faster than none.")
-        self.save(fig, "speedup", ("speedup", None), "Speedup over none per case")
+        self.table_pages(cells, "speedup", "Speedup over bounds=none of the same scene, camera and size (GPU medians)",
+                         "speedup: median(none) ÷ median(case)", "RdBu", ("speedup", None), "Speedup over none per case",
+                         "Blue: faster than none; red: slower. A grey cell: that configuration did not run on that view.")
+
+    def table_pages(self, cells, stem, title, bar_label, cmap, kind, alt, note, groups=None):
+        """cells: {(view, column sort key, column label): (value, text)}: rows are views in run order,
+        columns configurations; one figure per TABLE_ROWS × TABLE_COLUMNS block, so none is taller or
+        wider than a page. Colours are log-scaled and centred on 1 (no change), with a colour bar.
+        groups: {(column sort key, column label): heading}: a heading over each run of columns that
+        share it, the column labels then go below the table."""
+        views = list(dict.fromkeys(v for v, _, _ in cells))
+        columns = sorted({(k, label) for _, k, label in cells})
+        several_sizes = len({(w, h) for _, _, w, h in views}) > 1
+        values = [v for v, _ in cells.values()]
+        span = max(max(values), 1 / min(values), 1.5)  # symmetric about 1 on a log scale
+        norm = self.LogNorm(1 / span, span)
+        pages = [(r, c) for r in range(0, len(views), TABLE_ROWS) for c in range(0, len(columns), TABLE_COLUMNS)]
+        for page, (r0, c0) in enumerate(pages):
+            rows, cols = views[r0:r0 + TABLE_ROWS], columns[c0:c0 + TABLE_COLUMNS]
+            width = min(PAGE_WIDTH, 3.2 + 0.8 * len(cols))  # inches: row labels and colour bar, then the columns
+            height = min(PAGE_HEIGHT, 3.4 + 0.3 * len(rows))  # title, column labels, footnote, then the rows
+            fig, ax = self.plt.subplots(figsize=(width, height))
+            grid = [[cells.get((v, k, label), (math.nan, ""))[0] for k, label in cols] for v in rows]
+            image = ax.imshow(grid, cmap=cmap, norm=norm, aspect="auto")
+            ax.set_facecolor("0.8")  # cells without a value
+            for i, v in enumerate(rows):
+                for j, (k, label) in enumerate(cols):
+                    if (v, k, label) in cells:
+                        value, text = cells[(v, k, label)]
+                        shade = image.cmap(norm(value))
+                        dark = 0.299 * shade[0] + 0.587 * shade[1] + 0.114 * shade[2] < 0.5
+                        ax.text(j, i, text, ha="center", va="center", fontsize=7, color="white" if dark else "black")
+            ax.set_xticks(range(len(cols)))
+            ax.set_xticklabels([label for _, label in cols], fontsize=7)
+            if groups:
+                runs = []  # [heading, first column, last column]
+                for j, column in enumerate(cols):
+                    if runs and runs[-1][0] == groups[column]:
+                        runs[-1][2] = j
+                    else:
+                        runs.append([groups[column], j, j])
+                for heading, first, last in runs:
+                    ax.text((first + last) / 2, -0.75, heading.replace(": ", ":\n") if first == last else heading,
+                            ha="center", va="bottom", fontsize=7)
+                    ax.plot([first - 0.42, last + 0.42], [-0.65, -0.65], color="0.3", linewidth=1, clip_on=False)
+                ax.set_ylim(len(rows) - 0.5, -0.5)  # the lines above must not widen the table
+            else:
+                ax.xaxis.tick_top()
+            ax.set_yticks(range(len(rows)))
+            ax.set_yticklabels([f"{s} {c}" + (f" {size_text(w, h)}" if several_sizes else "") for s, c, w, h in rows],
+                               fontsize=8)
+            ax.set_xticks([x - 0.5 for x in range(1, len(cols))], minor=True)
+            ax.set_yticks([y - 0.5 for y in range(1, len(rows))], minor=True)
+            ax.grid(which="minor", color="white", linewidth=1)
+            ax.tick_params(which="minor", length=0)
+            bar = fig.colorbar(image, ax=ax, fraction=0.05, pad=0.02)
+            bar.set_label(bar_label, fontsize=8)
+            bar.ax.yaxis.set_major_locator(self.FixedLocator(nice_log_ticks(1 / span, span)))
+            bar.ax.yaxis.set_major_formatter(self.plain)
+            bar.ax.yaxis.set_minor_formatter(self.no_labels())
+            bar.ax.tick_params(labelsize=7)
+            part = f" ({page + 1} of {len(pages)})" if len(pages) > 1 else ""
+            self.title(fig, title + part, height)
+            fig.tight_layout(rect=(0, 0.45 / height, 1, 1 - 0.4 / height))
+            self.footnote(fig, note)
+            self.save(fig, stem, kind, alt + part)
+
+    def paper_ratios(self, pairs, paper_configs):
+        """pairs: (paper entry, hart case); a view × (paper configuration, hart configuration) table of
+        hart's median ÷ the paper's, coloured on a log scale."""
+        order = list(dict.fromkeys(paper_configs))
+        cells, groups = {}, {}
+        for entry, case in pairs:
+            ratio = case["gpu"]["median_ms"] / entry["median_ms"]
+            column = ((order.index(entry["paper_config"]),) + config_sort_key(case), table_label(case))
+            cells[(view_key(case),) + column] = (ratio, f"{ratio:.2g}")
+            groups[column] = f"paper: {entry['paper_config']}"
+        if not cells:
+            return
+        self.table_pages(cells, "paper_medians", "hart's median ÷ the paper's reported median",
+                         "hart median ÷ paper median", "RdBu_r", ("paper", None),
+                         "hart's medians beside the paper's reported medians",
+                         "Below 1 (blue) hart takes less time. The paper's are CPU times on another machine (whole "
+                         "main-loop iterations,\nthe paper's sections 6.2 and 6.3), not GPU times; report.md has "
+                         "both medians in ms. Columns: the paper's configuration above, hart's below; grey: no such pair.",
+                         groups)
 
     def beside_paper(self, rows, stem, title, mine_label, paper_label, note, target=False):
         """rows: (row label, hart ms, paper ms); horizontal bars, log time axis."""
@@ -573,8 +669,9 @@ def write_report(run, cases, ref, plots):
               "the trimmed mean drops 5% at each end (the paper's statistic). Counters come from a separate, untimed "
               "counting pass. Speedup vs none = median of the bounds=none, bvh=none case of the same scene, camera "
               "and size ÷ this case's median.", ""]
-    if "speedup.png" in plots:
-        lines += ["## Speedup over none", "", embed("speedup.png", plots["speedup.png"][1]), ""]
+    speedup_pages = [embed(name, alt) for name, (kind, alt) in plots.items() if kind == ("speedup", None)]
+    if speedup_pages:
+        lines += ["## Speedup over none", ""] + speedup_pages + [""]
 
     lines += ["## Cases by scene", ""]
     ordered = in_order(cases)
@@ -617,7 +714,8 @@ def write_report(run, cases, ref, plots):
                        [[e["scene"], e["camera"], e["paper_config"], paper_ms(e["median_ms"]), c["id"], config_label(c),
                          ms(c["gpu"]["median_ms"]), f"{c['gpu']['median_ms'] / e['median_ms']:.3f}"]
                         for e, c in reported])
-        lines += ["", embed("paper_medians.png", plots["paper_medians.png"][1]), ""]
+        lines += [""] + [embed(name, alt) for name, (kind, alt) in plots.items()
+                         if kind == ("paper", None) and name.startswith("paper_medians")] + [""]
     if best:
         lines += ["### The paper's own code on a 2-core machine, best configuration per case", ""]
         lines += table(["scene", "camera", "paper best config", "paper median ms", "hart fastest case",
@@ -641,12 +739,7 @@ def render_plots(run, cases, ref):
         sizes = {(w, h) for s, c, w, h in views if (s, c) == view[:2]}
         plotter.frame_times(view, members, len(sizes) > 1)
     plotter.speedups(cases, baselines(cases))
-    rows = [(f"{e['scene']} {e['camera']}: paper {e['paper_config']} / hart {config_label(c)}", c["gpu"]["median_ms"],
-             e["median_ms"]) for e, c in paper_pairs(cases, ref)]
-    plotter.beside_paper(
-        rows, "paper_medians", "hart's medians beside the paper's reported medians",
-        f"hart (GPU, {run['device']})", "paper (CPU, its author's machine)",
-        "The paper's are CPU times on another machine (whole main-loop iterations, the paper's sections 6.2 and 6.3), not GPU times.")
+    plotter.paper_ratios(paper_pairs(cases, ref), [e["paper_config"] for e in ref["reported"]])
     rows = [(f"{e['scene']} {e['camera']}: paper {e['paper_config']} / hart {config_label(c)}", c["gpu"]["median_ms"],
              e["median_ms"]) for e, c in best_pairs(cases, ref)]
     plotter.beside_paper(

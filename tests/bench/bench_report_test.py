@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """ctest driver for tools/bench_report.py, run on copies of tests/data/bench_report/ in WORK.
 
-    test_bench_report.py plots_from_fixed_results|plots_only|malformed_input_fails --script S --data D --work WORK
+    test_bench_report.py plots_from_fixed_results|plots_only|malformed_input_fails|page_sized_plots --script S --data D --work WORK
 
 plots_from_fixed_results: the fixed results file gives report.md and every expected plot.
 plots_only: --plots-only (as hart bench runs it) writes the same plots, names each on stdout,
 and leaves report.md alone; without matplotlib it exits 3 with one line and writes nothing.
 malformed_input_fails: each broken variant exits non-zero with one stderr line naming the
 file and the field, and writes nothing.
+page_sized_plots: a run of more views than one table page holds gives speedup.png and further
+pages (speedup-2.png), each at most a page, all embedded in report.md; frame-time ticks are
+plain round numbers that tell 40.8 from 45.8 ms.
 """
 
 import argparse
@@ -127,6 +130,15 @@ def png_size(path):
     return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
 
 
+# No figure is larger than a page read without zooming: 10 × 13 inches at 100 dpi.
+MAX_PLOT_SIZE = (1000, 1300)
+
+
+def too_big(plots):
+    return [f"plots/{p.name}: {png_size(p)} is larger than a page {MAX_PLOT_SIZE}" for p in sorted(plots.glob("*.png"))
+            if png_size(p) and (png_size(p)[0] > MAX_PLOT_SIZE[0] or png_size(p)[1] > MAX_PLOT_SIZE[1])]
+
+
 def fresh(work, name):
     folder = work / name
     shutil.rmtree(folder, ignore_errors=True)
@@ -150,6 +162,7 @@ def plots_from_fixed_results(args):
         size = png_size(plots / name)
         if not size or min(size) < 100:
             failures.append(f"plots/{name}: not a PNG of at least 100x100 pixels ({size})")
+    failures += too_big(plots)
     leftovers = sorted(p.name for p in out.iterdir() if p.name not in ("results.json", "report.md", "plots"))
     if leftovers:
         failures.append(f"unexpected files in the output folder: {leftovers}")
@@ -254,9 +267,37 @@ def malformed_input_fails(args):
     return failures
 
 
+def page_sized_plots(args):
+    failures = []
+    good = json.loads((args.data / "results.json").read_text(encoding="utf-8"))
+    link = [c for c in good["cases"] if c["scene"] == "link" and c["camera"] == "close"]
+    doc = dict(good, cases=[])
+    for i in range(40):  # 40 views of the link close cases: more rows than one table page
+        for case in link:
+            doc["cases"].append(dict(case, scene=f"shape{i}", id=case["id"].replace("link", f"shape{i}")))
+    out = fresh(args.work, "out")
+    (out / "results.json").write_text(json.dumps(doc), encoding="utf-8")
+    result = run_report(args.script, out)
+    if result.returncode != 0:
+        return [f"exit status {result.returncode}, stderr:\n{result.stderr}"]
+    pages = sorted(p.name for p in (out / "plots").glob("speedup*.png"))
+    if pages != ["speedup-2.png", "speedup.png"]:
+        failures.append(f"expected the speedup table on two pages, got {pages}")
+    report = (out / "report.md").read_text(encoding="utf-8")
+    failures += [f"report.md does not embed plots/{name}" for name in pages if f"](plots/{name})" not in report]
+    failures += too_big(out / "plots")
+
+    sys.path.insert(0, str(args.script.parent))
+    from bench_report import nice_log_ticks
+    ticks = nice_log_ticks(40.8 / 1.1, 45.8 * 1.1)
+    if len(ticks) < 3 or not any(40.8 < t < 45.8 for t in ticks) or any(t != round(t, 3) for t in ticks):
+        failures.append(f"frame-time ticks for 40.8 to 45.8 ms: {ticks}")
+    return failures
+
+
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("test", choices=["plots_from_fixed_results", "plots_only", "malformed_input_fails"])
+    parser.add_argument("test", choices=["plots_from_fixed_results", "plots_only", "malformed_input_fails", "page_sized_plots"])
     parser.add_argument("--script", type=Path, required=True)
     parser.add_argument("--data", type=Path, required=True)
     parser.add_argument("--work", type=Path, required=True)
