@@ -12,6 +12,7 @@ namespace hart::gpu {
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
 using uint = std::uint32_t;
+using vec3 = glm::vec3;
 #define HART_CONST(type, name, value) inline constexpr type name = value
 #else
 #define HART_CONST(type, name, value) const type name = value
@@ -47,6 +48,17 @@ HART_CONST(uint, kEvaluationCostScale, 16u);
 HART_CONST(uint, kShadingPaper, 0u);
 HART_CONST(uint, kShadingLit, 1u);
 HART_CONST(uint, kShadingSteps, 2u);
+
+// --shading steps' colour ramp, defined once: x = log2(1 + steps) / kStepRampLog2Range clamped to
+// [0, 1] (1023 steps and more are the last colour), then linear between the five stops, dark blue
+// to red. shadeSteps (shading.glsl) colours pixels with it, stepRampColor (app/measure/color_legend.cpp)
+// draws the colour bar of hart render --legend with it.
+HART_CONST(float, kStepRampLog2Range, 10.0f);
+HART_CONST(vec3, kStepRamp0, vec3(0.05f, 0.05f, 0.35f));
+HART_CONST(vec3, kStepRamp1, vec3(0.0f, 0.55f, 0.9f));
+HART_CONST(vec3, kStepRamp2, vec3(0.1f, 0.8f, 0.3f));
+HART_CONST(vec3, kStepRamp3, vec3(0.95f, 0.85f, 0.1f));
+HART_CONST(vec3, kStepRamp4, vec3(0.85f, 0.1f, 0.05f));
 
 // No object (a miss), in PixelCost.objectIndex and the march's result.
 HART_CONST(uint, kNoObject, 0xffffffffu);

@@ -33,11 +33,11 @@ vec3 shadeLit(vec3 objectColor, vec3 normal, vec3 viewDirection) {
 }
 
 // Step-count heatmap on a fixed log scale (1 step = dark blue, 1023+ = red), so images of
-// different configurations compare by eye.
+// different configurations compare by eye; the ramp is gpu_types.h's kStepRamp*, which the
+// legend strip (hart render --legend) draws too.
 vec3 shadeSteps(uint steps) {
-    float x = clamp(log2(float(steps) + 1.0) / 10.0, 0.0, 1.0);
-    const vec3 stops[5] = vec3[5](vec3(0.05, 0.05, 0.35), vec3(0.0, 0.55, 0.9), vec3(0.1, 0.8, 0.3),
-                                  vec3(0.95, 0.85, 0.1), vec3(0.85, 0.1, 0.05));
+    float x = clamp(log2(float(steps) + 1.0) / kStepRampLog2Range, 0.0, 1.0);
+    const vec3 stops[5] = vec3[5](kStepRamp0, kStepRamp1, kStepRamp2, kStepRamp3, kStepRamp4);
     float s = x * 4.0;
     int i = min(int(s), 3);
     return mix(stops[i], stops[i + 1], s - float(i));

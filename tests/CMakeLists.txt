@@ -11,6 +11,7 @@ add_executable(hart_tests
   unit/bench_results_test.cpp
   unit/bvh_builder_test.cpp
   unit/bvh_traversal_test.cpp
+  unit/color_legend_test.cpp
   unit/camera_test.cpp
   unit/camera_view_test.cpp
   unit/cost_summary_test.cpp

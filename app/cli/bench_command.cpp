@@ -117,7 +117,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.image = "images/" + r.id + ".png";
     r.heatmap = "heatmaps/" + r.id + ".png";
     writePng(outDir / r.image, counted.image);
-    writePng(outDir / r.heatmap, evaluationHeatmap(counted.costs, c.width, c.height));
+    writePng(outDir / r.heatmap, evaluationHeatmapWithLegend(counted.costs, c.width, c.height));
     return r;
 }
 

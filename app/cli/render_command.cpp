@@ -12,6 +12,7 @@
 #include "util/atomic_file.h"
 #include "util/build_info.h"
 #include "util/file_name.h"
+#include "measure/color_legend.h"
 #include "measure/cost_summary.h"
 #include "util/flag_checks.h"
 #include "gpu/gpu_context.h"
@@ -47,6 +48,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--shading", o.shading, offeredHelp<Shading>())->check(CLI::IsMember(offeredNames<Shading>()));
     render->add_option("--out", o.out, "Output PNG (default: <scene>_<camera>.png)")->check(nonEmptyFlag("a file name"));
+    render->add_flag("--legend", o.legend, "With --shading steps: add a colour bar of march steps in a strip below the image");
     render->add_option("--stats", o.stats, "Write per-frame statistics (JSON), counted on the device")->check(nonEmptyFlag("a file name"));
     addAccelerationFlags(*render, o.acceleration);
     render->add_option("--relaxation", o.relaxation,
@@ -74,6 +76,10 @@ int runRenderCommand(const RenderCommandOptions& o) {
         throw std::runtime_error("--camera " + o.camera + ": " + o.scenePath + " has no such camera (it has: " + names + ")");
     }
     const Shading shading = parseOption<Shading>(o.shading, "--shading");
+    if (o.legend && shading != Shading::Steps) {
+        throw std::runtime_error("--legend: only --shading steps colours by a count (got --shading " + std::string(optionName(shading)) +
+                                 "); add --shading steps or leave out --legend");
+    }
     const std::uint32_t width = o.width ? o.width : scene.width;
     const std::uint32_t height = o.height ? o.height : scene.height;
     const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
@@ -141,7 +147,9 @@ int runRenderCommand(const RenderCommandOptions& o) {
 
     // All or nothing: both files are written whole under temporary names before either replaces
     // what is there, so a statistics path that cannot be written leaves an earlier image in place.
-    PendingFile image(out, [&](const std::filesystem::path& tmp) { writePngFile(tmp, frame.image); });
+    PendingFile image(out, [&](const std::filesystem::path& tmp) {
+        writePngFile(tmp, o.legend ? withLegendStrip(frame.image, stepsLegend()) : frame.image);
+    });
     std::optional<PendingFile> statsFile;
     if (!statsText.empty()) statsFile.emplace(o.stats, statsText);
     image.commit();

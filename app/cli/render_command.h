@@ -18,6 +18,7 @@ struct RenderCommandOptions {
     std::string shading = "paper";
     std::string out;        // empty: <scene>_<camera>.png
     std::string stats;      // empty: no stats file
+    bool legend = false;    // --legend: the steps colour bar below the image
     AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*, --path
     std::optional<float> relaxation;
     std::string device;

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Checks a `hart bench` output folder: results.json has every field for every case, every timed
-frame is positive and finite, each case's image and heatmap exist as PNGs, and results.csv has
+frame is positive and finite, each case's image and heatmap exist as PNGs (the heatmap with its
+colour-bar strip below), and results.csv has
 the documented columns, every counter as a column under its results.json name, and one row per
 case that agrees with results.json. Prints every problem and exits 1 if there is one.
 
@@ -77,10 +78,20 @@ def check_case(case, index, frames, at_least, out_dir, problems):
             problems.append(f"{where}: counters.pixels {counters['pixels']} is not width x height")
         if counters["hit_pixels"] + counters["miss_pixels"] != counters["pixels"]:
             problems.append(f"{where}: hit_pixels + miss_pixels != pixels")
+    sizes = {}
     for field in ("image", "heatmap"):
         path = out_dir / str(case.get(field, ""))
         if not path.is_file() or path.read_bytes()[:8] != PNG_SIGNATURE:
             problems.append(f"{where}: {field} {path} is not a PNG file")
+        else:
+            data = path.read_bytes()
+            sizes[field] = (int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big"))
+    # The heatmap carries its colour bar in a strip below the case's image: as wide, and taller.
+    if "image" in sizes and "heatmap" in sizes:
+        (iw, ih), (hw, hh) = sizes["image"], sizes["heatmap"]
+        if hw != iw or hh <= ih:
+            problems.append(f"{where}: heatmap is {hw}x{hh}, expected {iw} wide and taller than the image's {ih} "
+                            "(its colour-bar strip)")
 
 
 def check_csv(path, cases, problems):

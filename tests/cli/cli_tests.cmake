@@ -51,6 +51,7 @@ hart_add_cli_error_test(width_zero ${good_scene} "--width: Value 0 not in range"
 hart_add_cli_error_test(height_too_large ${good_scene} "--height: Value 16385 not in range" EXTRA_ARGS "--height|16385" STATUS 2)
 hart_add_cli_error_test(tiled_path_without_ray_culling ${good_scene} "--path tiled: expected --bvh-traversal ray" EXTRA_ARGS "--path|tiled|--bvh-traversal|pruned")
 hart_add_cli_error_test(unknown_shading ${good_scene} "--shading: blob not in" EXTRA_ARGS "--shading|blob" STATUS 2)
+hart_add_cli_error_test(legend_without_steps ${good_scene} "--legend: only --shading steps colours by a count" EXTRA_ARGS "--legend")
 hart_add_cli_error_test(unknown_flag ${good_scene} "--colour" EXTRA_ARGS "--colour|red" STATUS 2)
 hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: " EXTRA_ARGS "--camera|nosuch")
 hart_add_cli_error_test(device_index_out_of_range ${good_scene} "--device 99: no device with that index" EXTRA_ARGS "--device|99")
@@ -100,6 +101,11 @@ add_test(NAME cli.render_outputs
   COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene}
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_outputs.cmake)
 set_tests_properties(cli.render_outputs PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+# --legend adds the steps colour bar below the image, and only when asked (goldens stay bare).
+add_test(NAME cli.render_steps_legend
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_steps_legend -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/legend_strip.cmake)
+set_tests_properties(cli.render_steps_legend PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)
 
 # Determinism: the same scene and settings give the same image bytes and counters whatever the
 # driver's thread count; the Mandelbulb's numerically estimated bound and the BVH included.

@@ -1,0 +1,35 @@
+# hart render --shading steps --legend: the PNG is the traced image with the colour-bar strip below
+# it, as wide as the image and taller than it; without --legend the same render is exactly the size asked.
+#   cmake -DHART=<exe> -DSCENE=<good scene.json> -DOUT_DIR=<dir> -P legend_strip.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+hart_require_defines(NON_EMPTY HART SCENE OUT_DIR)
+file(REMOVE_RECURSE "${OUT_DIR}")
+file(MAKE_DIRECTORY "${OUT_DIR}")
+
+function(png_size file out_width out_height)
+  file(READ "${file}" header OFFSET 16 LIMIT 8 HEX)
+  string(SUBSTRING "${header}" 0 8 w)
+  string(SUBSTRING "${header}" 8 8 h)
+  math(EXPR w "0x${w}")
+  math(EXPR h "0x${h}")
+  set(${out_width} ${w} PARENT_SCOPE)
+  set(${out_height} ${h} PARENT_SCOPE)
+endfunction()
+
+foreach(flag IN ITEMS "" "--legend")
+  execute_process(COMMAND "${HART}" render "${SCENE}" --width 300 --height 40 --shading steps ${flag} --out "${OUT_DIR}/steps${flag}.png"
+    RESULT_VARIABLE status ERROR_VARIABLE stderr OUTPUT_QUIET)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "hart render ${flag}: exit ${status}: ${stderr}")
+  endif()
+  png_size("${OUT_DIR}/steps${flag}.png" width height)
+  if(NOT width EQUAL 300)
+    message(FATAL_ERROR "hart render ${flag}: width ${width}, expected 300")
+  endif()
+  if(flag STREQUAL "" AND NOT height EQUAL 40)
+    message(FATAL_ERROR "hart render without --legend: height ${height}, expected 40")
+  endif()
+  if(flag STREQUAL "--legend" AND NOT height GREATER 60)
+    message(FATAL_ERROR "hart render --legend: height ${height}, expected 40 and a strip of at least 20 rows")
+  endif()
+endforeach()
