@@ -142,7 +142,7 @@ def plain(args):
     check_report(out, results, failures)
     if (out / "plots").exists():
         fail(failures, "--no-plots made plots/")
-    if "plots" in done.stdout:
+    if "plots" in done.stdout.replace(str(out), "OUT"):  # the folder's own path may hold the word
         fail(failures, f"--no-plots, yet stdout speaks of plots: {done.stdout!r}")
     return failures
 
