@@ -58,6 +58,7 @@ hart_add_cli_error_test(mistyped_flag ${good_scene} "unknown flag --shadng for r
 hart_add_cli_error_test(mistyped_flag_with_value ${good_scene} "unknown flag --widht for render (did you mean --width?)" EXTRA_ARGS "--widht=8" STATUS 2)
 hart_add_cli_error_test(unknown_camera ${good_scene} "--camera nosuch: ${good_scene} has no such camera (it has: main)" EXTRA_ARGS "--camera|nosuch" STATUS 2)
 hart_add_cli_error_test(mistyped_camera ${good_scene} "--camera mian: ${good_scene} has no such camera (did you mean main? it has: main)" EXTRA_ARGS "--camera|mian" STATUS 2)
+hart_add_cli_error_test(legend_without_steps ${good_scene} "--legend: only --shading steps colours by a count" EXTRA_ARGS "--legend" STATUS 2)
 hart_add_cli_error_test(device_index_out_of_range ${good_scene} "--device 99: no device with that index" EXTRA_ARGS "--device|99")
 hart_add_cli_error_test(device_name_unknown ${good_scene} "--device no-such-gpu: no device name contains it" EXTRA_ARGS "--device|no-such-gpu")
 # Out of device memory at each allocation a render makes (objects, BVH nodes, cost buffers, colour
@@ -105,6 +106,11 @@ add_test(NAME cli.render_outputs
   COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene}
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_outputs.cmake)
 set_tests_properties(cli.render_outputs PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+# --legend adds the steps colour bar below the image, and only when asked (goldens stay bare).
+add_test(NAME cli.render_steps_legend
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${good_scene}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_steps_legend -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/legend_strip.cmake)
+set_tests_properties(cli.render_steps_legend PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)
 
 # Determinism: the same scene and settings give the same image bytes and counters whatever the
 # driver's thread count; the Mandelbulb's numerically estimated bound and the BVH included.
