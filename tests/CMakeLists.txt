@@ -23,6 +23,7 @@ add_executable(hart_tests
   unit/object_bounds_test.cpp
   unit/option_table_test.cpp
   unit/ray_cull_test.cpp
+  unit/render_shots_test.cpp
   unit/render_test.cpp
   unit/scene_json_test.cpp
   unit/scenegen_test.cpp

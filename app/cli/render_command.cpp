@@ -21,6 +21,7 @@
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "render/scene_setup.h"
+#include "cli/render_shots.h"
 
 namespace hart {
 namespace {
@@ -54,12 +55,57 @@ nlohmann::json deviceJson(const DeviceInfo& info) {
     return {{"device", info.name}, {"driver", info.driver}, {"vulkan_api", info.apiVersion}};
 }
 
+// One frame's --stats: what the counting pass counted, and what made the frame.
+nlohmann::json frameStatsJson(const RenderCommandOptions& o, const Scene& scene, const PreparedScene& prepared,
+                              const AccelerationOptions& acceleration, TracePath path, const DeviceInfo& device, const Camera& camera,
+                              const FrameResult& counted, const FrameResult& timed, std::uint32_t width, std::uint32_t height) {
+    nlohmann::json stats = toJson(summarizeCosts(counted.costs, width));
+    stats.update(deviceJson(device));
+    stats["scene"] = scene.name;
+    stats["camera"] = camera.name;
+    stats["width"] = width;
+    stats["height"] = height;
+    stats["shading"] = o.shading;
+    stats["objects"] = scene.objects.size();
+    stats["bounds"] = o.acceleration.bounds.empty() ? "scene" : o.acceleration.bounds;
+    stats["bound_estimator"] = o.acceleration.boundEstimator;
+    stats["bound_threshold"] = prepared.scene.march.boundThreshold;
+    stats["relaxation"] = prepared.scene.march.relaxation;
+    stats["bounds_ms"] = prepared.boundsMs;
+    if (prepared.autoBounds) {
+        stats["auto_bounds"] = toJson(*prepared.autoBounds);
+        stats["auto_bounds_ms"] = prepared.autoBoundsMs;
+    }
+    stats["bvh"] = optionName(acceleration.bvh);
+    stats["accel"] = o.acceleration.accel;
+    stats["accel_choice"] = accelerationChoice(o.acceleration); // the flags --accel filled in; "" when none
+    stats["bvh_traversal"] = optionName(prepared.traversal);
+    stats["path"] = optionName(path); // what ran; path_requested says whether auto chose it
+    stats["path_requested"] = o.acceleration.path;
+    if (prepared.bvh) {
+        stats["bvh_build"] = optionName(acceleration.bvhBuild);
+        stats["bvh_build_ms"] = prepared.bvh->buildMs;
+        stats["bvh_nodes"] = prepared.bvh->nodes.size();
+        stats["bvh_leaves"] = prepared.bvh->leafCount;
+        stats["bvh_depth"] = prepared.bvh->depth;
+    }
+    stats["gpu_ms"] = timed.gpuMs;
+    stats["wall_ms"] = timed.wallMs;
+    stats["hart_version"] = HART_VERSION;
+    stats["hart_commit"] = gitCommit();
+    return stats;
+}
+
 } // namespace
 
 void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     CLI::App* render = app.add_subcommand("render", "Render one scene from one camera to a PNG");
     render->add_option("scene", o.scenePath, "Scene file (JSON, see docs/scene-format.md)")->required();
-    addCameraFlag(*render, o.camera, "Named camera (default: the scene's first)");
+    addCameraFlag(*render, o.camera, "Named camera, or all: one image per camera, <out stem>_<camera>.png (default: the scene's first)");
+    render->add_option("--orbit", o.orbit,
+                       "N images circling the scene's bounds centre from --camera, for a video: <out stem>_0000.png ... (default: "
+                       "<scene>_<camera>_orbit_0000.png ...)")
+        ->check(CLI::Range(1u, kMaxOrbitFrames));
     render->add_option("--width", o.width, "Image width (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--height", o.height, "Image height (default: the scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     render->add_option("--shading", o.shading, offeredHelp<Shading>())->check(oneOfFlag(offeredNames<Shading>()))->capture_default_str();
@@ -85,7 +131,6 @@ int runRenderCommand(const RenderCommandOptions& o) {
         }
         acceleration.relaxation = *o.relaxation;
     }
-    const Camera* camera = &scene.cameras[scene.cameraIndex(o.camera, o.scenePath)];
     const Shading shading = parseOption<Shading>(o.shading, "--shading");
     if (o.legend && shading != Shading::Steps) {
         throw UsageError("--legend: only --shading steps colours by a count (got --shading " + std::string(optionName(shading)) +
@@ -93,10 +138,11 @@ int runRenderCommand(const RenderCommandOptions& o) {
     }
     const std::uint32_t width = o.width ? o.width : scene.width;
     const std::uint32_t height = o.height ? o.height : scene.height;
-    const std::filesystem::path out = o.out.empty() ? std::filesystem::path(fileNamePart(scene.name) + "_" + fileNamePart(camera->name) + ".png") : std::filesystem::path(o.out);
+    const std::vector<RenderShot> shots = planShots({.camera = o.camera, .orbit = o.orbit, .out = o.out, .scenePath = o.scenePath}, scene);
+    const bool sequence = o.camera == kEveryCamera || o.orbit > 0;
 
     // A flag combination that cannot run is refused before the device, bounds or BVH cost anything.
-    checkOutputPaths(o, out);
+    for (const RenderShot& shot : shots) checkOutputPaths(o, shot.image);
     TracePath path = resolveTracePath(o.acceleration.path, acceleration.traversal, scene.objects.size(), "--path");
     if (path == TracePath::Tiled && acceleration.traversal != Traversal::Ray) {
         throw UsageError("--path tiled: expected --bvh-traversal ray (tile lists serve ray culling only)");
@@ -106,77 +152,69 @@ int runRenderCommand(const RenderCommandOptions& o) {
     if (o.acceleration.path == "auto") path = chooseTracePath(gpu.info, acceleration.traversal, scene.objects.size());
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
-    const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = camera, .width = width, .height = height});
+    // --bounds auto is calibrated for the first shot's view.
+    const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = &shots.front().camera, .width = width, .height = height});
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
-    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, width, height, timed);
-    const FrameResult frame = renderer.render(*camera, width, height, timed);
+    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(shots.front().camera, width, height, timed);
 
-    std::string statsText;
-    if (!o.stats.empty()) {
-        const FrameResult counted = renderer.render(*camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal, .path = path});
-        nlohmann::json stats = toJson(summarizeCosts(counted.costs, width));
-        stats.update(deviceJson(gpu.info));
-        stats["scene"] = scene.name;
-        stats["camera"] = camera->name;
-        stats["width"] = width;
-        stats["height"] = height;
-        stats["shading"] = o.shading;
-        stats["objects"] = scene.objects.size();
-        stats["bounds"] = o.acceleration.bounds.empty() ? "scene" : o.acceleration.bounds;
-        stats["bound_estimator"] = o.acceleration.boundEstimator;
-        stats["bound_threshold"] = prepared.scene.march.boundThreshold;
-        stats["relaxation"] = prepared.scene.march.relaxation;
-        stats["bounds_ms"] = prepared.boundsMs;
-        if (prepared.autoBounds) {
-            stats["auto_bounds"] = toJson(*prepared.autoBounds);
-            stats["auto_bounds_ms"] = prepared.autoBoundsMs;
-        }
-        stats["bvh"] = optionName(acceleration.bvh);
-        stats["accel"] = o.acceleration.accel;
-        stats["accel_choice"] = accelerationChoice(o.acceleration); // the flags --accel filled in; "" when none
-        stats["bvh_traversal"] = optionName(prepared.traversal);
-        stats["path"] = optionName(path); // what ran; path_requested says whether auto chose it
-        stats["path_requested"] = o.acceleration.path;
-        if (prepared.bvh) {
-            stats["bvh_build"] = optionName(acceleration.bvhBuild);
-            stats["bvh_build_ms"] = prepared.bvh->buildMs;
-            stats["bvh_nodes"] = prepared.bvh->nodes.size();
-            stats["bvh_leaves"] = prepared.bvh->leafCount;
-            stats["bvh_depth"] = prepared.bvh->depth;
-        }
-        stats["gpu_ms"] = frame.gpuMs;
-        stats["wall_ms"] = frame.wallMs;
-        stats["hart_version"] = HART_VERSION;
-        stats["hart_commit"] = gitCommit();
-        statsText = stats.dump(2) + "\n";
-    }
-    if (gpu.validationMessages() > 0) {
-        throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above; nothing written");
-    }
-
-    // All or nothing: both files are written whole under temporary names before either replaces
-    // what is there, so a statistics path that cannot be written leaves an earlier image in place.
-    PendingFile image(out, [&](const std::filesystem::path& tmp) {
-        writePngFile(tmp, o.legend ? withLegendStrip(frame.image, stepsLegend()) : frame.image);
-    });
     const bool statsToStdout = o.stats == kStdout;
-    std::optional<PendingFile> statsFile;
-    if (!statsText.empty() && !statsToStdout) statsFile.emplace(o.stats, statsText);
-    image.commit();
-    if (statsFile) statsFile->commit();
-    if (statsToStdout) {
-        std::fputs(statsText.c_str(), stdout);
-        std::fflush(stdout);
-    }
-    // One line on success: what was written, how it was traced and why, and the frame's GPU time.
-    // On stderr when the statistics took stdout, so that a pipe gets JSON alone.
+    FILE* lines = statsToStdout ? stderr : stdout; // a pipe reading --stats - gets JSON alone
     const std::string choice = accelerationChoice(o.acceleration);
-    const std::string statsPart = o.stats.empty() ? "" : statsToStdout ? " and statistics to stdout" : " and " + o.stats;
-    std::fprintf(statsToStdout ? stderr : stdout, "hart render: wrote %s%s: bvh %s, traversal %s, path %s%s; %.2f ms GPU\n",
-                 out.string().c_str(), statsPart.c_str(), optionName(acceleration.bvh), optionName(prepared.traversal), optionName(path),
-                 choice.empty() ? "" : (" (" + choice + ")").c_str(), frame.gpuMs);
+    const std::string how = std::string("bvh ") + optionName(acceleration.bvh) + ", traversal " + optionName(prepared.traversal) + ", path " +
+                            optionName(path) + (choice.empty() ? "" : " (" + choice + ")");
+    nlohmann::json sequenceStats{{"frames", nlohmann::json::array()}};
+    double totalGpuMs = 0.0;
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+        const RenderShot& shot = shots[i];
+        const FrameResult frame = renderer.render(shot.camera, width, height, timed);
+        totalGpuMs += frame.gpuMs;
+        std::string statsText;
+        if (!o.stats.empty()) {
+            const FrameResult counted = renderer.render(shot.camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal, .path = path});
+            nlohmann::json stats = frameStatsJson(o, scene, prepared, acceleration, path, gpu.info, shot.camera, counted, frame, width, height);
+            if (sequence) {
+                stats["image"] = shot.image.string();
+                sequenceStats["frames"].push_back(std::move(stats));
+                statsText = sequenceStats.dump(2) + "\n"; // every frame so far: an interrupted sequence keeps its statistics
+            } else {
+                statsText = stats.dump(2) + "\n";
+            }
+        }
+        if (gpu.validationMessages() > 0) {
+            throw std::runtime_error(std::to_string(gpu.validationMessages()) + " validation message(s), see above; " +
+                                     (i == 0 ? std::string("nothing written") : std::to_string(i) + " of " + std::to_string(shots.size()) + " images written"));
+        }
+        // All or nothing: both files are written whole under temporary names before either replaces
+        // what is there, so a statistics path that cannot be written leaves an earlier image in place.
+        PendingFile image(shot.image, [&](const std::filesystem::path& tmp) {
+            writePngFile(tmp, o.legend ? withLegendStrip(frame.image, stepsLegend()) : frame.image);
+        });
+        std::optional<PendingFile> statsFile;
+        if (!statsText.empty() && !statsToStdout) statsFile.emplace(o.stats, statsText);
+        image.commit();
+        if (statsFile) statsFile->commit();
+        if (sequence) {
+            std::fprintf(lines, "hart render: [%zu/%zu] wrote %s; %.2f ms GPU\n", i + 1, shots.size(), shot.image.string().c_str(), frame.gpuMs);
+            std::fflush(lines);
+            continue;
+        }
+        if (statsToStdout) {
+            std::fputs(statsText.c_str(), stdout);
+            std::fflush(stdout);
+        }
+        // One line on success: what was written, how it was traced and why, and the frame's GPU time.
+        const std::string statsPart = o.stats.empty() ? "" : statsToStdout ? " and statistics to stdout" : " and " + o.stats;
+        std::fprintf(lines, "hart render: wrote %s%s: %s; %.2f ms GPU\n", shot.image.string().c_str(), statsPart.c_str(), how.c_str(), frame.gpuMs);
+    }
+    if (sequence) {
+        if (statsToStdout) std::fputs(sequenceStats.dump(2).append("\n").c_str(), stdout);
+        const std::string statsPart = o.stats.empty() ? "" : statsToStdout ? " and statistics to stdout" : " and " + o.stats;
+        std::fprintf(lines, "hart render: wrote %zu images, %s ... %s%s: %s; %.2f ms GPU per image (mean)\n", shots.size(),
+                     shots.front().image.string().c_str(), shots.back().image.string().c_str(), statsPart.c_str(), how.c_str(),
+                     totalGpuMs / static_cast<double>(shots.size()));
+    }
     return 0;
 }
 

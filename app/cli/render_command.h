@@ -1,4 +1,5 @@
-// `hart render`: one scene, one camera, one PNG and optionally a stats file.
+// `hart render`: one scene, one camera (or every camera, or an orbit), a PNG each and optionally a
+// stats file.
 #pragma once
 
 #include <optional>
@@ -10,9 +11,13 @@
 
 namespace hart {
 
+// The most images one --orbit writes: an hour of video at 30 frames a second.
+inline constexpr unsigned kMaxOrbitFrames = 108000;
+
 struct RenderCommandOptions {
     std::string scenePath;
-    std::string camera;     // empty: the scene's first camera
+    std::string camera;     // empty: the scene's first camera; "all": every camera (render_shots.h)
+    unsigned orbit = 0;     // --orbit N: N images around the scene from `camera`; 0: one image
     unsigned width = 0;     // 0: the scene's
     unsigned height = 0;
     std::string shading = "paper";

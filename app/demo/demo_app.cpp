@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "util/image_io.h"
 #include "demo/overlay.h"
 #include "demo/overlay_panel.h"
+#include "render/camera_orbit.h"
 #include "render/renderer.h"
 #include "demo/scene_builder.h"
 #include "scene/scene_json.h"
@@ -92,6 +94,8 @@ private:
     void applyKeys(const KeyActions& keys);
     PanelFacts panelFacts(vk::Extent2D window, vk::Extent2D trace) const;
     void saveScreenshot(const Rgba8Image& image);
+    void toggleRecording();
+    void recordFrame(const Rgba8Image& image);
     void printCamera();
     void reportError(const std::string& error);
 
@@ -120,6 +124,10 @@ private:
     std::string cameraLine; // the last one printed
     double lastPrepareMs = 0.0;
     unsigned screenshotCount = 0;
+    std::vector<Camera> orbit;    // --orbit: the camera of each frame
+    std::string recordStem;       // recording while not empty: frames go to <stem>_<N>.png
+    unsigned recordIndex = 0;     // the next frame's N
+    unsigned recordTakes = 0;     // recordings started with the O key
 };
 
 Demo::Demo(const DemoOptions& o, Scene scene)
@@ -133,6 +141,8 @@ Demo::Demo(const DemoOptions& o, Scene scene)
       watch(o.scenePath, kReloadPoll), cameraIndex(startCameraIndex(o, scene)), cameraName(scene.cameras[cameraIndex].name),
       controller(scene.cameras[cameraIndex], defaultPivotDistance(scene, scene.cameras[cameraIndex])) {
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart-demo: %s\n", warning.c_str());
+    if (o.orbit > 0) orbit = orbitCameras(scene.cameras[cameraIndex], sceneBoundsCentre(scene), o.orbit);
+    if (!o.record.empty()) recordStem = (std::filesystem::path(o.record).parent_path() / std::filesystem::path(o.record).stem()).string();
 }
 
 void Demo::reportError(const std::string& error) {
@@ -192,6 +202,7 @@ void Demo::applyKeys(const KeyActions& keys) {
     if (keys.resetCamera) goToCamera(cameraIndex);
     if (keys.printCamera) printCamera();
     if (keys.toggleOverlay) showOverlay = !showOverlay;
+    if (keys.toggleRecording) toggleRecording();
     if (keys.quit) window.requestClose();
 }
 
@@ -219,6 +230,30 @@ void Demo::printCamera() {
     cameraLine = sceneCameraLine(controller);
     std::printf("%s\n", cameraLine.c_str());
     std::fflush(stdout);
+}
+
+// O: start recording into <scene>_rec<take>_0000.png ..., or stop.
+void Demo::toggleRecording() {
+    if (!recordStem.empty()) {
+        status = "recorded " + std::to_string(recordIndex) + " frames: " + sequenceFileName(recordStem, 0, 0) + " ...";
+        recordStem.clear();
+        return;
+    }
+    recordStem = fileNamePart(live->prepared.scene.name) + "_rec" + std::to_string(++recordTakes);
+    recordIndex = 0;
+}
+
+void Demo::recordFrame(const Rgba8Image& image) {
+    const std::string path = sequenceFileName(recordStem, recordIndex, static_cast<unsigned>(orbit.size()));
+    try {
+        writePng(path, image);
+        ++recordIndex;
+        status = "recording: " + path;
+    } catch (const std::exception& e) { // a full disk stops the recording, not the demo
+        status = std::string("recording stopped: ") + e.what();
+        std::fprintf(stderr, "hart-demo: %s\n", status.c_str());
+        recordStem.clear();
+    }
 }
 
 void Demo::saveScreenshot(const Rgba8Image& image) {
@@ -275,9 +310,11 @@ int Demo::run() {
         march.hitEpsilon = settings.hitEpsilon.value_or(live->fileMarch.hitEpsilon);
         march.maxSteps = settings.maxSteps.value_or(live->fileMarch.maxSteps);
         const auto elapsed = firstFrameEnd ? std::chrono::duration<double>(Clock::now() - *firstFrameEnd).count() : 0.0;
-        const bool lastFrame = (options.frames > 0 && frames + 1 >= options.frames) || (options.seconds > 0.0 && elapsed >= options.seconds);
+        const bool lastFrame = (options.frames > 0 && frames + 1 >= options.frames) || (options.seconds > 0.0 && elapsed >= options.seconds) ||
+                               (!orbit.empty() && frames + 1 >= orbit.size());
+        if (!orbit.empty()) controller = CameraController(orbit[frames], controller.pivotDistance());
         const bool screenshotKey = requests.screenshot || keys.screenshot;
-        const bool wantImage = screenshotKey || (lastFrame && !options.screenshot.empty());
+        const bool wantImage = screenshotKey || (lastFrame && !options.screenshot.empty()) || !recordStem.empty();
 
         const bool heatmapShading = settings.shading == DemoShading::Evaluations;
         const bool hasBvh = live->prepared.bvh.has_value();
@@ -312,6 +349,7 @@ int Demo::run() {
             gpuTimes.push(static_cast<float>(frame.gpuMs));
         }
         if (screenshotKey) saveScreenshot(frame.image);
+        if (!recordStem.empty()) recordFrame(frame.image);
         if (lastFrame) {
             if (!options.screenshot.empty()) lastImage = std::move(frame.image);
             reachedLastFrame = true;

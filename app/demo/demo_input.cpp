@@ -22,6 +22,7 @@ constexpr std::array kBindings{
     KeyBinding{"R", "back to the named camera"},
     KeyBinding{"V", "print the camera as a scene-file camera line (stdout and overlay)"},
     KeyBinding{"P", "screenshot of the trace (no overlay): <scene>_shot_<N>.png"},
+    KeyBinding{"O", "start or stop recording every frame's trace: <scene>_rec<N>_0000.png ..."},
     KeyBinding{"H", "hide or show the overlay"},
     KeyBinding{"Esc", "quit"},
 };
@@ -53,6 +54,7 @@ KeyActions keyActions(std::span<const KeyPress> presses) {
         case GLFW_KEY_V: actions.printCamera = true; break;
         case GLFW_KEY_P: actions.screenshot = true; break;
         case GLFW_KEY_H: actions.toggleOverlay = !actions.toggleOverlay; break;
+        case GLFW_KEY_O: actions.toggleRecording = !actions.toggleRecording; break;
         case GLFW_KEY_ESCAPE: actions.quit = true; break;
         default: break;
         }

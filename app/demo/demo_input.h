@@ -25,6 +25,7 @@ struct KeyActions {
     bool printCamera = false;
     bool screenshot = false;
     bool toggleOverlay = false;
+    bool toggleRecording = false;
     bool quit = false;
 };
 

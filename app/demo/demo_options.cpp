@@ -35,8 +35,17 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.add_option("--shading", o.shading, offeredHelp<DemoShading>())->check(oneOfFlag(offeredNames<DemoShading>()))->capture_default_str();
     addAccelerationFlags(app, o.acceleration);
     addDeviceFlags(app, o.device, o.validation);
-    app.add_option("--frames", o.frames, "Exit (status 0) after this many frames (default: when the window closes)")->check(CLI::Range(1u, 100'000'000u));
-    app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
+    CLI::Option* frames = app.add_option("--frames", o.frames, "Exit (status 0) after this many frames (default: when the window closes)")
+                              ->check(CLI::Range(1u, 100'000'000u));
+    CLI::Option* seconds = app.add_option("--seconds", o.seconds, "Exit (status 0) after this many seconds of frames")
+                               ->check(floatFlag(0.0, kMaxFlagFloat, true, false, "a number > 0"));
+    app.add_option("--orbit", o.orbit,
+                   "Fly N frames around the scene's bounds centre from --camera, the views of hart render --orbit N, then exit")
+        ->check(CLI::Range(1u, 100'000'000u))->excludes(frames)->excludes(seconds);
+    app.add_option("--record", o.record,
+                   "Save every frame's trace (no overlay) as <stem>_0000.png, <stem>_0001.png ... for a PNG name <stem>.png; "
+                   "key O starts and stops recording too")
+        ->check(nonEmptyFlag("a file name"));
     app.add_option("--screenshot", o.screenshot, "With --frames or --seconds: save the last frame's trace (no overlay) to this PNG");
     app.add_flag("--hidden", o.hidden, "Do not show the window (with --frames or --seconds)");
     app.footer(keyHelpText() +
@@ -75,16 +84,26 @@ CalibrationShot calibrationShot(const DemoOptions& o, const Scene& scene) {
     return {.camera = scene.cameras[startCameraIndex(o, scene)], .width = scaled(window.width), .height = scaled(window.height)};
 }
 
+namespace {
+
+// An image name the demo writes at the end or as it goes: a PNG in a folder that is there.
+void checkPngName(const char* flag, const std::string& name) {
+    const std::filesystem::path path(name);
+    if (path.extension() != ".png") throw UsageError(std::string(flag) + " " + name + ": expected a .png file name");
+    const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    if (!std::filesystem::is_directory(dir)) throw UsageError(std::string(flag) + " " + name + ": no such directory " + dir.string());
+}
+
+} // namespace
+
 void checkRunFlags(const DemoOptions& o) {
-    const bool limited = o.frames > 0 || o.seconds > 0.0;
+    const bool limited = o.frames > 0 || o.seconds > 0.0 || o.orbit > 0;
     if (!o.screenshot.empty()) {
-        if (!limited) throw UsageError("--screenshot " + o.screenshot + ": needs --frames or --seconds (the P key saves screenshots otherwise)");
-        const std::filesystem::path path(o.screenshot);
-        if (path.extension() != ".png") throw UsageError("--screenshot " + o.screenshot + ": expected a .png file name");
-        const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-        if (!std::filesystem::is_directory(dir)) throw UsageError("--screenshot " + o.screenshot + ": no such directory " + dir.string());
+        if (!limited) throw UsageError("--screenshot " + o.screenshot + ": needs --frames, --seconds or --orbit (the P key saves screenshots otherwise)");
+        checkPngName("--screenshot", o.screenshot);
     }
-    if (o.hidden && !limited) throw UsageError("--hidden: needs --frames or --seconds, or nothing could close the window");
+    if (!o.record.empty()) checkPngName("--record", o.record);
+    if (o.hidden && !limited) throw UsageError("--hidden: needs --frames, --seconds or --orbit, or nothing could close the window");
 }
 
 } // namespace hart

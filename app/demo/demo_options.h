@@ -27,6 +27,8 @@ struct DemoOptions {
     unsigned frames = 0;          // 0: until the window closes
     double seconds = 0.0;         // 0: no time limit
     std::string screenshot;       // with frames or seconds: the last frame's trace, as PNG
+    unsigned orbit = 0;           // fly N frames around the scene from `camera` (as hart render --orbit), then exit
+    std::string record;           // every frame's trace as <stem>_0000.png ... (util/file_name.h)
     bool hidden = false;
 };
 

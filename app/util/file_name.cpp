@@ -1,5 +1,7 @@
 #include "util/file_name.h"
 
+#include <algorithm>
+
 namespace hart {
 
 std::string fileNamePart(const std::string& name) {
@@ -10,6 +12,12 @@ std::string fileNamePart(const std::string& name) {
     }
     if (out.find_first_not_of('.') == std::string::npos) out = "_" + out;
     return out;
+}
+
+std::string sequenceFileName(const std::string& stem, unsigned index, unsigned count) {
+    const std::string digits = std::to_string(index);
+    const std::size_t width = std::max<std::size_t>(4, count > 0 ? std::to_string(count - 1).size() : 0);
+    return stem + "_" + std::string(width - std::min(width, digits.size()), '0') + digits + ".png";
 }
 
 } // namespace hart

@@ -10,4 +10,9 @@ namespace hart {
 // elsewhere.
 std::string fileNamePart(const std::string& name);
 
+// The index-th image of a sequence of count (0: not known ahead): "<stem>_<index>.png", index
+// zero-padded to at least 4 digits and to as many as count - 1 needs, so the files sort in order
+// (hart render --orbit, hart-demo's recordings; ffmpeg -i stem_%04d.png reads them).
+std::string sequenceFileName(const std::string& stem, unsigned index, unsigned count);
+
 } // namespace hart

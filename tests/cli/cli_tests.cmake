@@ -184,3 +184,12 @@ hart_add_usage_test(out_folder_missing hart hart "render|${good_scene}|--out|${m
   "--out ${missing_folder}/x.png: no folder ${missing_folder} (create it first)" ABSENT ${missing_folder})
 hart_add_usage_test(stats_folder_missing hart hart "render|${good_scene}|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/stats_folder_missing.png|--stats|${missing_folder}/x.json"
   "--stats ${missing_folder}/x.json: no folder ${missing_folder} (create it first)" ABSENT ${missing_folder})
+
+# Sequences: --camera all writes one image per camera, --orbit N writes N numbered images, and
+# --stats holds one entry per image (render_sequence.cmake).
+add_test(NAME cli.render_sequences
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/link.json
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/render_sequences -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_sequence.cmake)
+set_tests_properties(cli.render_sequences PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
+hart_add_usage_test(orbit_with_every_camera hart hart "render|${good_scene}|--camera|all|--orbit|4"
+  "--orbit: circles one camera; with --camera all, expected a camera name (or leave out --camera)")

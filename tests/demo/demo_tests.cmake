@@ -24,9 +24,11 @@ hart_add_demo_error_test(mistyped_shading "${demo_scene}|--shading|stpes" "--sha
 hart_add_demo_error_test(mistyped_flag "${demo_scene}|--shadng|lit" "unknown flag --shadng (did you mean --shading?)" 2)
 hart_add_demo_error_test(relaxation_is_no_demo_flag "${demo_scene}|--relaxation|0.5" "unknown flag --relaxation" 2)
 hart_add_demo_error_test(scale_out_of_range "${demo_scene}|--scale|3" "--scale: expected a number in [0.05, 2], got 3" 2)
-hart_add_demo_error_test(screenshot_needs_a_limit "${demo_scene}|--screenshot|out.png" "--screenshot out.png: needs --frames or --seconds" 2)
+hart_add_demo_error_test(screenshot_needs_a_limit "${demo_scene}|--screenshot|out.png" "--screenshot out.png: needs --frames, --seconds or --orbit" 2)
 hart_add_demo_error_test(screenshot_not_png "${demo_scene}|--frames|1|--screenshot|out.jpg" "--screenshot out.jpg: expected a .png" 2)
-hart_add_demo_error_test(hidden_needs_a_limit "${demo_scene}|--hidden" "--hidden: needs --frames or --seconds" 2)
+hart_add_demo_error_test(record_not_png "${demo_scene}|--record|take.mp4" "--record take.mp4: expected a .png file name" 2)
+hart_add_demo_error_test(orbit_with_frames "${demo_scene}|--orbit|4|--frames|2" "--frames excludes --orbit" 2)
+hart_add_demo_error_test(hidden_needs_a_limit "${demo_scene}|--hidden" "--hidden: needs --frames, --seconds or --orbit" 2)
 # No display: one line saying what to do, not a crash.
 hart_add_demo_error_test(no_display "${demo_scene}|--frames|1" "cannot open a window" 1)
 set_property(TEST demo.error.no_display APPEND PROPERTY ENVIRONMENT "DISPLAY=" "WAYLAND_DISPLAY=")
@@ -36,7 +38,7 @@ add_test(NAME demo.help_shows_defaults COMMAND hart-demo --help)
 set_tests_properties(demo.help_shows_defaults PROPERTIES
   PASS_REGULAR_EXPRESSION "--scale FLOAT:a number in \\[0.05, 2\\]=1.*--shading TEXT:{paper,lit,steps,evaluations}=paper.*--accel TEXT:{auto,paper}=auto")
 set_tests_properties(demo.help_lists_keys PROPERTIES
-  PASS_REGULAR_EXPRESSION "Keys and mouse:.*left drag +orbit.*wheel +zoom.*W A S D.*C, shift \\+ C.*V +print the camera as a scene-file camera line.*P +screenshot")
+  PASS_REGULAR_EXPRESSION "Keys and mouse:.*left drag +orbit.*wheel +zoom.*W A S D.*C, shift \\+ C.*V +print the camera as a scene-file camera line.*P +screenshot.*O +start or stop recording")
 
 find_program(HART_XVFB_RUN xvfb-run)
 if(NOT HART_XVFB_RUN)
@@ -65,6 +67,15 @@ while(HART_DEMO_SCREENSHOT_CASES)
   set_tests_properties(demo.screenshot_matches_render.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}"
     FIXTURES_REQUIRED paper_scenes RESOURCE_LOCK xvfb TIMEOUT 300)
 endwhile()
+
+# --orbit with --record: the same views as hart render --orbit, recorded as numbered PNGs.
+add_test(NAME demo.orbit_recording_matches_render
+  COMMAND ${HART_XVFB} ${CMAKE_COMMAND}
+    -DDEMO=$<TARGET_FILE:hart-demo> -DHART=$<TARGET_FILE:hart> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
+    -DSCENE=${paper_scene_dir}/low.json -DCAMERA=normal -DOUT_DIR=${CMAKE_BINARY_DIR}/test-output/demo/orbit
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_orbit.cmake)
+set_tests_properties(demo.orbit_recording_matches_render PROPERTIES ENVIRONMENT "${HART_TEST_ENV}"
+  FIXTURES_REQUIRED paper_scenes RESOURCE_LOCK xvfb TIMEOUT 300)
 
 # Overwrites the running demo's scene with a bad file, then with a good one (the paper's Low scene).
 add_test(NAME demo.reload_keeps_last_good_scene
