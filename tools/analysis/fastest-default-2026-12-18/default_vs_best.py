@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The table behind docs/results.md "Fastest by default": per view (scene, camera) of a hart bench
 run, the case --accel auto takes (box BVH, ray culling, --path auto's choice) against the fastest
-case of the run, by median and by minimum frame.
+case of the run, by median and by minimum frame. Given several runs of the same matrix, each
+case counts with its lowest median and lowest frame over the runs: made at different times, a
+burst of load on a shared machine slows one of them, not all.
 
     default_vs_best.py RESULTS.json [RESULTS.json ...] > table.md
 """
@@ -24,33 +26,50 @@ def describe(c):
     return f"bvh {c['bvh']}, {c['traversal']}, {c['path']}" + (f", bounds {c['bounds']}" if c["traversal"] != "ray" else "")
 
 
+def merged_cases(paths):
+    """Every case id once, with its lowest median and lowest frame over the runs."""
+    merged = {}
+    for path in paths:
+        for c in json.load(open(path))["cases"]:
+            kept = merged.setdefault(c["id"], c)
+            if kept is not c:
+                kept["gpu"]["median_ms"] = min(kept["gpu"]["median_ms"], c["gpu"]["median_ms"])
+                kept["gpu"]["min_ms"] = min(kept["gpu"]["min_ms"], c["gpu"]["min_ms"])
+    return merged.values()
+
+
+def work(c):
+    """Machine-independent: SDF + bound evaluations + BVH nodes per pixel."""
+    return sum(c["counters"][k] for k in ("sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"))
+
+
 def main(paths):
     if not paths:
         print(__doc__.strip().splitlines()[-1].strip(), file=sys.stderr)
         return 1
     print("| view | objects | default median ms | fastest median ms (configuration) | default / fastest | by min frame | work / fastest's |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
+    views = {}
+    for c in merged_cases(paths):
+        views.setdefault((c["scene"], c["camera"]), []).append(c)
     worst = 0.0
-    for path in paths:
-        views = {}
-        for c in json.load(open(path))["cases"]:
-            views.setdefault((c["scene"], c["camera"]), []).append(c)
-        for (scene, camera), cases in views.items():
-            d = default_case(cases)
-            if d is None:
-                print(f"| {scene} {camera} | — | no default case in the run | | | |")
-                continue
-            best = min(cases, key=lambda c: c["gpu"]["median_ms"])
-            best_min = min(c["gpu"]["min_ms"] for c in cases)
-            ratio = d["gpu"]["median_ms"] / best["gpu"]["median_ms"]
-            ratio_min = d["gpu"]["min_ms"] / best_min
-            worst = max(worst, min(ratio, ratio_min))
-            # Machine-independent: SDF + bound evaluations + BVH nodes per pixel, default over fastest.
-            work = lambda c: sum(c["counters"][k] for k in ("sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"))
-            work_ratio = work(d) / work(best) if work(best) > 0 else float("nan")
-            print(f"| {scene} {camera} | {d['objects']} | {d['gpu']['median_ms']:.2f} | {best['gpu']['median_ms']:.2f} ({describe(best)}) "
-                  f"| {ratio:.2f} | {ratio_min:.2f} | {work_ratio:.2f} |")
-    print(f"\nWorst view, by the better of the two measures: {worst:.2f}x the fastest.")
+    within = 0
+    for (scene, camera), cases in views.items():
+        d = default_case(cases)
+        if d is None:
+            print(f"| {scene} {camera} | — | no default case in the run | | | |")
+            continue
+        best = min(cases, key=lambda c: c["gpu"]["median_ms"])
+        best_min = min(c["gpu"]["min_ms"] for c in cases)
+        ratio = d["gpu"]["median_ms"] / best["gpu"]["median_ms"]
+        ratio_min = d["gpu"]["min_ms"] / best_min
+        worst = max(worst, min(ratio, ratio_min))
+        within += ratio <= 1.2
+        work_ratio = work(d) / work(best) if work(best) > 0 else float("nan")
+        print(f"| {scene} {camera} | {d['objects']} | {d['gpu']['median_ms']:.2f} | {best['gpu']['median_ms']:.2f} ({describe(best)}) "
+              f"| {ratio:.2f} | {ratio_min:.2f} | {work_ratio:.2f} |")
+    print(f"\nWithin 1.2x of the fastest by median: {within} of {len(views)} views. "
+          f"Worst view, by the better of the two measures: {worst:.2f}x the fastest.")
     return 0
 
 
