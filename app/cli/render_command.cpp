@@ -55,6 +55,21 @@ nlohmann::json deviceJson(const DeviceInfo& info) {
     return {{"device", info.name}, {"driver", info.driver}, {"vulkan_api", info.apiVersion}};
 }
 
+// The BVH that ran: none where prepareScene left --accel auto's out.
+const char* bvhThatRan(const AccelerationOptions& acceleration, const PreparedScene& prepared) {
+    return prepared.bvh ? optionName(acceleration.bvh) : optionName(BvhKind::None);
+}
+
+// What --accel chose, in words, and where the scene made it leave out its BVH.
+std::string choiceText(const RenderCommandOptions& o, const PreparedScene& prepared) {
+    std::string choice = accelerationChoice(o.acceleration);
+    if (prepared.bvhLeftOut) {
+        const std::size_t n = prepared.scene.objects.size();
+        choice += "; no BVH: " + std::to_string(n) + (n == 1 ? " object fits" : " objects fit") + " one leaf";
+    }
+    return choice;
+}
+
 // One frame's --stats: what the counting pass counted, and what made the frame.
 nlohmann::json frameStatsJson(const RenderCommandOptions& o, const Scene& scene, const PreparedScene& prepared,
                               const AccelerationOptions& acceleration, TracePath path, const DeviceInfo& device, const Camera& camera,
@@ -76,9 +91,9 @@ nlohmann::json frameStatsJson(const RenderCommandOptions& o, const Scene& scene,
         stats["auto_bounds"] = toJson(*prepared.autoBounds);
         stats["auto_bounds_ms"] = prepared.autoBoundsMs;
     }
-    stats["bvh"] = optionName(acceleration.bvh);
+    stats["bvh"] = bvhThatRan(acceleration, prepared);
     stats["accel"] = o.acceleration.accel;
-    stats["accel_choice"] = accelerationChoice(o.acceleration); // the flags --accel filled in; "" when none
+    stats["accel_choice"] = choiceText(o, prepared); // the flags --accel filled in, and why; "" when none
     stats["bvh_traversal"] = optionName(prepared.traversal);
     stats["path"] = optionName(path); // what ran; path_requested says whether auto chose it
     stats["path_requested"] = o.acceleration.path;
@@ -161,8 +176,8 @@ int runRenderCommand(const RenderCommandOptions& o) {
 
     const bool statsToStdout = o.stats == kStdout;
     FILE* lines = statsToStdout ? stderr : stdout; // a pipe reading --stats - gets JSON alone
-    const std::string choice = accelerationChoice(o.acceleration);
-    const std::string how = std::string("bvh ") + optionName(acceleration.bvh) + ", traversal " + optionName(prepared.traversal) + ", path " +
+    const std::string choice = choiceText(o, prepared);
+    const std::string how = std::string("bvh ") + bvhThatRan(acceleration, prepared) + ", traversal " + optionName(prepared.traversal) + ", path " +
                             optionName(path) + (choice.empty() ? "" : " (" + choice + ")");
     nlohmann::json sequenceStats{{"frames", nlohmann::json::array()}};
     double totalGpuMs = 0.0;

@@ -2,7 +2,7 @@
 
 namespace hart {
 bool needsPrepare(const AccelerationOptions& a, const AccelerationOptions& b) {
-    return a.bounds != b.bounds || a.estimator != b.estimator || a.bvh != b.bvh || a.bvhBuild != b.bvhBuild ||
+    return a.bounds != b.bounds || a.estimator != b.estimator || a.bvh != b.bvh || a.bvhByPreset != b.bvhByPreset || a.bvhBuild != b.bvhBuild ||
            a.bvhLeafSize != b.bvhLeafSize || (a.traversal == Traversal::Ray) != (b.traversal == Traversal::Ray);
 }
 

@@ -35,6 +35,8 @@ void sceneSection(const PanelFacts& facts) {
     if (prepared.bvh) {
         ImGui::Text("BVH %zu nodes, %u leaves, depth %u", prepared.bvh->nodes.size(), prepared.bvh->leafCount, prepared.bvh->depth);
         ImGui::Text("BVH built in %.1f ms", prepared.bvh->buildMs);
+    } else if (prepared.bvhLeftOut) {
+        ImGui::Text("BVH: none (%zu objects fit one leaf; pick a BVH to build one)", prepared.scene.objects.size());
     } else {
         ImGui::Text("BVH: none (brute force)");
     }
@@ -82,7 +84,7 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
         ImGui::EndCombo();
     }
     combo("bound estimator", a.estimator);
-    combo("BVH", a.bvh);
+    if (combo("BVH", a.bvh)) a.bvhByPreset = false; // picked here: built even for a scene of one leaf
     // Without a BVH only ray culling differs from brute force; brute force is "BVH none", no traversal.
     combo("traversal", a.traversal);
     // "auto" picks by traversal and object count every frame, as hart render's --path auto,

@@ -61,6 +61,7 @@ AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
     if (flags.bounds == "auto") a.autoBounds = true;
     else if (!flags.bounds.empty()) a.bounds = parseOption<BoundKind>(flags.bounds, "--bounds");
     if (flags.boundThreshold > 0.0f) a.boundThreshold = flags.boundThreshold;
+    a.bvhByPreset = flags.bvh.empty() && flags.bvhBuild.empty() && flags.bvhLeafSize == 0 && a.bvh != BvhKind::None;
     return a;
 }
 

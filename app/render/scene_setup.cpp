@@ -14,8 +14,10 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
     if (options.boundThreshold) scene.march.boundThreshold = *options.boundThreshold;
     if (options.relaxation) scene.march.relaxation = *options.relaxation;
 
-    const bool withBvh = options.bvh != BvhKind::None;
     const bool culled = options.traversal == Traversal::Ray;
+    const std::uint32_t leafSize = options.bvhLeafSize ? options.bvhLeafSize : BvhBuildOptions{}.maxLeafSize;
+    prepared.bvhLeftOut = options.bvhByPreset && culled && options.bvh != BvhKind::None && scene.objects.size() <= leafSize;
+    const bool withBvh = options.bvh != BvhKind::None && !prepared.bvhLeftOut;
     const auto start = std::chrono::steady_clock::now();
     prepared.bounds = computeObjectBounds(scene, options.estimator, gpu, withBvh || culled || options.autoBounds);
     prepared.boundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -20,6 +20,7 @@ struct PreparedScene {
     Scene scene;                      // with the overrides applied
     std::vector<ObjectBound> bounds;  // one per object, object space
     std::optional<FlatBvh> bvh;
+    bool bvhLeftOut = false;          // --accel auto's BVH not built: the scene fits one leaf (AccelerationOptions::bvhByPreset)
     Traversal traversal = Traversal::Linear;
     double boundsMs = 0.0;            // estimating the bounds (analytic ones take microseconds)
     std::optional<AutoBoundsChoice> autoBounds; // what --bounds auto chose, and why
@@ -27,6 +28,7 @@ struct PreparedScene {
 };
 
 // `view` is what --bounds auto chooses for; it is needed only then.
+// The BVH that ran: options.bvh, or none where prepareScene left --accel auto's out.
 PreparedScene prepareScene(const Scene& scene, const AccelerationOptions& options, const GpuContext& gpu,
                            const CalibrationView& view = {});
 

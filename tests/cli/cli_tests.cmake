@@ -193,3 +193,17 @@ add_test(NAME cli.render_sequences
 set_tests_properties(cli.render_sequences PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
 hart_add_usage_test(orbit_with_every_camera hart hart "render|${good_scene}|--camera|all|--orbit|4"
   "--orbit: circles one camera; with --camera all, expected a camera name (or leave out --camera)")
+
+# --accel auto leaves its BVH out where the scene fits one leaf (a one-object scene here), and
+# says so; a BVH asked for is built all the same.
+add_test(NAME cli.default_leaves_out_one_leaf_bvh
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart>
+    "-DARGS=render|${good_scene}|--width|16|--height|16|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/one_leaf.png"
+    "-DSTDOUT=^hart render: wrote [^ ]*one_leaf.png: bvh none, traversal ray, path fragment \\(--accel auto: bvh box, bvh-traversal ray. no BVH: 1 object fits one leaf\\)"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+add_test(NAME cli.asked_for_bvh_is_built_for_one_leaf
+  COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart>
+    "-DARGS=render|${good_scene}|--width|16|--height|16|--bvh|box|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/one_leaf_asked.png"
+    "-DSTDOUT=^hart render: wrote [^ ]*one_leaf_asked.png: bvh box, traversal ray, path fragment \\(--accel auto: bvh-traversal ray\\)"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+set_tests_properties(cli.default_leaves_out_one_leaf_bvh cli.asked_for_bvh_is_built_for_one_leaf PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)

@@ -92,6 +92,7 @@ TEST(SharedFlags, AccelAutoFillsInABoxBvhWithRayCullingAndPaperTheBruteForce) {
     EXPECT_EQ(a.traversal, Traversal::Ray);
     EXPECT_EQ(a.bvhBuild, BvhBuildMethod::BinnedSah);
     EXPECT_FALSE(a.bounds); // each object's own
+    EXPECT_TRUE(a.bvhByPreset); // so a scene of one leaf traces without it (scene_setup.cpp)
     EXPECT_EQ(accelerationChoice(flags), "--accel auto: bvh box, bvh-traversal ray");
 
     flags.accel = "paper";
@@ -110,6 +111,14 @@ TEST(SharedFlags, AccelAutoFillsInABoxBvhWithRayCullingAndPaperTheBruteForce) {
     given.bvh = "sphere";
     EXPECT_EQ(parseAccelerationFlags(given).bvh, BvhKind::Sphere);
     EXPECT_EQ(accelerationChoice(given), "");
+    // A BVH asked for, by its kind or by how to build it, is built whatever the scene.
+    EXPECT_FALSE(parseAccelerationFlags(given).bvhByPreset);
+    AccelerationFlags leaves;
+    leaves.bvhLeafSize = 2;
+    EXPECT_FALSE(parseAccelerationFlags(leaves).bvhByPreset);
+    AccelerationFlags build;
+    build.bvhBuild = "paper";
+    EXPECT_FALSE(parseAccelerationFlags(build).bvhByPreset);
 }
 
 TEST(SharedFlags, BuildFlagsWithoutABvhAreRefused) {

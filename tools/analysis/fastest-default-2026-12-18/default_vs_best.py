@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The table behind docs/results.md "Fastest by default": per view (scene, camera) of a hart bench
-run, the case --accel auto takes (box BVH, ray culling, --path auto's choice) against the fastest
+run, the case --accel auto takes (ray culling, under a box BVH unless the scene fits one leaf,
+--path auto's choice) against the fastest
 case of the run, by median and by minimum frame. Given several runs of the same matrix, each
 case counts with its lowest median and lowest frame over the runs: made at different times, a
 burst of load on a shared machine slows one of them, not all.
@@ -11,13 +12,15 @@ import json
 import sys
 
 TILED_MIN_OBJECTS = 4  # kTiledPathMinObjects: --path auto takes the tiled path from here
+ONE_LEAF = 4           # BvhBuildOptions::maxLeafSize: --accel auto builds no BVH for a scene this small
 
 
 def default_case(cases):
     objects = cases[0]["objects"]
     path = "tiled" if objects >= TILED_MIN_OBJECTS else "fragment"
+    bvh = "none" if objects <= ONE_LEAF else "box"
     for c in cases:
-        if c["bvh"] == "box" and c["traversal"] == "ray" and c["path"] == path:
+        if c["bvh"] == bvh and c["traversal"] == "ray" and c["path"] == path:
             return c
     return None
 
