@@ -39,7 +39,8 @@ std::string closestName(std::string_view word, std::span<const std::string> cand
         }
     }
     if (!best.empty() && !tie) return best;
-    // A unique prefix: the start of a long name, typed short.
+    // A unique prefix: the start of a long name, typed short (two letters or one are no word).
+    if (word.size() < 3) return {};
     std::string prefixed;
     for (const std::string& candidate : candidates) {
         if (candidate.size() > word.size() && candidate.compare(0, word.size(), word) == 0) {

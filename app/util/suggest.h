@@ -13,8 +13,9 @@ namespace hart {
 std::size_t editDistance(std::string_view a, std::string_view b);
 
 // The candidate closest to word, if it is close enough to be a typo of it: at most one edit in
-// four characters (at least one, at most three), or word a prefix of exactly one candidate
-// ("--shad" for "--shading"). Empty when none is, or when two are equally close.
+// four characters (at least one, at most three), or word, of three characters or more, a prefix
+// of exactly one candidate ("--shad" for "--shading"). Empty when none is, or when two are
+// equally close.
 std::string closestName(std::string_view word, std::span<const std::string> candidates);
 
 // " (did you mean X?)" for closestName's answer, or "" when there is none: for appending to a

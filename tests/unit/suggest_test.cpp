@@ -35,7 +35,7 @@ TEST(Suggest, ClosestNameTakesATypoAndRefusesAStranger) {
 TEST(Suggest, ShortWordsAllowOneEditAndTiesGiveNone) {
     const std::vector<std::string> words{"box", "bvh", "fox"};
     EXPECT_EQ(closestName("bx", words), "box");
-    EXPECT_EQ(closestName("bo", words), "box"); // prefix of one
+    EXPECT_EQ(closestName("bo", words), "box"); // one insertion; too short to count as a prefix
     EXPECT_EQ(closestName("gox", words), "");   // box and fox: a tie
     EXPECT_EQ(closestName("xyz", words), "");
 }
