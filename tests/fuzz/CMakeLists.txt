@@ -14,6 +14,7 @@ add_executable(hart_scene_fuzzer
   ${PROJECT_SOURCE_DIR}/app/util/text_file.cpp
   ${PROJECT_SOURCE_DIR}/app/util/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/app/util/message_text.cpp
+  ${PROJECT_SOURCE_DIR}/app/util/suggest.cpp            # "did you mean" in its refusals
   ${PROJECT_SOURCE_DIR}/app/scene/object_transform.cpp  # the reader checks each object's extent
   ${PROJECT_SOURCE_DIR}/app/scene/primitive_extent.cpp)
 target_include_directories(hart_scene_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR})
