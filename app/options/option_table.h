@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "util/command_line.h"
+#include "util/message_text.h"
 #include "util/suggest.h"
 
 namespace hart {
@@ -68,16 +69,6 @@ std::vector<std::string> offeredNames(std::initializer_list<std::string_view> ex
     }
     for (std::string_view word : extra) names.emplace_back(word);
     return names;
-}
-
-// "a, b or c".
-inline std::string wordList(const std::vector<std::string>& words, std::string_view lastJoin = " or ") {
-    std::string text;
-    for (std::size_t i = 0; i < words.size(); ++i) {
-        if (i > 0) text += i + 1 == words.size() ? std::string(lastJoin) : std::string(", ");
-        text += words[i];
-    }
-    return text;
 }
 
 template <class Enum>

@@ -1,6 +1,7 @@
 #include "scene/scene.h"
 
 #include "util/command_line.h"
+#include "util/message_text.h"
 #include "util/suggest.h"
 
 namespace hart {
@@ -19,8 +20,7 @@ std::size_t Scene::cameraIndex(const std::string& cameraName, const std::string&
         if (cameras[i].name == cameraName) return i;
         names.push_back(cameras[i].name);
     }
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    const std::string list = wordList(names, ", ");
     const std::string closest = closestName(cameraName, names);
     throw UsageError("--camera " + cameraName + ": " + sceneFile + " has no such camera (" + (closest.empty() ? "" : "did you mean " + closest + "? ") +
                      "it has: " + list + ")");

@@ -27,12 +27,6 @@ std::vector<std::string> commandNames(const CLI::App& app) {
     return names;
 }
 
-std::string joinedOr(const std::vector<std::string>& words) {
-    std::string text;
-    for (std::size_t i = 0; i < words.size(); ++i) text += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
-    return text;
-}
-
 } // namespace
 
 void setUpCommandLine(CLI::App& app, std::string_view program) {
@@ -67,9 +61,9 @@ std::string usageErrorText(const CLI::App& app, int argc, const char* const* arg
             scope = named.front();
             continue;
         }
-        return "unknown command " + arg + didYouMean(arg, commands) + ": expected " + joinedOr(commands);
+        return "unknown command " + arg + didYouMean(arg, commands) + ": expected " + wordList(commands);
     }
-    if (!commands.empty() && scope == &app && !commandSeen) return "no command given: expected " + joinedOr(commands) + " (try --help)";
+    if (!commands.empty() && scope == &app && !commandSeen) return "no command given: expected " + wordList(commands) + " (try --help)";
     return error.what();
 }
 

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "util/message_text.h"
 #include "util/suggest.h"
 
 namespace hart {
@@ -51,12 +52,9 @@ inline CLI::Validator nonEmptyFlag(const std::string& what) {
 // likely intent; this one says "expected paper, lit or steps, got lit2 (did you mean lit?)". The
 // help shows the names as CLI11 shows a set, {a,b,c}.
 inline CLI::Validator oneOfFlag(const std::vector<std::string>& names) {
-    std::string list;
+    const std::string list = wordList(names);
     std::string set;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-        set += (i == 0 ? "" : ",") + names[i];
-    }
+    for (const std::string& name : names) set += (set.empty() ? "" : ",") + name;
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             if (std::find(names.begin(), names.end(), text) != names.end()) return "";

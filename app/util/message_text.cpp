@@ -84,4 +84,13 @@ std::string printableMessage(std::string_view text) {
     return std::string(view.substr(0, head)) + " [... " + std::to_string(tail - head) + " bytes left out ...] " + std::string(view.substr(tail));
 }
 
+std::string wordList(const std::vector<std::string>& words, std::string_view lastJoin) {
+    std::string text;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (i > 0) text += i + 1 == words.size() ? std::string(lastJoin) : std::string(", ");
+        text += words[i];
+    }
+    return text;
+}
+
 } // namespace hart

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hart {
 
@@ -21,5 +22,8 @@ std::string truncated(std::string_view text, std::size_t maxChars);
 // start says what failed, the end what was expected).
 inline constexpr std::size_t kMaxMessageChars = 1000;
 std::string printableMessage(std::string_view text);
+
+// "a, b or c" (lastJoin ", ": "a, b, c"): the choices a message lists.
+std::string wordList(const std::vector<std::string>& words, std::string_view lastJoin = " or ");
 
 } // namespace hart
