@@ -4,6 +4,7 @@
 #   cmake -DHART=<hart> -DSCENEGEN=<hart-scenegen> -DIMGDIFF=<hart-imgdiff> -DOUT_DIR=<dir>
 #         -DSCENEGEN_ARGS=a|b -DSIZE=N -DMAX_HIT_DELTA=N -P default_vs_brute.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/abs_difference.cmake)
 hart_require_defines(HART SCENEGEN IMGDIFF OUT_DIR SCENEGEN_ARGS SIZE MAX_HIT_DELTA)
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
@@ -43,10 +44,7 @@ if(NOT out_default MATCHES "^hart render: wrote .*default.png and .*default.json
   message(FATAL_ERROR "default render: unexpected success line '${out_default}'")
 endif()
 
-math(EXPR delta "${hits_default} - ${hits_brute}")
-if(delta LESS 0)
-  math(EXPR delta "-${delta}")
-endif()
+hart_abs_difference(delta ${hits_default} ${hits_brute})
 if(delta GREATER MAX_HIT_DELTA)
   message(FATAL_ERROR "hit pixels: default ${hits_default}, brute force ${hits_brute} (more than ${MAX_HIT_DELTA} apart)")
 endif()
