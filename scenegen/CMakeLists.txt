@@ -1,5 +1,6 @@
-# hart-scenegen: writes the paper's scenes and random scenes as scene files.
-add_library(hart_scenegen STATIC paper_scenes.cpp random_scene.cpp)
+# hart-scenegen: writes the paper's scenes and random scenes as scene files, and imports
+# LipschitzPruning's.
+add_library(hart_scenegen STATIC lp_import.cpp paper_scenes.cpp random_scene.cpp)
 
 target_link_libraries(hart_scenegen PUBLIC hart_scene PRIVATE hart_warnings)
 

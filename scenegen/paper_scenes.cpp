@@ -29,7 +29,12 @@ Camera paperCamera(const char* name, std::size_t originIndex) {
 }
 
 SceneObject object(PrimitiveType type, std::initializer_list<float> params, glm::vec3 position, glm::vec3 color) {
-    return {.type = type, .params = params, .position = position, .rotationDegrees = {0, 0, 0}, .scale = 1.0f, .color = color};
+    SceneObject o;
+    o.type = type;
+    o.params = params;
+    o.position = position;
+    o.color = color;
+    return o;
 }
 
 // closeOrigin and normalOrigin index kOrigins: single objects use k0/k1, low and medium k1/k2, high k2/k3.

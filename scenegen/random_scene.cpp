@@ -66,8 +66,13 @@ std::size_t ceilCubeRoot(std::size_t n) {
 
 PrimitiveType sampleType(Rng& rng) {
     // Mandelbulbs cost tens of times more per evaluation: one for every eight of each other type.
+    // The bevel box came after the seeded scenes (tests, pinned counters, the scaling walls): drawn,
+    // it would change every one of them, so the draw leaves it out.
     constexpr std::size_t kCommonWeight = 8, kMandelbulbWeight = 1;
-    const auto weight = [](PrimitiveType type) { return type == PrimitiveType::Mandelbulb ? kMandelbulbWeight : kCommonWeight; };
+    const auto weight = [](PrimitiveType type) -> std::size_t {
+        if (type == PrimitiveType::BevelBox) return 0;
+        return type == PrimitiveType::Mandelbulb ? kMandelbulbWeight : kCommonWeight;
+    };
     std::size_t total = 0;
     for (const PrimitiveInfo& info : allPrimitives()) total += weight(info.type);
     std::size_t pick = uniformIndex(rng, total);
@@ -101,6 +106,13 @@ std::vector<float> sampleParams(Rng& rng, PrimitiveType type) {
     case PrimitiveType::Pyramid: return {u(0.5f, 1.5f)};
     case PrimitiveType::HexPrism: return {u(0.3f, 0.8f), u(0.2f, 0.8f)};
     case PrimitiveType::Mandelbulb: return {};
+    case PrimitiveType::BevelBox: {
+        const float x = u(0.3f, 0.9f), y = u(0.3f, 0.9f), z = u(0.3f, 0.9f);
+        const float side = std::min(x, z);
+        return {x, y, z, quantize(std::min(side, y) * uniform(rng, 0.0f, 0.5f)), quantize(side * uniform(rng, 0.0f, 0.9f)),
+                quantize(side * uniform(rng, 0.0f, 0.9f)), quantize(side * uniform(rng, 0.0f, 0.9f)), quantize(side * uniform(rng, 0.0f, 0.9f))};
+    }
+    case PrimitiveType::Csg: break;
     }
     throw std::invalid_argument("unknown primitive type " + std::to_string(static_cast<std::uint32_t>(type)));
 }

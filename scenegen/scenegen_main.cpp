@@ -1,4 +1,5 @@
-// hart-scenegen: writes the paper's scenes, or a random scene, as scene files.
+// hart-scenegen: writes the paper's scenes, or a random scene, as scene files, or converts
+// LipschitzPruning's scene files into them.
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -13,9 +14,11 @@
 
 #include "util/command_line.h"
 #include "util/flag_checks.h"
+#include "scenegen/lp_import.h"
 #include "scenegen/paper_scenes.h"
 #include "scenegen/random_scene.h"
 #include "scene/scene_json.h"
+#include "util/text_file.h"
 
 namespace {
 
@@ -37,7 +40,7 @@ std::string seedError(const std::string& text) {
 }
 
 int run(int argc, char** argv) {
-    CLI::App app{"Writes the paper's scenes, or a random scene, as hart scene files."};
+    CLI::App app{"Writes the paper's scenes, or a random scene, as hart scene files, or imports LipschitzPruning's."};
     hart::setUpCommandLine(app, kProgram);
     app.require_subcommand(1);
 
@@ -69,10 +72,24 @@ int run(int argc, char** argv) {
     random->add_flag("--non-overlapping", options.nonOverlapping, "no two objects' bounding boxes intersect");
     random->add_option("--out", randomOut, "scene file to write")->required();
 
+    std::filesystem::path importIn, importOut;
+    CLI::App* importLp = app.add_subcommand("import-lp", "convert a LipschitzPruning scene file (its CSG tree, its default view) to a hart scene");
+    importLp->add_option("file", importIn, "LipschitzPruning scene file (.json)")->required();
+    importLp->add_option("--out", importOut, "scene file to write")->required();
+
     if (const std::optional<int> done = hart::parseCommandLine(app, argc, argv)) return *done;
 
     if (paper->parsed()) {
         writePaperScenes(paperOut);
+    } else if (importLp->parsed()) {
+        std::string text;
+        try {
+            text = hart::readTextFile(importIn, hart::kMaxSceneFileBytes, "limit for a scene file (kMaxSceneFileBytes)");
+        } catch (const hart::FileReadError& e) {
+            throw hart::SceneError(hart::oneLine(e.what()));
+        }
+        hart::saveScene(hart::importLipschitzPruning(text, importIn.string()), importOut);
+        std::printf("%s\n", importOut.string().c_str());
     } else {
         options.layout = *hart::findLayout(layout);   // oneOfFlag above admits only known names
         hart::saveScene(hart::randomScene(options), randomOut);

@@ -4,6 +4,8 @@
 set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu_types.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sdf_primitives.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/affine.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/csg_eval.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_distance.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bvh_traversal.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_query.glsl
@@ -13,6 +15,7 @@ set(HART_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/march.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/ray_interval.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/ray_cull.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/list_march.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/trace_pixel.glsl
 )

@@ -32,7 +32,11 @@ HART_CONST(uint, kPrimOctahedron, 9u);
 HART_CONST(uint, kPrimPyramid, 10u);
 HART_CONST(uint, kPrimHexPrism, 11u);
 HART_CONST(uint, kPrimMandelbulb, 12u);
-HART_CONST(uint, kPrimCount, 13u);
+HART_CONST(uint, kPrimBevelBox, 13u);
+HART_CONST(uint, kPrimCount, 14u);
+// Not a primitive: a CSG group (GpuObject.info.x), whose distance is its post-order program of
+// GpuCsgNode records, params0.x = the first record, params0.y = how many (csg_eval.glsl).
+HART_CONST(uint, kPrimCsg, 15u);
 
 // The power-8 Mandelbulb set lies within this radius, 2^(1/7) (proof in app/primitive_extent.cpp).
 HART_CONST(float, kMandelbulbSetRadius, 1.1040895f);
@@ -89,6 +93,7 @@ HART_CONST(uint, kTileListPatchSize, 4u);
 HART_CONST(uint, kTileListTileSize, 8u);
 HART_CONST(uint, kTileListGroupWidth, 8u);
 HART_CONST(uint, kTileListGroupHeight, 4u);
+HART_CONST(uint, kBindingCsgNodes, 7u);  // every CSG group's program (GpuCsgNode), one array
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);
@@ -110,9 +115,35 @@ struct GpuObject {
     vec4 boundSphere;    // centre xyz, radius w
     vec4 boundBoxCentre; // centre xyz
     vec4 boundBoxHalf;   // half extents xyz
-    // x = primitive type, y = bound kind (kBound*), z = the cost of one evaluation of its SDF in
-    // 1/kEvaluationCostScale march steps (the counting pass's sdfWork; see app/auto_bounds.h), w unused
+    // x = primitive type (or kPrimCsg), y = bound kind (kBound*), z = the cost of one evaluation of
+    // its SDF in 1/kEvaluationCostScale march steps (the counting pass's sdfWork; see
+    // app/render/auto_bounds.h), w = primitive evaluations one evaluation makes (1; a CSG group's leaves)
     uvec4 info;
+};
+
+// CSG operators (GpuCsgNode.info.x; kCsgLeaf: a primitive). Each combines the two distances on top
+// of the program's stack, left a and right b, with blend radius k >= 0 (0: the hard operator):
+// d = s (min(s a, s b') - max(k - |a - b'|, 0)^2 / (4k)), s = 1 for union, -1 for intersection and
+// subtraction, b' = -b for subtraction (left minus right), else b (docs/scene-format.md, Groups).
+HART_CONST(uint, kCsgLeaf, 0u);
+HART_CONST(uint, kCsgUnion, 1u);
+HART_CONST(uint, kCsgIntersection, 2u);
+HART_CONST(uint, kCsgSubtraction, 3u);
+// Distances a CSG program holds at once; app/scene/csg.cpp refuses a group that needs more.
+HART_CONST(uint, kCsgStackSize, 16u);
+
+// One record of a CSG group's post-order program: a leaf pushes its primitive's distance, an
+// operator pops two and pushes their combination. Coordinates are the group's own frame (the
+// GpuObject's object space).
+struct GpuCsgNode {
+    vec4 toLeaf0;  // leaf: group frame -> primitive frame, rows as GpuObject.worldToObject*
+    vec4 toLeaf1;
+    vec4 toLeaf2;
+    vec4 params0;  // leaf: as GpuObject.params0; operator: x = blend radius k in the group's frame
+    vec4 params1;  // leaf: as GpuObject.params1
+    vec4 color;    // leaf: rgb, w = scale (primitive distance * w = group-frame distance)
+    uvec4 info;    // x = kCsg*, y = leaf primitive type, z = leaf evaluation cost (as GpuObject.info.z),
+                   // w = operator: 1 when its operands are stacked right first (the stack need is smaller)
 };
 
 // Specialization-constant ids, the one list both sides use: layout(constant_id = kSpec*) in the
@@ -217,6 +248,7 @@ static_assert(offsetof(FrameParams, march) == 80);
 static_assert(offsetof(FrameParams, sizes) == 96);
 static_assert(sizeof(PixelCost) == 32);
 static_assert(sizeof(GpuBvhNode) == 48);
+static_assert(sizeof(GpuCsgNode) == 112);
 static_assert(offsetof(GpuBvhNode, link) == 32);
 static_assert(offsetof(PixelCost, flags) == 16);
 } // namespace hart::gpu

@@ -36,14 +36,17 @@ vec4 tileListSphere(uint k);
 // What marching one listed object reads of it.
 struct ListedObject {
     ObjectBounds bounds; // for the ray's interval, and its transform and scale for the SDF
-    vec4 params;         // GpuObject.params0 (no primitive reads params1: sdf_primitives.glsl)
+    vec4 params0;        // GpuObject.params0
+    vec4 params1;        // GpuObject.params1
     uint type;           // GpuObject.info.x
     uint cost;           // GpuObject.info.z, for the sdfWork counter
+    uint evaluations;    // GpuObject.info.w, for the sdfEvals counter
     uint index;
 };
 
 ListedObject loadListedObject(uint i) {
-    return ListedObject(loadObjectBounds(i), objects[i].params0, objects[i].info.x, objects[i].info.z, i);
+    return ListedObject(loadObjectBounds(i), objects[i].params0, objects[i].params1, objects[i].info.x, objects[i].info.z,
+                        objects[i].info.w, i);
 }
 
 ListedObject broadcastListedObject(ListedObject o, uint lane) {
@@ -52,8 +55,8 @@ ListedObject broadcastListedObject(ListedObject o, uint lane) {
                                      subgroupBroadcast(b.worldToObject2, lane), subgroupBroadcast(b.sphere, lane),
                                      subgroupBroadcast(b.boxCentre, lane), subgroupBroadcast(b.boxHalf, lane),
                                      subgroupBroadcast(b.scale, lane)),
-                        subgroupBroadcast(o.params, lane), subgroupBroadcast(o.type, lane), subgroupBroadcast(o.cost, lane),
-                        subgroupBroadcast(o.index, lane));
+                        subgroupBroadcast(o.params0, lane), subgroupBroadcast(o.params1, lane), subgroupBroadcast(o.type, lane),
+                        subgroupBroadcast(o.cost, lane), subgroupBroadcast(o.evaluations, lane), subgroupBroadcast(o.index, lane));
 }
 
 // The ray's march so far.
@@ -84,11 +87,11 @@ void marchListedObject(ListedObject o, vec3 origin, vec3 direction, float hitEps
     m.firstEntry = min(m.firstEntry, t);
     while (t <= span.y && (m.found ? t < m.end : t <= m.end) && m.evaluations < maxSteps) {
         m.evaluations += 1u;
-        g_sdfEvals += 1u;
+        g_sdfEvals += o.evaluations;
         g_sdfWork += o.cost;
         vec3 p = origin + t * direction;
         vec3 q = boundsToObjectSpace(o.bounds, p);
-        float d = primitiveDistance(o.type, q, o.params, vec4(0.0)) * o.bounds.scale;
+        float d = objectSdf(o.type, q, o.params0, o.params1) * o.bounds.scale;
         // As the union march: a distance below the epsilon (-inf too) is a hit, else NaN or +inf ends the ray.
         bool nonFinite = !(d < hitEpsilon) && (isnan(d) || isinf(d));
         if (d < hitEpsilon || nonFinite) {

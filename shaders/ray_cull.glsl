@@ -230,8 +230,7 @@ MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float max
             if (!candidateLive(j)) continue;
             if (g_cullClear[j] <= t) {
                 uint object = g_cullObject[j];
-                g_sdfEvals += 1u;
-                g_sdfWork += objects[object].info.z;
+                countObjectEvaluation(object);
                 float d = exactObjectDistance(object, p);
                 if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, object);
                 if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);

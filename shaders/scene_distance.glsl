@@ -3,7 +3,8 @@
 #ifndef HART_SCENE_DISTANCE_GLSL
 #define HART_SCENE_DISTANCE_GLSL
 
-#include "sdf_primitives.glsl"
+#include "affine.glsl"
+#include "csg_eval.glsl"
 
 layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer { GpuObject objects[]; };
 
@@ -12,11 +13,6 @@ layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer 
 uint g_sdfEvals = 0u;
 uint g_sdfWork = 0u; // the same evaluations weighted by their cost (GpuObject.info.z)
 uint g_boundEvals = 0u;
-
-// p by the affine map whose rows are row0..row2 (xyz: the linear part, w: the translation).
-vec3 affineRows(vec4 row0, vec4 row1, vec4 row2, vec3 p) {
-    return vec3(dot(row0.xyz, p) + row0.w, dot(row1.xyz, p) + row1.w, dot(row2.xyz, p) + row2.w);
-}
 
 vec3 toObjectSpace(uint i, vec3 p) { return affineRows(objects[i].worldToObject0, objects[i].worldToObject1, objects[i].worldToObject2, p); }
 
@@ -28,7 +24,19 @@ float boundDistance(uint i, uint kind, vec3 p) {
 
 // The object's own SDF, no early out. The uniform scale takes it back to world units.
 float exactObjectDistance(uint i, vec3 p) {
-    return primitiveDistance(objects[i].info.x, toObjectSpace(i, p), objects[i].params0, objects[i].params1) * objects[i].color.w;
+    return objectSdf(objects[i].info.x, toObjectSpace(i, p), objects[i].params0, objects[i].params1) * objects[i].color.w;
+}
+
+// Counts one evaluation of object i's SDF: info.w primitive evaluations (a group's leaves) and its cost.
+void countObjectEvaluation(uint i) {
+    g_sdfEvals += objects[i].info.w;
+    g_sdfWork += objects[i].info.z;
+}
+
+// The object's colour at p: its own, or for a group the blend of its leaves' there.
+vec3 objectColor(uint i, vec3 p) {
+    if (objects[i].info.x == kPrimCsg) return csgColor(uint(objects[i].params0.x), uint(objects[i].params0.y), toObjectSpace(i, p));
+    return objects[i].color.rgb;
 }
 
 // The paper's early out: while p is at least boundThreshold outside the object's bound, the
@@ -43,9 +51,8 @@ float objectDistance(uint i, vec3 p, float boundThreshold) {
         float b = boundDistance(i, kind, q) * scale;
         if (b >= boundThreshold) return b;
     }
-    g_sdfEvals += 1u;
-    g_sdfWork += objects[i].info.z;
-    return primitiveDistance(objects[i].info.x, q, objects[i].params0, objects[i].params1) * scale;
+    countObjectEvaluation(i);
+    return objectSdf(objects[i].info.x, q, objects[i].params0, objects[i].params1) * scale;
 }
 
 float sceneDistance(vec3 p, uint objectCount, float boundThreshold) {

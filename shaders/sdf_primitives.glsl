@@ -146,9 +146,21 @@ float sdMandelbulb(vec3 p) {
     return outside > 0.5 ? min(estimate, outside) : estimate;
 }
 
+// A box whose four edges along y are rounded by radii of their own (c: the edges at +x+z, +x-z,
+// -x+z, -x-z) and whose top and bottom edges by e: a rounded rectangle in xz (IQ's sdRoundBox 2D
+// with four radii) extruded along y with rounded caps (IQ's opExtrusion, rounded). b: half
+// extents. LipschitzPruning's box primitive (its shaders/common.glsl), with one rounding for both caps.
+float sdBevelBox(vec3 p, vec3 b, float e, vec4 c) {
+    vec2 side = p.x > 0.0 ? c.xy : c.zw;
+    float r = p.z > 0.0 ? side.x : side.y;
+    vec2 q = abs(p.xz) - b.xz + r;
+    float d = min(max(q.x, q.y), 0.0) + length(max(q, 0.0)) - r;
+    vec2 w = vec2(d + e, abs(p.y) - b.y + e);
+    return min(max(w.x, w.y), 0.0) + length(max(w, 0.0)) - e;
+}
+
 // Distance to primitive `type` in its own frame. a, b: parameters packed by app/scene_gpu.cpp.
-// b (GpuObject.params1) is read by no primitive yet; the tiled path's list march
-// (list_march.glsl) passes zeros for it, so a primitive that comes to read it must be given it there.
+// b (GpuObject.params1) is read by the bevel box alone.
 float primitiveDistance(uint type, vec3 p, vec4 a, vec4 b) {
     switch (type) {
     case kPrimSphere: return sdSphere(p, a.x);
@@ -164,6 +176,7 @@ float primitiveDistance(uint type, vec3 p, vec4 a, vec4 b) {
     case kPrimPyramid: return sdPyramid(p, a.x);
     case kPrimHexPrism: return sdHexPrism(p, a.xy);
     case kPrimMandelbulb: return sdMandelbulb(p);
+    case kPrimBevelBox: return sdBevelBox(p, a.xyz, a.w, b);
     }
     return 1e30;
 }

@@ -45,14 +45,14 @@ vec4 tracePixel(uvec2 pixel) {
     if (kShading == kShadingSteps) {
         color = shadeSteps(result.steps);
     } else if (hit) {
-        vec3 objectColor = objects[object].color.rgb;
+        vec3 p = origin + result.t * direction;
+        vec3 hitColor = objectColor(object, p);
         if (kShading == kShadingPaper) {
-            color = shadePaper(objectColor, result.steps);
+            color = shadePaper(hitColor, result.steps);
         } else {
-            vec3 p = origin + result.t * direction;
             // The pixel's footprint at focal length 1: a focal length L makes it L times the
             // pixel (the paper's 1.078, which the lit goldens keep); it only sets the normal's offset.
-            color = shadeLit(objectColor, objectNormal(object, p, result.t, 2.0 * frame.cameraOrigin.w / float(frame.sizes.y)), direction);
+            color = shadeLit(hitColor, objectNormal(object, p, result.t, 2.0 * frame.cameraOrigin.w / float(frame.sizes.y)), direction);
         }
     }
 

@@ -15,6 +15,7 @@ add_executable(hart_tests
   unit/camera_test.cpp
   unit/camera_view_test.cpp
   unit/command_line_test.cpp
+  unit/csg_test.cpp
   unit/cost_summary_test.cpp
   unit/demo_controls_test.cpp
   unit/distance_probe_test.cpp
@@ -68,6 +69,7 @@ endif()
 # (hart bench and its tools), demo/ (hart-demo under Xvfb); unit/ is the gtest binary above.
 include(cli/cli_tests.cmake)
 include(cli/golden_tests.cmake)
+include(cli/csg_tests.cmake)
 include(cli/scenegen_cli_tests.cmake)
 include(bench/bench_tests.cmake)
 include(demo/demo_tests.cmake)

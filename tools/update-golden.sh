@@ -19,3 +19,14 @@ for scene in link octahedron box_frame hex_prism pyramid mandelbulb low medium h
     done
   done
 done
+# CSG scenes (tests/cli/csg_tests.cmake): brute force in lit shading, at the same size.
+tests_dir=$(cd "$(dirname "$0")/../tests" && pwd)
+mkdir -p "$golden_dir/csg"
+for case in csg:good/csg.json:front csg:good/csg.json:close lp_test:lp/test.json:default \
+            lp_trees:lp/trees.json:default lp_molecule:lp/molecule.json:default; do
+  IFS=: read -r stem file camera <<< "$case"
+  out="$golden_dir/csg/${stem}_${camera}.png"
+  "$hart" render "$tests_dir/scenes/$file" --camera "$camera" --width "$size" --height "$size" \
+    --accel paper --bounds none --shading lit --warmup 0 --out "$out"
+  echo "updated $out"
+done

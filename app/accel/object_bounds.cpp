@@ -8,19 +8,18 @@
 
 #include "accel/distance_probe.h"
 #include "accel/numerical_bounds.h"
+#include "scene/csg.h"
 #include "scene/primitive_extent.h"
 
 namespace hart {
 
 bool hasAnalyticBound(PrimitiveType type) { return type != PrimitiveType::Mandelbulb; }
 
-ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
-    if (!hasAnalyticBound(type)) {
-        throw std::invalid_argument(std::string(primitiveInfo(type).name) + " has no analytic bound (use the numerical estimator)");
-    }
-    const Aabb box = primitiveObjectAabb(type, params);
+namespace {
+
+// The box, and the smaller of the origin-centred sphere and the sphere around the box.
+ObjectBound boundFromBox(const Aabb& box, float originRadius) {
     ObjectBound bound{.boxMin = box.min, .boxMax = box.max};
-    const float originRadius = primitiveBoundingRadius(type, params);
     const glm::vec3 centre = 0.5f * (box.min + box.max);
     const float boxRadius = glm::length(0.5f * (box.max - box.min));
     if (boxRadius < originRadius) {
@@ -33,6 +32,17 @@ ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
     return bound;
 }
 
+} // namespace
+
+ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
+    if (!hasAnalyticBound(type)) {
+        throw std::invalid_argument(std::string(primitiveInfo(type).name) + " has no analytic bound (use the numerical estimator)");
+    }
+    return boundFromBox(primitiveObjectAabb(type, params), primitiveBoundingRadius(type, params));
+}
+
+ObjectBound groupBound(const SceneObject& group) { return boundFromBox(csgGroupAabb(group), objectBoundingRadius(group)); }
+
 std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
                                              bool allObjects) {
     using ShapeKey = std::pair<PrimitiveType, std::vector<float>>;
@@ -43,6 +53,10 @@ std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator 
     for (const SceneObject& object : scene.objects) {
         if (object.bound == BoundKind::None && !allObjects) { // nothing to estimate
             bounds.emplace_back();
+            continue;
+        }
+        if (object.isGroup()) { // analytic whatever the estimator: the estimator samples one primitive
+            bounds.push_back(groupBound(object));
             continue;
         }
         ShapeKey key{object.type, object.params};

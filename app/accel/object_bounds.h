@@ -30,6 +30,9 @@ bool hasAnalyticBound(PrimitiveType type);
 // the tight origin-centred sphere and the sphere around the AABB's centre.
 ObjectBound analyticBound(PrimitiveType type, std::span<const float> params);
 
+// A CSG group's bound in its frame, from the operators' rules (scene/csg.h, csgGroupAabb).
+ObjectBound groupBound(const SceneObject& group);
+
 // One bound per scene object (in scene order). With allObjects false, objects whose bound is None
 // get an empty bound (nothing to estimate); a BVH needs every object's, so it passes true.
 // Identical shapes (type and parameters) are estimated once. Numerical estimation runs the

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "accel/csg_program.h"
 #include "scene/object_transform.h"
 
 namespace hart {
@@ -19,7 +20,11 @@ PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> para
     return {glm::vec4(packed[0], packed[1], packed[2], packed[3]), glm::vec4(packed[4], packed[5], packed[6], packed[7])};
 }
 
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound) {
+std::uint32_t primitiveEvaluationCost(PrimitiveType type) {
+    return static_cast<std::uint32_t>(std::lround(primitiveInfo(type).evaluationCost * gpu::kEvaluationCostScale));
+}
+
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, std::vector<gpu::GpuCsgNode>& csgNodes) {
     // world -> object: p_obj = R^T (p - t) / s
     const glm::mat3 toObject = glm::transpose(objectRotation(object.rotationDegrees)) / object.scale;
     const glm::vec3 offset = -(toObject * object.position);
@@ -28,24 +33,33 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound) {
     g.worldToObject0 = glm::vec4(toObject[0][0], toObject[1][0], toObject[2][0], offset.x);
     g.worldToObject1 = glm::vec4(toObject[0][1], toObject[1][1], toObject[2][1], offset.y);
     g.worldToObject2 = glm::vec4(toObject[0][2], toObject[1][2], toObject[2][2], offset.z);
-    const PackedParams params = packPrimitiveParams(object.type, object.params);
-    g.params0 = params.a;
-    g.params1 = params.b;
+    std::uint32_t evaluationCost = 0, evaluations = 1;
+    if (object.isGroup()) {
+        const CsgProgramRange program = appendCsgProgram(object, csgNodes);
+        // Record indices as floats: exact, as the scene's records number far fewer than 2^24.
+        g.params0 = glm::vec4(static_cast<float>(program.first), static_cast<float>(program.count), 0.0f, 0.0f);
+        evaluationCost = program.cost;
+        evaluations = program.leaves;
+    } else {
+        const PackedParams params = packPrimitiveParams(object.type, object.params);
+        g.params0 = params.a;
+        g.params1 = params.b;
+        evaluationCost = primitiveEvaluationCost(object.type);
+    }
     g.color = glm::vec4(object.color, object.scale);
     // Both bounds go up whatever the early out: ray culling uses both (an empty bound is all zero).
     g.boundSphere = glm::vec4(bound.sphereCentre, bound.sphereRadius);
     g.boundBoxCentre = glm::vec4(0.5f * (bound.boxMin + bound.boxMax), 0.0f);
     g.boundBoxHalf = glm::vec4(0.5f * (bound.boxMax - bound.boxMin), 0.0f);
-    const auto evaluationCost = static_cast<std::uint32_t>(std::lround(primitiveInfo(object.type).evaluationCost * gpu::kEvaluationCostScale));
-    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), evaluationCost, 0u);
+    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), evaluationCost, evaluations);
     return g;
 }
 
-std::vector<gpu::GpuObject> packObjects(const Scene& scene, std::span<const ObjectBound> bounds) {
+PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds) {
     if (bounds.size() != scene.objects.size()) throw std::invalid_argument("packObjects: one bound per object expected");
-    std::vector<gpu::GpuObject> out;
-    out.reserve(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.push_back(packObject(scene.objects[i], bounds[i]));
+    PackedScene out;
+    out.objects.reserve(scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], out.csgNodes));
     return out;
 }
 

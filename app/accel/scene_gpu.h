@@ -18,9 +18,19 @@ struct PackedParams {
 // Scene-file parameters to what shaders/sdf_primitives.glsl primitiveDistance takes.
 PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> params);
 
-// bound: the object's early-out bound in object space; used when object.bound is not None.
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound);
+// One evaluation of the primitive's SDF in 1/kEvaluationCostScale march steps (GpuObject.info.z).
+std::uint32_t primitiveEvaluationCost(PrimitiveType type);
+
+// The scene's objects and every CSG group's program, as the shaders bind them.
+struct PackedScene {
+    std::vector<gpu::GpuObject> objects;
+    std::vector<gpu::GpuCsgNode> csgNodes; // empty when the scene has no group
+};
+
+// bound: the object's early-out bound in object space; used when object.bound is not None. A
+// group's program is appended to csgNodes.
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, std::vector<gpu::GpuCsgNode>& csgNodes);
 // bounds: one per object, as computeObjectBounds returns them.
-std::vector<gpu::GpuObject> packObjects(const Scene& scene, std::span<const ObjectBound> bounds);
+PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds);
 
 } // namespace hart

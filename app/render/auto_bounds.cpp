@@ -6,6 +6,7 @@
 
 #include "render/renderer.h"
 #include "render/scene_setup.h"
+#include "scene/csg.h"
 
 namespace hart {
 namespace {
@@ -41,12 +42,13 @@ AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span
 
     // Types with their object counts, most SDF work first (ties by type id: deterministic).
     std::map<PrimitiveType, std::uint32_t> counts;
-    for (const SceneObject& object : scene.objects) ++counts[object.type];
+    std::map<PrimitiveType, double> work; // evaluation cost of all of the type's objects
+    for (const SceneObject& object : scene.objects) {
+        ++counts[object.type];
+        work[object.type] += objectEvaluationCost(object);
+    }
     for (const auto& [type, count] : counts) choice.perType.push_back({type, BoundKind::None, count});
-    std::stable_sort(choice.perType.begin(), choice.perType.end(), [](const auto& a, const auto& b) {
-        const auto work = [](const auto& t) { return static_cast<double>(t.objects) * primitiveInfo(t.type).evaluationCost; };
-        return work(a) > work(b);
-    });
+    std::stable_sort(choice.perType.begin(), choice.perType.end(), [&](const auto& a, const auto& b) { return work[a.type] > work[b.type]; });
     if (traversal == Traversal::Ray) {
         choice.reason = "ray culling evaluates objects without their early out";
         return choice;
@@ -97,7 +99,7 @@ AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span
 
 nlohmann::json toJson(const AutoBoundsChoice& choice) {
     nlohmann::json types = nlohmann::json::object();
-    for (const AutoBoundsChoice::TypeChoice& t : choice.perType) types[std::string(primitiveInfo(t.type).name)] = optionName(t.bound);
+    for (const AutoBoundsChoice::TypeChoice& t : choice.perType) types[std::string(objectTypeName(t.type))] = optionName(t.bound);
     nlohmann::json j{{"per_type", types},
                      {"modelled_cost", choice.modelledCost},
                      {"modelled_cost_without_bounds", choice.modelledCostWithoutBounds},

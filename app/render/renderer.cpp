@@ -19,7 +19,7 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
     emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 
-    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 8},
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 10},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
@@ -41,6 +41,7 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
     const vk::DescriptorBufferInfo objectInfo{.buffer = *buffers.objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo costInfo{.buffer = *costBuffer.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo nodeInfo{.buffer = *buffers.bvhNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const std::array writes{
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingBvhNodes, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &nodeInfo},
@@ -48,6 +49,8 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &objectInfo},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingPixelCosts, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &costInfo},
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingCsgNodes, .descriptorCount = 1,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &csgInfo},
     };
     gpu.device.updateDescriptorSets(writes, {});
     writeTileListDescriptor(set);

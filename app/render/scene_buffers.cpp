@@ -3,6 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "accel/scene_gpu.h"
@@ -11,15 +12,17 @@ namespace hart {
 
 namespace {
 
-// The objects as the shaders see them: packed, in BVH leaf order when there is a BVH.
-std::vector<gpu::GpuObject> objectsInBufferOrder(const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
-    std::vector<gpu::GpuObject> packed = packObjects(scene, bounds);
+// The objects as the shaders see them: packed, in BVH leaf order when there is a BVH (the
+// groups' programs are indexed by record, whatever the objects' order).
+PackedScene packedInBufferOrder(const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
+    PackedScene packed = packObjects(scene, bounds);
     if (!bvh) return packed;
-    if (bvh->objectOrder.size() != packed.size()) throw std::invalid_argument("scene buffers: the BVH does not cover the scene");
+    if (bvh->objectOrder.size() != packed.objects.size()) throw std::invalid_argument("scene buffers: the BVH does not cover the scene");
     std::vector<gpu::GpuObject> ordered;
-    ordered.reserve(packed.size());
-    for (std::uint32_t index : bvh->objectOrder) ordered.push_back(packed[index]);
-    return ordered;
+    ordered.reserve(packed.objects.size());
+    for (std::uint32_t index : bvh->objectOrder) ordered.push_back(packed.objects[index]);
+    packed.objects = std::move(ordered);
+    return packed;
 }
 
 } // namespace
@@ -30,7 +33,8 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
         throw std::runtime_error("the BVH is " + std::to_string(bvh->depth) + " levels deep; the traversal stack holds " +
                                  std::to_string(gpu::kBvhMaxDepth) + " levels");
     }
-    const std::vector<gpu::GpuObject> packed = objectsInBufferOrder(scene, bounds, bvh);
+    PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh);
+    const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
     if (bvh) {
         b.hasBvh = true;
         b.bvh = bvh->nodeBound;
@@ -42,11 +46,15 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     const std::span<const gpu::GpuBvhNode> nodes = b.hasBvh ? std::span<const gpu::GpuBvhNode>(bvh->nodes) : std::span<const gpu::GpuBvhNode>(noNodes);
     checkStorageBufferRange(gpu, nodes.size_bytes(), "the BVH node buffer (" + std::to_string(nodes.size()) + " nodes)");
     b.bvhNodes = createHostBufferWith<gpu::GpuBvhNode>(gpu, nodes, vk::BufferUsageFlagBits::eStorageBuffer, "the BVH node buffer");
+    if (scenePacked.csgNodes.empty()) scenePacked.csgNodes.resize(1);
+    const std::vector<gpu::GpuCsgNode>& csg = scenePacked.csgNodes;
+    checkStorageBufferRange(gpu, csg.size() * sizeof(gpu::GpuCsgNode), "the CSG program buffer (" + std::to_string(csg.size()) + " records)");
+    b.csgNodes = createHostBufferWith<gpu::GpuCsgNode>(gpu, csg, vk::BufferUsageFlagBits::eStorageBuffer, "the CSG program buffer");
     return b;
 }
 
 void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
-    const std::vector<gpu::GpuObject> packed = objectsInBufferOrder(scene, bounds, bvh);
+    const std::vector<gpu::GpuObject> packed = packedInBufferOrder(scene, bounds, bvh).objects;
     if (packed.size() != buffers.objectCount) throw std::invalid_argument("updateObjectBuffer: the object count changed");
     std::memcpy(buffers.objects.mapped, packed.data(), packed.size() * sizeof(gpu::GpuObject));
 }

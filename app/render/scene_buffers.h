@@ -1,5 +1,5 @@
-// The scene on the device: objects (in BVH leaf order when there is a BVH) and BVH nodes, as
-// the trace pass and the scene probe both bind them.
+// The scene on the device: objects (in BVH leaf order when there is a BVH), BVH nodes and the
+// CSG groups' programs, as the trace pass and the scene probe both bind them.
 #pragma once
 
 #include <span>
@@ -14,6 +14,7 @@ namespace hart {
 struct SceneBuffers {
     GpuBuffer objects;
     GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
+    GpuBuffer csgNodes;      // every group's program; one unused record when there is no group
     bool hasBvh = false;
     BvhKind bvh = BvhKind::None; // the BVH's node bounds; None without one
     std::uint32_t objectCount = 0;
@@ -23,7 +24,7 @@ struct SceneBuffers {
 // BVH is deeper than the traversal stack.
 SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
 
-// Rewrites the object buffer in place from the scene's current objects (same count, same BVH):
+// Rewrites the object buffer in place from the scene's current objects (same count, same BVH, same groups):
 // for `--bounds auto`, which tries bound kinds without rebuilding anything. No frame may be in flight.
 void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
 

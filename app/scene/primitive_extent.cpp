@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "scene/csg.h"
 #include "scene/object_transform.h"
 
 namespace hart {
@@ -31,6 +32,37 @@ void requireParamCount(PrimitiveType type, std::span<const float> params) {
 
 float coneBaseRadius(float halfAngleDegrees, float height) {
     return height * std::tan(glm::radians(halfAngleDegrees));
+}
+
+// The bevel box's farthest surface point from its centre (sdBevelBox: a rounded rectangle of
+// half extents h and corner radii r_i in xz, extruded to half height hy with caps rounded by e).
+// Its section at 2D distance c inside the rectangle's edge reaches rho(c) from the axis: the
+// corner arc, |h - r| + r + c, while c >= -r, then the sharp corner |h + c|. The profile in
+// (c, |y|) is the side c = 0 up to |y| = hy - e, the cap |y| = hy from c = -e inwards, and the
+// quarter circle of radius e joining them. The circle is sampled, plus the most the radius can
+// grow between samples ((1 + sqrt 2) e per radian), so the result is an upper bound within about
+// 0.1% of e of the true one.
+float bevelBoxBoundingRadius(std::span<const float> p) {
+    const glm::vec2 h(p[0], p[2]);
+    const float hy = p[1], e = p[3];
+    const auto rho = [&](float c) {
+        float most = 0.0f;
+        for (std::size_t i = 4; i < 8; ++i) {
+            const float r = p[i];
+            most = std::max(most, c >= -r ? glm::length(h - r) + r + c : glm::length(h + c));
+        }
+        return most;
+    };
+    const auto radius = [&](float c, float y) { return std::sqrt(rho(c) * rho(c) + y * y); };
+    float most = std::max(radius(0.0f, hy - e), radius(-e, hy));
+    constexpr int kArcSamples = 2048;
+    constexpr float kQuarterTurn = 1.5707964f;
+    for (int k = 0; k <= kArcSamples; ++k) {
+        const float theta = kQuarterTurn * static_cast<float>(k) / kArcSamples;
+        most = std::max(most, radius(-e + e * std::cos(theta), hy - e + e * std::sin(theta)));
+    }
+    const float slack = (1.0f + std::sqrt(2.0f)) * e * 0.5f * kQuarterTurn / kArcSamples;
+    return std::min(most + slack, glm::length(glm::vec3(p[0], p[1], p[2])));
 }
 
 } // namespace
@@ -62,6 +94,8 @@ Aabb primitiveObjectAabb(PrimitiveType type, std::span<const float> params) {
         // sdHexPrism folds onto the flat edge y = r, |x| <= r/sqrt(3): flats at y = +-r, vertices on the x axis.
         return symmetric({p(0) * kHexCircumOverApothem, p(0), p(1)});
     case PrimitiveType::Mandelbulb: return symmetric(glm::vec3(kMandelbulbBound));
+    case PrimitiveType::BevelBox: return symmetric({p(0), p(1), p(2)}); // roundings only cut edges away
+    case PrimitiveType::Csg: break;
     }
     throw std::invalid_argument("unknown primitive type " + std::to_string(static_cast<std::uint32_t>(type)));
 }
@@ -96,12 +130,25 @@ float primitiveBoundingRadius(PrimitiveType type, std::span<const float> params)
         return std::sqrt(vertex * vertex + p(1) * p(1));   // a vertex of an end cap
     }
     case PrimitiveType::Mandelbulb: return kMandelbulbBound;
+    case PrimitiveType::BevelBox: return bevelBoxBoundingRadius(params);
+    case PrimitiveType::Csg: break;
     }
     throw std::invalid_argument("unknown primitive type " + std::to_string(static_cast<std::uint32_t>(type)));
 }
 
-Aabb worldAabb(const SceneObject& object) {
-    const Aabb local = primitiveObjectAabb(object.type, object.params);
+Aabb objectLocalAabb(const SceneObject& object) {
+    return object.isGroup() ? csgGroupAabb(object) : primitiveObjectAabb(object.type, object.params);
+}
+
+float objectBoundingRadius(const SceneObject& object) {
+    if (!object.isGroup()) return primitiveBoundingRadius(object.type, object.params);
+    const Aabb box = csgGroupAabb(object);
+    return glm::length(glm::max(glm::abs(box.min), glm::abs(box.max)));
+}
+
+Aabb worldAabb(const SceneObject& object) { return transformedAabb(objectLocalAabb(object), object); }
+
+Aabb transformedAabb(const Aabb& local, const SceneObject& object) {
     const glm::mat3 rotation = objectRotation(object.rotationDegrees);
     const glm::vec3 centre = 0.5f * (local.min + local.max);
     const glm::vec3 half = 0.5f * (local.max - local.min);

@@ -25,8 +25,19 @@ Aabb primitiveObjectAabb(PrimitiveType type, std::span<const float> params);
 // (conservative for the Mandelbulb). Throws std::invalid_argument when params has the wrong count.
 float primitiveBoundingRadius(PrimitiveType type, std::span<const float> params);
 
-// The object's box in world space: its object-space box rotated (objectRotation), scaled and
-// translated, then re-boxed. Contains the surface; looser than the surface's own tight box.
+// The object's box in its own frame: its primitive's, or a group's conservative box (scene/csg.h).
+Aabb objectLocalAabb(const SceneObject& object);
+
+// The radius of a sphere around the object's own origin that holds its surface: its primitive's
+// bounding radius, or for a group the farthest corner of its box.
+float objectBoundingRadius(const SceneObject& object);
+
+// A box in the object's frame taken to its parent's (the world, or the group around it): rotated
+// (objectRotation), scaled and translated, then re-boxed.
+Aabb transformedAabb(const Aabb& local, const SceneObject& object);
+
+// The object's box in world space: transformedAabb of objectLocalAabb. Contains the surface;
+// looser than the surface's own tight box.
 Aabb worldAabb(const SceneObject& object);
 
 } // namespace hart

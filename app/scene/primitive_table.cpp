@@ -23,6 +23,9 @@ constexpr std::array kCone{ParamSpec{"half_angle_degrees", 0.0f, false, 90.0f}, 
 constexpr std::array kOctahedron{positive("size")};
 constexpr std::array kPyramid{positive("height")};
 constexpr std::array kHexPrism{positive("radius"), positive("half_depth")};
+constexpr std::array kBevelBox{positive("half_x"), positive("half_y"), positive("half_z"), nonNegative("edge_radius"),
+                               nonNegative("corner_px_pz"), nonNegative("corner_px_nz"), nonNegative("corner_nx_pz"),
+                               nonNegative("corner_nx_nz")};
 
 // Indexed by type id; the static_assert below keeps it in step with gpu_types.h. The last column,
 // evaluationCost, is fitted by tools/fit-eval-costs.py for the paper's six shapes; the other
@@ -41,6 +44,9 @@ constexpr std::array<PrimitiveInfo, gpu::kPrimCount> kPrimitives{{
     {PrimitiveType::Pyramid, "pyramid", kPyramid, "square pyramid, unit base on y = 0 centred at the origin, apex at y = height", 1.06f},
     {PrimitiveType::HexPrism, "hex_prism", kHexPrism, "hexagonal prism along z (IQ's sdHexPrism), apothem radius, closed caps", 1.15f},
     {PrimitiveType::Mandelbulb, "mandelbulb", {}, "power-8 Mandelbulb (IQ's trig-free form), radius about 1.2", 1.75f},
+    {PrimitiveType::BevelBox, "bevel_box", kBevelBox,
+     "box, half extents, its top and bottom edges rounded by edge_radius and its four edges along y by a radius each "
+     "(at +x+z, +x-z, -x+z, -x-z): LipschitzPruning's box", 1.0f},
 }};
 
 constexpr bool idsMatchIndices() {
@@ -55,7 +61,7 @@ static_assert(idsMatchIndices(), "kPrimitives must be ordered by type id");
 
 std::span<const PrimitiveInfo> allPrimitives() { return kPrimitives; }
 
-const PrimitiveInfo& primitiveInfo(PrimitiveType type) { return kPrimitives.at(static_cast<std::size_t>(type)); }
+const PrimitiveInfo& primitiveInfo(PrimitiveType type) { return kPrimitives.at(static_cast<std::size_t>(type)); } // throws for Csg
 
 std::optional<PrimitiveType> findPrimitive(std::string_view name) {
     for (const PrimitiveInfo& info : kPrimitives) {

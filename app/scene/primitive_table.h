@@ -26,6 +26,9 @@ enum class PrimitiveType : std::uint32_t {
     Pyramid = gpu::kPrimPyramid,
     HexPrism = gpu::kPrimHexPrism,
     Mandelbulb = gpu::kPrimMandelbulb,
+    BevelBox = gpu::kPrimBevelBox,
+    // Not a primitive: a CSG group (SceneObject::children, scene/csg.h). Not in allPrimitives().
+    Csg = gpu::kPrimCsg,
 };
 
 // A parameter is valid when lower < value (or <= when lowerInclusive) and value < upper.

@@ -25,14 +25,29 @@ inline constexpr std::uint32_t kMaxImageSide = 16384;
 // The early out around an object (the paper's section 6.2): outside the bound by at least the
 // threshold, the bound's distance stands in for the object's.
 
+// How a CSG group combines its children (scene-file "type": union, intersection, subtraction).
+enum class CsgOperator : std::uint32_t {
+    Union = gpu::kCsgUnion,
+    Intersection = gpu::kCsgIntersection,
+    Subtraction = gpu::kCsgSubtraction, // the first child minus each of the others
+};
+
+// A primitive, or a CSG group (type Csg) of children in its own frame (scene/csg.h).
 struct SceneObject {
     PrimitiveType type = PrimitiveType::Sphere;
-    BoundKind bound = BoundKind::None;      // scene-file field "bound": none, sphere or box
+    BoundKind bound = BoundKind::None;      // scene-file field "bound": none, sphere or box (top level only)
     std::vector<float> params;              // as in the file; count and ranges per primitive_table
     glm::vec3 position{0.0f};
     glm::vec3 rotationDegrees{0.0f};        // Euler angles, applied X, then Y, then Z (R = Rz*Ry*Rx)
     float scale = 1.0f;                     // uniform
-    glm::vec3 color{1.0f};
+    glm::vec3 color{1.0f};                  // a group's colour comes from its children's
+    // A group's operator, blend radius k (its frame's units; 0: hard) and children, folded left:
+    // ((c0 op c1) op c2) ...
+    CsgOperator csgOperator = CsgOperator::Union;
+    float blend = 0.0f;
+    std::vector<SceneObject> children{};
+
+    bool isGroup() const { return type == PrimitiveType::Csg; }
 };
 
 // A pinhole camera. fov_y is the true vertical field of view unless focalLength says otherwise;

@@ -17,6 +17,7 @@
 
 #include "util/message_text.h"
 #include "util/suggest.h"
+#include "scene/csg.h"
 #include "scene/json_document.h"
 #include "scene/primitive_extent.h"
 #include "util/text_file.h"
@@ -44,7 +45,7 @@ constexpr std::string_view kSceneFields[] = {"name", "image", "march", "backgrou
 constexpr std::string_view kImageFields[] = {"width", "height"};
 constexpr std::string_view kMarchFields[] = {"hit_epsilon", "max_distance", "max_steps", "bound_threshold", "relaxation"};
 constexpr std::string_view kCameraFields[] = {"name", "position", "forward", "look_at", "up", "fov_y", "focal_length", "mirrored"};
-constexpr std::string_view kObjectFields[] = {"type", "params", "position", "rotation", "scale", "color", "bound"};
+constexpr std::string_view kObjectFields[] = {"type", "params", "position", "rotation", "scale", "color", "bound", "blend", "children"};
 
 bool isFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -123,6 +124,7 @@ struct NumberRange {
 
 constexpr NumberRange kAnyNumber{};
 constexpr NumberRange kPositive{0.0f, false};
+constexpr NumberRange kNonNegative{0.0f, true};
 constexpr NumberRange kUnitInterval{0.0f, true, 1.0f, true};
 constexpr NumberRange kFieldOfView{0.0f, false, 180.0f, false};
 constexpr NumberRange kRelaxation{0.0f, true, 1.0f, false};
@@ -140,10 +142,12 @@ std::string joined(std::span<const std::string_view> names) {
     return out;
 }
 
-std::string primitiveNames() {
-    std::string out;
-    for (const PrimitiveInfo& info : allPrimitives()) out += (out.empty() ? "" : ", ") + std::string(info.name);
-    return out;
+// Every name "type" takes: the primitives, then the groups' operators.
+std::vector<std::string> objectTypeNames() {
+    std::vector<std::string> names;
+    for (const PrimitiveInfo& info : allPrimitives()) names.emplace_back(info.name);
+    for (const CsgOperatorInfo& info : allCsgOperators()) names.emplace_back(info.name);
+    return names;
 }
 
 // " (link takes half_length, major_radius, minor_radius)", appended to params errors.
@@ -177,6 +181,7 @@ public:
 
 private:
     std::string source_;
+    mutable std::size_t primitives_ = 0; // read so far, at every depth of every group
 
     [[noreturn]] void fail(const JsonPath& path, const std::string& problem) const {
         const std::string where = path.text();
@@ -369,33 +374,94 @@ private:
         }
         std::vector<SceneObject> objects;
         objects.reserve(value.size());
-        for (std::size_t i = 0; i < value.size(); ++i) objects.push_back(readObject(value[i], path.element(i)));
+        for (std::size_t i = 0; i < value.size(); ++i) objects.push_back(readObject(value[i], path.element(i), 0));
         return objects;
     }
 
-    SceneObject readObject(const Json& value, const JsonPath& path) const {
+    // depth: the groups around the object (0: a top-level object).
+    SceneObject readObject(const Json& value, const JsonPath& path, std::size_t depth) const {
         expectObject(value, path);
         rejectUnknownFields(value, path, kObjectFields);
         SceneObject object;
         const JsonPath typePath = path.field("type");
         const Json& type = requiredField(value, path, "type");
-        if (!type.is_string()) fail(typePath, "expected a primitive type name, got " + describe(type));
-        const std::optional<PrimitiveType> found = findPrimitive(type.get_ref<const std::string&>());
-        if (!found) {
-            std::vector<std::string> names;
-            for (const PrimitiveInfo& info : allPrimitives()) names.emplace_back(info.name);
-            fail(typePath, "unknown primitive type " + describe(type) + didYouMean(type.get_ref<const std::string&>(), names) +
-                               " (expected one of: " + primitiveNames() + ")");
+        if (!type.is_string()) fail(typePath, "expected a primitive type or group name, got " + describe(type));
+        const std::string& typeName = type.get_ref<const std::string&>();
+        if (const std::optional<CsgOperator> op = findCsgOperator(typeName)) {
+            readGroup(value, path, depth, *op, object);
+        } else {
+            const std::optional<PrimitiveType> found = findPrimitive(typeName);
+            if (!found) {
+                const std::vector<std::string> names = objectTypeNames();
+                fail(typePath, "unknown primitive type " + describe(type) + didYouMean(typeName, names) + " (expected one of: " +
+                                   wordList(names, ", ") + ")");
+            }
+            object.type = *found;
+            for (const std::string_view groupField : {"blend", "children"}) {
+                if (optionalField(value, groupField) != nullptr) {
+                    fail(path.field(groupField), "only a group (union, intersection or subtraction) takes " + std::string(groupField));
+                }
+            }
+            object.params = readParams(value, path, primitiveInfo(object.type));
+            if (object.type == PrimitiveType::BevelBox) requireBevelsFit(object.params, path.field("params"));
+            if (const Json* color = optionalField(value, "color")) object.color = readVec3(*color, path.field("color"), kUnitInterval);
+            if (++primitives_ > kMaxSceneObjects) {
+                fail(path, "the scene holds more than " + std::to_string(kMaxSceneObjects) + " primitives, groups' members included");
+            }
         }
-        object.type = *found;
-        object.params = readParams(value, path, primitiveInfo(object.type));
         if (const Json* position = optionalField(value, "position")) object.position = readVec3(*position, path.field("position"));
         if (const Json* rotation = optionalField(value, "rotation")) object.rotationDegrees = readVec3(*rotation, path.field("rotation"));
         if (const Json* scale = optionalField(value, "scale")) object.scale = readFloat(*scale, path.field("scale"), kPositive);
-        if (const Json* color = optionalField(value, "color")) object.color = readVec3(*color, path.field("color"), kUnitInterval);
-        if (const Json* bound = optionalField(value, "bound")) object.bound = readBound(*bound, path.field("bound"));
+        if (const Json* bound = optionalField(value, "bound")) {
+            if (depth > 0) fail(path.field("bound"), "only a top-level object takes a bound (a group's members are inside the group's)");
+            object.bound = readBound(*bound, path.field("bound"));
+        }
         requireFiniteExtent(object, path);
+        if (object.isGroup() && depth == 0) requireEvaluatorFits(object, path);
         return object;
+    }
+
+    void readGroup(const Json& value, const JsonPath& path, std::size_t depth, CsgOperator op, SceneObject& group) const {
+        group.type = PrimitiveType::Csg;
+        group.csgOperator = op;
+        if (depth >= kCsgMaxDepth) {
+            fail(path, "groups nest deeper than " + std::to_string(kCsgMaxDepth) + " levels (kCsgMaxDepth), the most the reader takes");
+        }
+        if (optionalField(value, "params") != nullptr) fail(path.field("params"), "a group takes no params (its children are its shape)");
+        if (optionalField(value, "color") != nullptr) fail(path.field("color"), "a group takes no color (it shows its children's, blended)");
+        if (const Json* blend = optionalField(value, "blend")) group.blend = readFloat(*blend, path.field("blend"), kNonNegative, "a blend radius");
+        const JsonPath childrenPath = path.field("children");
+        const Json& children = requiredField(value, path, "children");
+        if (!children.is_array()) fail(childrenPath, "expected an array of objects, got " + describe(children));
+        const std::size_t least = op == CsgOperator::Subtraction ? 2 : 1;
+        if (children.size() < least) {
+            fail(childrenPath, "expected at least " + std::string(least == 1 ? "1 child" : "2 children") + " for " + std::string(csgOperatorName(op)) + ", got " +
+                                   std::to_string(children.size()));
+        }
+        group.children.reserve(std::min(children.size(), kMaxSceneObjects));
+        for (std::size_t i = 0; i < children.size(); ++i) group.children.push_back(readObject(children[i], childrenPath.element(i), depth + 1));
+    }
+
+    // A rounding wider than the box folds its distance over on itself: refused, as no box has it.
+    void requireBevelsFit(const std::vector<float>& p, const JsonPath& path) const {
+        const float smallest = std::min({p[0], p[1], p[2]});
+        if (p[3] > smallest) fail(path.element(3), "edge_radius " + floatText(p[3]) + " exceeds the smallest half extent, " + floatText(smallest));
+        const float side = std::min(p[0], p[2]);
+        for (std::size_t i = 4; i < 8; ++i) {
+            if (p[i] > side) {
+                fail(path.element(i), std::string(primitiveInfo(PrimitiveType::BevelBox).params[i].name) + " " + floatText(p[i]) +
+                                          " exceeds the smaller of half_x and half_z, " + floatText(side));
+            }
+        }
+    }
+
+    // The GPU evaluator runs a group's program with a stack of kCsgStackSize distances.
+    void requireEvaluatorFits(const SceneObject& group, const JsonPath& path) const {
+        const std::size_t need = csgStackNeed(group);
+        if (need > gpu::kCsgStackSize) {
+            fail(path, "the group needs " + std::to_string(need) + " distances on the evaluation stack, more than the GPU evaluator's " +
+                           std::to_string(gpu::kCsgStackSize) + " (kCsgStackSize): give its later children fewer nested groups");
+        }
     }
 
     // Bounds, BVHs and the renderer compute in float from the extent, scale and position: an
@@ -403,9 +469,10 @@ private:
     // Twice the bounding radius, times scale: a world box corner lies within sqrt(3) radii of
     // the position, and the numerical bound estimator starts at 2 radii.
     void requireFiniteExtent(const SceneObject& object, const JsonPath& path) const {
-        const float radius = primitiveBoundingRadius(object.type, object.params);
-        const Aabb box = primitiveObjectAabb(object.type, object.params);
+        const float radius = objectBoundingRadius(object);
+        const Aabb box = objectLocalAabb(object);
         if (!std::isfinite(radius) || !isFinite(box.min) || !isFinite(box.max)) {
+            if (object.isGroup()) fail(path, "the group's extent is not finite in float");
             fail(path.field("params"), "extent is not finite in float" + paramsHint(primitiveInfo(object.type)));
         }
         const double extent = kExtentPerRadius * double{radius} * double{object.scale};

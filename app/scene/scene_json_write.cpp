@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/csg.h"
 #include "util/atomic_file.h"
 
 namespace hart {
@@ -64,30 +65,59 @@ void appendCamera(std::string& out, const Camera& camera) {
     out += camera.mirrored ? ", \"mirrored\": true}" : ", \"mirrored\": false}";
 }
 
-void appendObject(std::string& out, const SceneObject& object) {
-    out += "{\"type\": \"";
-    out += primitiveInfo(object.type).name; // identifiers from primitive_table: nothing to escape
-    out += "\", \"params\": [";
-    for (std::size_t i = 0; i < object.params.size(); ++i) {
-        if (i > 0) out += ", ";
-        appendNumber(out, object.params[i]);
-    }
-    out += "], \"position\": ";
+void appendTransform(std::string& out, const SceneObject& object) {
+    out += ", \"position\": ";
     appendVec3(out, object.position);
     out += ", \"rotation\": ";
     appendVec3(out, object.rotationDegrees);
     out += ", \"scale\": ";
     appendNumber(out, object.scale);
-    out += ", \"color\": ";
-    appendVec3(out, object.color);
-    out += ", \"bound\": \"";
-    out += optionName(object.bound); // identifiers: nothing to escape
-    out += "\"}";
+}
+
+// depth: the groups around the object. A primitive takes one line; a group opens a line, then
+// its children one a line, indented by depth (the bound is a top-level field only).
+void appendObject(std::string& out, const SceneObject& object, std::size_t depth) {
+    out += "{\"type\": \"";
+    out += object.isGroup() ? csgOperatorName(object.csgOperator) : primitiveInfo(object.type).name; // identifiers: nothing to escape
+    out += '"';
+    if (object.isGroup()) {
+        out += ", \"blend\": ";
+        appendNumber(out, object.blend);
+    } else {
+        out += ", \"params\": [";
+        for (std::size_t i = 0; i < object.params.size(); ++i) {
+            if (i > 0) out += ", ";
+            appendNumber(out, object.params[i]);
+        }
+        out += ']';
+    }
+    appendTransform(out, object);
+    if (!object.isGroup()) {
+        out += ", \"color\": ";
+        appendVec3(out, object.color);
+    }
+    if (depth == 0) {
+        out += ", \"bound\": \"";
+        out += optionName(object.bound); // identifiers: nothing to escape
+        out += '"';
+    }
+    if (object.isGroup()) {
+        const std::string indent(4 + 2 * (depth + 1), ' ');
+        out += ", \"children\": [";
+        for (std::size_t i = 0; i < object.children.size(); ++i) {
+            out += i == 0 ? "\n" : ",\n";
+            out += indent;
+            appendObject(out, object.children[i], depth + 1);
+        }
+        out += "\n" + std::string(4 + 2 * depth, ' ') + "]";
+    }
+    out += '}';
 }
 
 } // namespace
 
-// One camera and one object per line: readable, and diffs of generated scenes stay small.
+// One camera and one object per line (a group: a line per member): readable, and diffs of
+// generated scenes stay small.
 std::string sceneToJson(const Scene& scene) {
     std::string out = "{\n  \"name\": ";
     appendString(out, scene.name);
@@ -112,7 +142,7 @@ std::string sceneToJson(const Scene& scene) {
     out += "\n  ],\n  \"objects\": [";
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         out += i == 0 ? "\n    " : ",\n    ";
-        appendObject(out, scene.objects[i]);
+        appendObject(out, scene.objects[i], 0);
     }
     out += "\n  ]\n}\n";
     return out;

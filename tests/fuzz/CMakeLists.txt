@@ -16,7 +16,8 @@ add_executable(hart_scene_fuzzer
   ${PROJECT_SOURCE_DIR}/app/util/message_text.cpp
   ${PROJECT_SOURCE_DIR}/app/util/suggest.cpp            # "did you mean" in its refusals
   ${PROJECT_SOURCE_DIR}/app/scene/object_transform.cpp  # the reader checks each object's extent
-  ${PROJECT_SOURCE_DIR}/app/scene/primitive_extent.cpp)
+  ${PROJECT_SOURCE_DIR}/app/scene/primitive_extent.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/csg.cpp)              # groups: their bounds, limits and names
 target_include_directories(hart_scene_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR})
 target_compile_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
 target_link_options(hart_scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

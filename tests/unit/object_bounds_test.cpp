@@ -106,6 +106,13 @@ std::vector<float> randomParams(PrimitiveType type, std::mt19937& rng) {
     case PrimitiveType::Pyramid: return {uniform(rng, 0.05f, 5.0f)};
     case PrimitiveType::HexPrism: return {size(), size()};
     case PrimitiveType::Mandelbulb: return {};
+    case PrimitiveType::BevelBox: {
+        const float x = size(), y = size(), z = size();
+        const float side = std::min(x, z);
+        return {x, y, z, uniform(rng, 0.0f, std::min(side, y)), uniform(rng, 0.0f, side), uniform(rng, 0.0f, side), uniform(rng, 0.0f, side),
+                uniform(rng, 0.0f, side)};
+    }
+    case PrimitiveType::Csg: break;
     }
     return {};
 }
@@ -122,6 +129,8 @@ std::vector<std::vector<float>> edgeCaseParams(PrimitiveType type) {
     case PrimitiveType::Octahedron: return {{1.0f}};
     case PrimitiveType::Pyramid: return {{4.0f}, {0.05f}};
     case PrimitiveType::HexPrism: return {{1.0f, 0.5f}, {0.2f, 3.0f}};
+    case PrimitiveType::BevelBox: return {{1.0f, 0.5f, 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 0.5f, 2.0f, 0.5f, 1.0f, 0.0f, 0.5f, 1.0f},
+                                          {1.0f, 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f}};   // edge = half: a ball
     default: return {};
     }
 }
@@ -329,6 +338,9 @@ std::vector<PrimitiveType> typesWhere(bool (*keep)(PrimitiveType)) {
 
 bool analytic(PrimitiveType type) { return hasAnalyticBound(type); }
 bool everyType(PrimitiveType) { return true; }
+// The bevel box's caps are rounded by offsetting its section's distance: where a vertical edge is
+// rounded less than the caps, that offset is below the true distance (a bound, not exact).
+bool exact(PrimitiveType type) { return analytic(type) && type != PrimitiveType::BevelBox; }
 
 std::string typeName(const testing::TestParamInfo<PrimitiveType>& info) { return std::string(primitiveInfo(info.param).name); }
 
@@ -427,8 +439,8 @@ TEST_P(AnalyticBoundTest, NumericalContainsItAndIsNotMuchLooser) {
 
 INSTANTIATE_TEST_SUITE_P(EveryAnalyticType, AnalyticBoundTest, testing::ValuesIn(typesWhere(analytic)), typeName);
 INSTANTIATE_TEST_SUITE_P(EveryType, NumericalBoundTest, testing::ValuesIn(typesWhere(everyType)), typeName);
-// Every SDF but the Mandelbulb's distance estimate comes from IQ's list of exact ones.
-INSTANTIATE_TEST_SUITE_P(EveryExactType, ExactSdfBoundTest, testing::ValuesIn(typesWhere(analytic)), typeName);
+// Every SDF but the Mandelbulb's distance estimate and the bevel box comes from IQ's list of exact ones.
+INSTANTIATE_TEST_SUITE_P(EveryExactType, ExactSdfBoundTest, testing::ValuesIn(typesWhere(exact)), typeName);
 
 TEST_F(BoundEstimatorTest, OnlyTheMandelbulbLacksAnAnalyticBound) {
     for (const PrimitiveInfo& info : allPrimitives()) {

@@ -107,7 +107,7 @@ struct ErrorCase {
 
 std::ostream& operator<<(std::ostream& out, const ErrorCase& c) { return out << c.name; }
 
-const std::string kObjectFieldList = "(expected one of: type, params, position, rotation, scale, color, bound)";
+const std::string kObjectFieldList = "(expected one of: type, params, position, rotation, scale, color, bound, blend, children)";
 
 const ErrorCase kErrorCases[] = {
     // unknown fields, at every level
@@ -145,7 +145,7 @@ const ErrorCase kErrorCases[] = {
     {"CameraNotObject", [](Json& s) { s["cameras"][0] = "main"; }, "cameras[0]: expected an object, got \"main\""},
     {"ObjectsNotArray", [](Json& s) { s["objects"] = "sphere"; }, "objects: expected an array of objects, got \"sphere\""},
     {"ObjectNotObject", [](Json& s) { s["objects"][0] = true; }, "objects[0]: expected an object, got true"},
-    {"TypeNotString", [](Json& s) { s["objects"][0]["type"] = 0; }, "objects[0].type: expected a primitive type name, got 0"},
+    {"TypeNotString", [](Json& s) { s["objects"][0]["type"] = 0; }, "objects[0].type: expected a primitive type or group name, got 0"},
     {"ParamsNotArray", [](Json& s) { s["objects"][0]["params"] = 1; },
      "objects[0].params: expected an array of 1 number, got 1 (sphere takes radius)"},
     {"ParamNotNumber", [](Json& s) { s["objects"][0]["params"] = {"1"}; }, "objects[0].params[0]: expected radius > 0, got \"1\""},
@@ -180,7 +180,7 @@ const ErrorCase kErrorCases[] = {
     // out of range
     {"UnknownType", [](Json& s) { s["objects"][0]["type"] = "blob"; },
      "objects[0].type: unknown primitive type \"blob\" (expected one of: sphere, box, round_box, box_frame, torus, link, "
-     "capsule, capped_cylinder, cone, octahedron, pyramid, hex_prism, mandelbulb)"},
+     "capsule, capped_cylinder, cone, octahedron, pyramid, hex_prism, mandelbulb, bevel_box, union, intersection, subtraction)"},
     {"ZeroRadius", [](Json& s) { s["objects"][0]["params"] = {0}; }, "objects[0].params[0]: expected radius > 0, got 0"},
     {"NegativeHalfLength", [](Json& s) { s["objects"][0] = {{"type", "link"}, {"params", {-0.001, 0.5, 0.1}}}; },
      "objects[0].params[0]: expected half_length >= 0, got -0.001"},
@@ -311,7 +311,8 @@ const ErrorCase kErrorCases[] = {
     // user strings echoed back are shortened
     {"LongTypeIsTruncated", [](Json& s) { s["objects"][0]["type"] = std::string(1000, 'x'); },
      "objects[0].type: unknown primitive type \"" + std::string(40, 'x') + "...\" (expected one of: sphere, box, round_box, "
-     "box_frame, torus, link, capsule, capped_cylinder, cone, octahedron, pyramid, hex_prism, mandelbulb)"},
+     "box_frame, torus, link, capsule, capped_cylinder, cone, octahedron, pyramid, hex_prism, mandelbulb, bevel_box, union, "
+     "intersection, subtraction)"},
     {"TruncationKeepsUtf8Whole", [](Json& s) { s["cameras"][0]["fov_y"] = std::string(39, 'a') + "\u00e9\u00e9"; },
      "cameras[0].fov_y: expected a number in (0, 180), got \"" + std::string(39, 'a') + "...\""},
 };

@@ -383,11 +383,12 @@ TEST(RandomScene, RefusesCountsOutsideTheSceneLimit) {
     EXPECT_THROW(randomScene(options(kMaxSceneObjects + 1, 1, Layout::Uniform)), std::invalid_argument);
 }
 
-TEST(RandomScene, MixesEveryPrimitiveWithMandelbulbsRarest) {
+TEST(RandomScene, MixesEveryPrimitiveButTheBevelBoxWithMandelbulbsRarest) {
     const Scene scene = randomScene(options(5000, 11, Layout::Uniform));
     std::map<PrimitiveType, std::size_t> counts;
     for (const SceneObject& object : scene.objects) ++counts[object.type];
-    EXPECT_EQ(counts.size(), allPrimitives().size());
+    EXPECT_EQ(counts.size(), allPrimitives().size() - 1); // the bevel box would change every seeded scene
+    EXPECT_EQ(counts.count(PrimitiveType::BevelBox), 0u);
     for (const auto& [type, count] : counts) {
         if (type != PrimitiveType::Mandelbulb) {
             EXPECT_GT(count, 2 * counts[PrimitiveType::Mandelbulb]) << primitiveInfo(type).name;

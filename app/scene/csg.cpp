@@ -1,0 +1,97 @@
+#include "scene/csg.h"
+
+#include <algorithm>
+#include <array>
+
+namespace hart {
+namespace {
+
+constexpr std::array kOperators{
+    CsgOperatorInfo{CsgOperator::Union, "union"},
+    CsgOperatorInfo{CsgOperator::Intersection, "intersection"},
+    CsgOperatorInfo{CsgOperator::Subtraction, "subtraction"},
+};
+
+// The child's box in the group's frame, for points where its distance (in the group's units) is
+// at most grow.
+Aabb childAabb(const SceneObject& child, float grow) {
+    const float ownGrow = grow / child.scale; // the child's distances are in its own units
+    Aabb local = child.isGroup() ? csgGroupAabb(child, ownGrow) : primitiveObjectAabb(child.type, child.params);
+    if (!child.isGroup()) {
+        local.min -= ownGrow;
+        local.max += ownGrow;
+    }
+    return transformedAabb(local, child);
+}
+
+} // namespace
+
+std::span<const CsgOperatorInfo> allCsgOperators() { return kOperators; }
+
+std::string_view csgOperatorName(CsgOperator op) {
+    for (const CsgOperatorInfo& info : kOperators) {
+        if (info.op == op) return info.name;
+    }
+    return "?";
+}
+
+std::optional<CsgOperator> findCsgOperator(std::string_view name) {
+    for (const CsgOperatorInfo& info : kOperators) {
+        if (info.name == name) return info.op;
+    }
+    return std::nullopt;
+}
+
+std::size_t csgLeafCount(const SceneObject& group) {
+    if (!group.isGroup()) return 1;
+    std::size_t leaves = 0;
+    for (const SceneObject& child : group.children) leaves += csgLeafCount(child);
+    return leaves;
+}
+
+double objectEvaluationCost(const SceneObject& object) {
+    if (!object.isGroup()) return primitiveInfo(object.type).evaluationCost;
+    double cost = 0.0;
+    for (const SceneObject& child : object.children) cost += objectEvaluationCost(child);
+    return cost;
+}
+
+std::string_view objectTypeName(PrimitiveType type) { return type == PrimitiveType::Csg ? "group" : primitiveInfo(type).name; }
+
+std::size_t csgStackNeed(const SceneObject& object) {
+    if (!object.isGroup() || object.children.empty()) return 1;
+    const auto& c = object.children;
+    std::size_t need = csgStackNeed(c[0]);
+    if (c.size() >= 2) {
+        const std::size_t first = need, second = csgStackNeed(c[1]);
+        need = std::min(std::max(first, 1 + second), std::max(second, 1 + first));
+    }
+    for (std::size_t i = 2; i < c.size(); ++i) need = std::max(need, 1 + csgStackNeed(c[i]));
+    return need;
+}
+
+Aabb csgGroupAabb(const SceneObject& group, float grow) {
+    const auto& c = group.children;
+    if (c.empty()) return {glm::vec3(0.0f), glm::vec3(0.0f)};
+    if (group.csgOperator == CsgOperator::Subtraction) return childAabb(c[0], grow);
+    if (group.csgOperator == CsgOperator::Union) {
+        Aabb box = childAabb(c[0], grow + 0.25f * group.blend);
+        for (std::size_t i = 1; i < c.size(); ++i) {
+            const Aabb next = childAabb(c[i], grow + 0.25f * group.blend);
+            box = {glm::min(box.min, next.min), glm::max(box.max, next.max)};
+        }
+        return box;
+    }
+    Aabb box = childAabb(c[0], grow);
+    for (std::size_t i = 1; i < c.size(); ++i) {
+        const Aabb next = childAabb(c[i], grow);
+        box = {glm::max(box.min, next.min), glm::min(box.max, next.max)};
+    }
+    if (glm::any(glm::greaterThan(box.min, box.max))) { // disjoint: nothing is inside
+        const glm::vec3 middle = 0.5f * (box.min + box.max);
+        return {middle, middle};
+    }
+    return box;
+}
+
+} // namespace hart

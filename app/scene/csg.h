@@ -1,0 +1,48 @@
+// CSG groups in the scene model: their operators' names, the limits of the GPU evaluator, and
+// what the host knows of a group without evaluating it: conservative bounds, leaf counts and the
+// evaluation stack its post-order program needs (the same order accel/csg_program.cpp emits).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "scene/primitive_extent.h"
+#include "scene/scene.h"
+
+namespace hart {
+
+// Groups nest at most this deep (the reader's recursion, and a tree a person can still read).
+inline constexpr std::size_t kCsgMaxDepth = 64;
+
+struct CsgOperatorInfo {
+    CsgOperator op;
+    std::string_view name; // the scene-file "type"
+};
+std::span<const CsgOperatorInfo> allCsgOperators();
+std::string_view csgOperatorName(CsgOperator op);
+std::optional<CsgOperator> findCsgOperator(std::string_view name);
+
+// Primitives under the group, at every depth (1 for a primitive).
+std::size_t csgLeafCount(const SceneObject& group);
+
+// One evaluation of the object in units of PrimitiveInfo::evaluationCost: its primitive's, or
+// for a group its leaves' summed.
+double objectEvaluationCost(const SceneObject& object);
+
+// The object's type as messages and reports name it: the primitive's name, or "group".
+std::string_view objectTypeName(PrimitiveType type);
+
+// Distances the group's program holds at once: a leaf 1; a group folds its children left, the
+// first two in whichever order needs less, max(min-order need of c0 and c1, 1 + need(c_i), i >= 2).
+std::size_t csgStackNeed(const SceneObject& object);
+
+// A box in the group's frame holding every point where the group's distance is at most grow
+// (grow 0: its surface and inside). Conservative by the operators' bounds: a union lies in the
+// union of its children's boxes, each grown by k / 4 more (the most the smooth minimum lowers the
+// hard one), an intersection in each child's (a smooth one only raises the hard maximum), a
+// subtraction in its first child's. An empty intersection is a point at the boxes' middle.
+Aabb csgGroupAabb(const SceneObject& group, float grow = 0.0f);
+
+} // namespace hart

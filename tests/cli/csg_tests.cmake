@@ -1,0 +1,73 @@
+# CSG scenes: hand-written groups (tests/scenes/good/csg.json: hard and smooth, nested, rotated,
+# scaled, every operator) and LipschitzPruning's three scenes as import-lp converts them
+# (tests/scenes/lp/). Each is rendered brute force (every leaf of the whole tree at every step,
+# no early out) and compared with its golden in tests/golden/csg/; every acceleration is
+# compared with the same golden by hart-imgdiff's default metric, its hit count within
+# HART_MAX_HIT_DELTA pixels of brute force's. All in lit shading (golden_tests.cmake says why).
+set(HART_CSG_CASES
+  "csg" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/csg.json" "front"
+  "csg" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/csg.json" "close"
+  "lp_test" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/test.json" "default"
+  "lp_trees" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/trees.json" "default"
+  "lp_molecule" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/molecule.json" "default")
+set(HART_CSG_CONFIGS
+  "default" "-"
+  "sphere" "--accel|paper|--bounds|sphere"
+  "box" "--accel|paper|--bounds|box"
+  "relaxed" "--accel|paper|--bounds|box|--relaxation|0.5"
+  "ray" "--accel|paper|--bvh-traversal|ray|--path|fragment"
+  "ray_compute" "--accel|paper|--bvh-traversal|ray|--path|compute"
+  "ray_tiled" "--accel|paper|--bvh-traversal|ray|--path|tiled"
+  "bvh_box" "--bvh|box|--bvh-traversal|pruned"
+  "bvh_box_ray_tiled" "--bvh|box|--bvh-traversal|ray|--path|tiled")
+set(HART_CSG_GOLDEN_SIZE 200)
+
+while(HART_CSG_CASES)
+  list(POP_FRONT HART_CSG_CASES stem scene camera)
+  set(out_root ${CMAKE_BINARY_DIR}/test-output/csg)
+  set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/csg/${stem}_${camera}.png)
+  get_filename_component(file_stem ${scene} NAME_WE) # the driver names its outputs by it
+  set(reference_stats ${out_root}/brute/${stem}/${file_stem}_${camera}.json)
+  set(configs "brute" "--accel|paper|--bounds|none" ${HART_CSG_CONFIGS})
+  while(configs)
+    list(POP_FRONT configs config flags)
+    if(flags STREQUAL "-")
+      set(flags "--shading|lit|--warmup|0")
+    else()
+      set(flags "${flags}|--shading|lit|--warmup|0")
+    endif()
+    set(name csg.${stem}.${camera}.${config})
+    set(reference "")
+    if(NOT config STREQUAL "brute")
+      set(reference ${reference_stats})
+    endif()
+    # One folder per case and config: the driver's outputs are named by the file's stem alone.
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND}
+               -DHART=$<TARGET_FILE:hart> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
+               -DSCENE=${scene} -DCAMERA=${camera} -DSIZE=${HART_CSG_GOLDEN_SIZE}
+               -DEXTRA_ARGS=${flags} -DREFERENCE_STATS=${reference} -DMAX_HIT_DELTA=${HART_MAX_HIT_DELTA}
+               -DGOLDEN=${golden} -DOUT_DIR=${out_root}/${config}/${stem}
+               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_and_compare.cmake)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}")
+    if(config STREQUAL "brute")
+      set_tests_properties(${name} PROPERTIES FIXTURES_SETUP csg_brute_${stem}_${camera})
+    else()
+      set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED csg_brute_${stem}_${camera})
+    endif()
+  endwhile()
+endwhile()
+
+# import-lp: converting the committed copies of LipschitzPruning's files gives the committed
+# imports byte for byte (so a change to the importer shows in the diff of tests/scenes/lp/), and
+# each import reads back and writes out as the same text (scene_json_test checks the format's
+# round trip on every good scene).
+foreach(stem test trees molecule)
+  add_test(NAME csg.import_lp.${stem}
+    COMMAND ${CMAKE_COMMAND} -DSCENEGEN=$<TARGET_FILE:hart-scenegen>
+            -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/lipschitz-pruning/${stem}.json
+            -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/${stem}.json
+            -DOUT=${CMAKE_BINARY_DIR}/test-output/csg/import/${stem}.json
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_lp_check.cmake)
+  set_tests_properties(csg.import_lp.${stem} PROPERTIES TIMEOUT 60)
+endforeach()

@@ -1,0 +1,273 @@
+// CSG groups: the evaluator on the device (through the scene probe, the shaders' own code)
+// against what the operators must give, the program's operand order, the host's group bounds,
+// the evaluation-stack rule, and the scene-file round trip of groups.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "accel/csg_program.h"
+#include "render/scene_probe.h"
+#include "render/scene_setup.h"
+#include "scene/csg.h"
+#include "scene/object_transform.h"
+#include "scene/primitive_extent.h"
+#include "scene/scene_json.h"
+
+namespace hart {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenesDir = fs::path(HART_TEST_DATA_DIR) / "scenes";
+
+SceneObject primitive(PrimitiveType type, std::vector<float> params, glm::vec3 position, glm::vec3 rotation = {}, float scale = 1.0f) {
+    SceneObject o;
+    o.type = type;
+    o.params = std::move(params);
+    o.position = position;
+    o.rotationDegrees = rotation;
+    o.scale = scale;
+    return o;
+}
+
+SceneObject group(CsgOperator op, float blend, std::vector<SceneObject> children, glm::vec3 position = {}, glm::vec3 rotation = {},
+                  float scale = 1.0f) {
+    SceneObject g;
+    g.type = PrimitiveType::Csg;
+    g.csgOperator = op;
+    g.blend = blend;
+    g.children = std::move(children);
+    g.position = position;
+    g.rotationDegrees = rotation;
+    g.scale = scale;
+    return g;
+}
+
+Scene sceneOf(std::vector<SceneObject> objects) {
+    Scene scene;
+    scene.name = "csg";
+    scene.cameras.push_back(Camera{.name = "main", .position = {0, 0, 5}});
+    scene.objects = std::move(objects);
+    return scene;
+}
+
+std::vector<glm::vec3> randomPoints(std::size_t count, glm::vec3 lo, glm::vec3 hi, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::vector<glm::vec3> points(count);
+    for (glm::vec3& p : points) {
+        for (int k = 0; k < 3; ++k) p[k] = lo[k] + (hi[k] - lo[k]) * static_cast<float>(rng() >> 8) / 16777216.0f;
+    }
+    return points;
+}
+
+class CsgDeviceTest : public ::testing::Test {
+protected:
+    void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u); }
+
+    // The scene's distance at every point, brute force, no early out: the whole tree.
+    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points) {
+        const PreparedScene prepared = prepareScene(scene, AccelerationOptions{}, gpu);
+        SceneProbe probe(gpu, prepared);
+        return probe.distances(points, Traversal::Linear);
+    }
+
+    GpuContext gpu{GpuContextOptions{}};
+};
+
+// Three rotated, scaled primitives.
+std::vector<SceneObject> threeShapes() {
+    return {primitive(PrimitiveType::Sphere, {0.8f}, {-0.7f, 0.1f, 0.0f}),
+            primitive(PrimitiveType::Box, {0.5f, 0.4f, 0.6f}, {0.5f, -0.2f, 0.3f}, {20, 40, 60}, 1.3f),
+            primitive(PrimitiveType::Torus, {0.6f, 0.2f}, {0.1f, 0.6f, -0.4f}, {80, 0, 10}, 0.9f)};
+}
+
+TEST_F(CsgDeviceTest, HardOperatorsAreMinMaxAndMinusExactly) {
+    const std::vector<SceneObject> shapes = threeShapes();
+    const std::vector<glm::vec3> points = randomPoints(4096, glm::vec3(-2.5f), glm::vec3(2.5f), 1);
+    std::vector<std::vector<float>> alone;
+    for (const SceneObject& s : shapes) alone.push_back(distances(sceneOf({s}), points));
+    const std::vector<float> unionOf = distances(sceneOf({group(CsgOperator::Union, 0.0f, shapes)}), points);
+    const std::vector<float> interOf = distances(sceneOf({group(CsgOperator::Intersection, 0.0f, shapes)}), points);
+    const std::vector<float> minus = distances(sceneOf({group(CsgOperator::Subtraction, 0.0f, shapes)}), points);
+    // The top-level list is a hard union too: the same three as objects give the group's union.
+    const std::vector<float> objects = distances(sceneOf(shapes), points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const float a = alone[0][i], b = alone[1][i], c = alone[2][i];
+        ASSERT_EQ(unionOf[i], std::min({a, b, c})) << i;
+        ASSERT_EQ(objects[i], unionOf[i]) << i;
+        ASSERT_EQ(interOf[i], std::max({a, b, c})) << i;
+        ASSERT_EQ(minus[i], std::max({a, -b, -c})) << i;
+    }
+}
+
+// A subtraction whose right operand needs the larger stack is evaluated right first (the
+// program swaps the pair back): the result must still be left minus right.
+TEST_F(CsgDeviceTest, SwappedOperandsStillSubtractRightFromLeft) {
+    const std::vector<SceneObject> shapes = threeShapes();
+    const SceneObject right = group(CsgOperator::Union, 0.0f, {shapes[1], shapes[2]});
+    const SceneObject minus = group(CsgOperator::Subtraction, 0.0f, {shapes[0], right});
+    std::vector<gpu::GpuCsgNode> nodes;
+    appendCsgProgram(minus, nodes);
+    ASSERT_EQ(nodes.size(), 5u);
+    EXPECT_EQ(nodes.back().info.w, 1u) << "the deeper right operand should go first";
+    const std::vector<glm::vec3> points = randomPoints(4096, glm::vec3(-2.5f), glm::vec3(2.5f), 2);
+    const std::vector<float> a = distances(sceneOf({shapes[0]}), points);
+    const std::vector<float> b = distances(sceneOf({right}), points);
+    const std::vector<float> d = distances(sceneOf({minus}), points);
+    for (std::size_t i = 0; i < points.size(); ++i) ASSERT_EQ(d[i], std::max(a[i], -b[i])) << i;
+}
+
+// The quadratic smooth minimum: below the hard union by at most k/4, by exactly k/4 where the
+// two distances are equal, and equal to it where they differ by k or more.
+TEST_F(CsgDeviceTest, SmoothUnionFollowsTheQuadraticKernel) {
+    const float k = 0.4f;
+    const SceneObject left = primitive(PrimitiveType::Sphere, {0.7f}, {-0.6f, 0.0f, 0.0f});
+    const SceneObject right = primitive(PrimitiveType::Sphere, {0.7f}, {0.6f, 0.0f, 0.0f});
+    std::vector<glm::vec3> points = randomPoints(4096, glm::vec3(-2.0f), glm::vec3(2.0f), 3);
+    for (glm::vec3& p : std::vector<glm::vec3>(points.begin(), points.begin() + 512)) points.push_back({0.0f, p.y, p.z}); // a = b
+    const std::vector<float> a = distances(sceneOf({left}), points);
+    const std::vector<float> b = distances(sceneOf({right}), points);
+    const std::vector<float> smooth = distances(sceneOf({group(CsgOperator::Union, k, {left, right})}), points);
+    std::size_t equalPairs = 0, farPairs = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const float hard = std::min(a[i], b[i]);
+        ASSERT_LE(smooth[i], hard) << i;
+        ASSERT_GE(smooth[i], hard - k / 4 - 1e-6f) << i;
+        if (a[i] == b[i]) {
+            ++equalPairs;
+            ASSERT_NEAR(smooth[i], hard - k / 4, 1e-6f) << i;
+        }
+        if (std::abs(a[i] - b[i]) >= k) {
+            ++farPairs;
+            ASSERT_EQ(smooth[i], hard) << i;
+        }
+    }
+    EXPECT_GE(equalPairs, 512u);
+    EXPECT_GT(farPairs, 1000u);
+}
+
+// Nested groups with their own transforms: a group's position, rotation and scale move its
+// children as one, and its blend radius scales with it.
+TEST_F(CsgDeviceTest, GroupTransformsComposeLikeObjects) {
+    const std::vector<SceneObject> shapes = threeShapes();
+    const glm::vec3 position{0.3f, -0.2f, 0.5f}, rotation{10.0f, 70.0f, -30.0f};
+    const float scale = 1.7f;
+    const SceneObject inner = group(CsgOperator::Union, 0.1f, {shapes[0], shapes[1]});
+    const SceneObject moved = group(CsgOperator::Union, 0.1f, {shapes[0], shapes[1]}, position, rotation, scale);
+    // The moved group at p equals the unmoved one at the point p maps to in its frame, times scale.
+    std::vector<glm::vec3> points = randomPoints(2048, glm::vec3(-3.0f), glm::vec3(3.0f), 4);
+    const glm::mat3 toLocal = glm::transpose(objectRotation(rotation)) / scale;
+    std::vector<glm::vec3> local;
+    for (const glm::vec3& p : points) local.push_back(toLocal * (p - position));
+    const std::vector<float> atLocal = distances(sceneOf({group(CsgOperator::Union, 0.0f, {inner})}), local);
+    const std::vector<float> world = distances(sceneOf({group(CsgOperator::Union, 0.0f, {moved})}), points);
+    for (std::size_t i = 0; i < points.size(); ++i) ASSERT_NEAR(world[i], scale * atLocal[i], 2e-5f * (1.0f + std::abs(world[i]))) << i;
+}
+
+// The host's group bound holds the surface: no point outside it (by more than rounding) has a
+// distance of zero or less, for every group of the hand-written scene and LipschitzPruning's.
+TEST_F(CsgDeviceTest, GroupBoundsHoldEverythingInside) {
+    for (const char* file : {"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}) {
+        const Scene scene = loadScene(kScenesDir / file);
+        for (const SceneObject& object : scene.objects) {
+            if (!object.isGroup()) continue;
+            const Aabb box = worldAabb(object);
+            const glm::vec3 size = box.max - box.min;
+            const std::vector<glm::vec3> points = randomPoints(100000, box.min - 0.3f * size, box.max + 0.3f * size, 5);
+            const std::vector<float> d = distances(sceneOf({object}), points);
+            std::size_t inside = 0, escaped = 0;
+            const float slack = 1e-4f * glm::length(size);
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const glm::vec3& p = points[i];
+                const bool inBox = glm::all(glm::greaterThanEqual(p, box.min - slack)) && glm::all(glm::lessThanEqual(p, box.max + slack));
+                if (d[i] <= 0.0f) {
+                    ++inside;
+                    if (!inBox) ++escaped;
+                }
+            }
+            SCOPED_TRACE(file);
+            EXPECT_GT(inside, 0u);
+            EXPECT_EQ(escaped, 0u) << "points inside the group but outside its bound";
+        }
+    }
+}
+
+TEST(CsgStack, LeftDeepChainsNeedTwoAndEachLaterNestingOneMore) {
+    const SceneObject leaf = primitive(PrimitiveType::Sphere, {1.0f}, {});
+    std::vector<SceneObject> many(1000, leaf);
+    EXPECT_EQ(csgStackNeed(group(CsgOperator::Union, 0.1f, many)), 2u);
+    SceneObject g = leaf;
+    for (std::size_t depth = 1; depth <= 20; ++depth) {
+        g = group(CsgOperator::Union, 0.0f, {leaf, leaf, g});
+        EXPECT_EQ(csgStackNeed(g), depth + 1);
+    }
+    // The first two count in either order: a deep first or second child costs nothing extra.
+    EXPECT_EQ(csgStackNeed(group(CsgOperator::Subtraction, 0.0f, {leaf, g})), csgStackNeed(g));
+    // A program holds no more than the rule says: the records push and pop to that depth.
+    std::vector<gpu::GpuCsgNode> nodes;
+    const SceneObject fits = group(CsgOperator::Union, 0.0f, {leaf, leaf, group(CsgOperator::Union, 0.0f, {leaf, leaf, leaf})});
+    const CsgProgramRange range = appendCsgProgram(fits, nodes);
+    std::size_t depth = 0, most = 0;
+    for (const gpu::GpuCsgNode& n : nodes) {
+        depth = n.info.x == gpu::kCsgLeaf ? depth + 1 : depth - 1;
+        most = std::max(most, depth);
+    }
+    EXPECT_EQ(depth, 1u);
+    EXPECT_EQ(most, csgStackNeed(fits));
+    EXPECT_EQ(range.leaves, 5u);
+    EXPECT_EQ(range.count, 9u); // 5 leaves, 2 + 2 operators
+}
+
+TEST(CsgBounds, OperatorsBoundAsTheirRulesSay) {
+    const SceneObject a = primitive(PrimitiveType::Box, {1, 1, 1}, {-1, 0, 0});
+    const SceneObject b = primitive(PrimitiveType::Box, {1, 1, 1}, {1, 0, 0});
+    const Aabb smoothUnion = csgGroupAabb(group(CsgOperator::Union, 0.4f, {a, b}));
+    EXPECT_FLOAT_EQ(smoothUnion.min.x, -2.1f);
+    EXPECT_FLOAT_EQ(smoothUnion.max.y, 1.1f);
+    const Aabb inter = csgGroupAabb(group(CsgOperator::Intersection, 0.4f, {a, b}));
+    EXPECT_FLOAT_EQ(inter.min.x, 0.0f);
+    EXPECT_FLOAT_EQ(inter.max.x, 0.0f);
+    const Aabb minus = csgGroupAabb(group(CsgOperator::Subtraction, 0.4f, {a, b}));
+    EXPECT_FLOAT_EQ(minus.min.x, -2.0f);
+    EXPECT_FLOAT_EQ(minus.max.x, 0.0f);
+    // Disjoint operands of an intersection: nothing inside, a point-sized bound.
+    const SceneObject far = primitive(PrimitiveType::Sphere, {0.5f}, {10, 0, 0});
+    const Aabb empty = csgGroupAabb(group(CsgOperator::Intersection, 0.0f, {a, far}));
+    EXPECT_EQ(empty.min, empty.max);
+}
+
+// Groups written and read back are the same scene: the same text again.
+TEST(CsgFormat, GroupsRoundTripThroughTheWriter) {
+    for (const char* file : {"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}) {
+        const Scene scene = loadScene(kScenesDir / file);
+        const std::string text = sceneToJson(scene);
+        EXPECT_EQ(sceneToJson(parseScene(text, file)), text) << file;
+    }
+    // The imports are the writer's own output: reading and writing them changes no byte.
+    for (const char* file : {"lp/test.json", "lp/trees.json", "lp/molecule.json"}) {
+        std::ifstream in(kScenesDir / file);
+        std::stringstream contents;
+        contents << in.rdbuf();
+        EXPECT_EQ(sceneToJson(loadScene(kScenesDir / file)), contents.str()) << file;
+    }
+}
+
+TEST(CsgFormat, ImportsKeepLipschitzPruningsTreeSizes) {
+    const Scene trees = loadScene(kScenesDir / "lp" / "trees.json");
+    ASSERT_EQ(trees.objects.size(), 1u);
+    EXPECT_EQ(csgLeafCount(trees.objects[0]), 186u);
+    const Scene molecule = loadScene(kScenesDir / "lp" / "molecule.json");
+    ASSERT_EQ(molecule.objects.size(), 1u);
+    // Its chain of 1 000 smooth unions of one blend radius is one group.
+    EXPECT_EQ(molecule.objects[0].children.size(), 1001u);
+    EXPECT_EQ(csgStackNeed(molecule.objects[0]), 2u);
+}
+
+} // namespace
+} // namespace hart
