@@ -125,7 +125,8 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
 
 void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     CLI::App* bench = app.add_subcommand("bench", "Time a matrix of scenes and configurations with GPU timestamps");
-    bench->add_option("--suite", o.suite, "paper (default), quick or scaling")->check(oneOfFlag({"paper", "quick", "scaling"}));
+    bench->add_option("--suite", o.suite, "paper (default), quick, scaling or csg (LipschitzPruning's trees and molecule)")
+        ->check(oneOfFlag({"paper", "quick", "scaling", "csg"}));
     bench->add_option("--scenes", o.scenes, "Scene files instead of a suite (every camera of each)");
     bench->add_option("--configs", o.configs,
                       "The matrix's axes, words key=value,value: bounds (" + offeredList<BoundKind>({"auto", "scene"}) + "), bvh (" +

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scenegen/lp_import.h"
 #include "scenegen/paper_scenes.h"
 #include "scenegen/random_scene.h"
 #include "scene/scene_json.h"
@@ -250,8 +251,22 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
             addCases(plan, plan.scenes.size() - 1, {"main"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, bvhs),
                      orDefault(request.axes.traversal, {"pruned", "nearest", "ray"}), w, h);
         }
+    } else if (plan.suite == "csg") {
+        // LipschitzPruning's scenes as import-lp converts them, from its default view at the size
+        // its frame times were measured at (docs/results.md, CSG trees). Files of the checkout
+        // hart is built from. The whole tree at every step only where it takes seconds a frame
+        // (trees; the molecule's 1 001 leaves take 20 s): each as one group under its box otherwise.
+        const std::filesystem::path dir = std::filesystem::path(HART_SOURCE_DIR) / "tests" / "scenes" / "lp";
+        const auto [w, h] = sized(kLipschitzPruningWidth, kLipschitzPruningHeight);
+        for (const char* name : {"trees", "molecule"}) {
+            plan.scenes.push_back(loadScene(dir / (std::string(name) + ".json")));
+            const bool bruteForce = std::string_view(name) == "trees";
+            addCases(plan, plan.scenes.size() - 1, {"default"},
+                     orDefault(request.axes.bounds, bruteForce ? std::vector<std::string>{"none", "scene"} : std::vector<std::string>{"scene"}),
+                     orDefault(request.axes.bvh, kNoBvh), orDefault(request.axes.traversal, {"pruned", "ray"}), w, h);
+        }
     } else {
-        badRequest("--suite " + plan.suite + ": expected paper, quick or scaling");
+        badRequest("--suite " + plan.suite + ": expected paper, quick, scaling or csg");
     }
     return plan;
 }

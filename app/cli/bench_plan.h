@@ -60,7 +60,7 @@ struct BenchConfigAxes {
 BenchConfigAxes parseConfigAxes(const std::string& text);
 
 struct BenchPlanRequest {
-    std::string suite;                    // paper, scaling, quick; empty with scene files
+    std::string suite;                    // paper, scaling, quick, csg; empty with scene files
     std::vector<std::string> sceneFiles;
     BenchConfigAxes axes;
     std::uint32_t width = 0;              // 0: the suite's or scene's own
@@ -69,7 +69,7 @@ struct BenchPlanRequest {
 
 // The paper suite: its six shapes x {none, sphere, box} bounds and Low/Medium/High, each with
 // cameras close and normal, at 600x600. quick: a few 64x64 cases for tests. scaling: random
-// scenes of growing object count. Throws UsageError on bad requests (two scenes of one name
+// scenes of growing object count. csg: LipschitzPruning's trees and molecule (tests/scenes/lp/). Throws UsageError on bad requests (two scenes of one name
 // included: case ids, and so image names, must be unique), SceneError on unreadable scene files.
 BenchPlan makeBenchPlan(const BenchPlanRequest& request);
 

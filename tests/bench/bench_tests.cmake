@@ -244,7 +244,7 @@ hart_add_bench_test(resume.configs_repeat FIXTURE bench_quick
 hart_add_bench_test(resume.unknown_suite FIXTURE bench_quick
   EDIT resume-suite/results.json EDIT_FIELD "run|settings|suite" EDIT_VALUE [["fast"]]
   ARGS "bench|--resume|${edited_dir}/resume-suite" STATUS 1 ONE_LINE ON
-  STDERR "resume-suite/results.json: run.settings: --suite fast: expected paper, quick or scaling")
+  STDERR "resume-suite/results.json: run.settings: --suite fast: expected paper, quick, scaling or csg")
 
 # Scene paths are recorded absolute: a run given a relative one resumes from another folder. Its
 # cases all done, the resume says so in one line and runs nothing.

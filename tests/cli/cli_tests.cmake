@@ -159,7 +159,7 @@ hart_add_usage_test(hart_unknown_command hart hart "rendr|${good_scene}" "unknow
 hart_add_usage_test(hart_mistyped_version hart hart "--verison" "unknown flag --verison (did you mean --version?)")
 hart_add_usage_test(hart_no_command hart hart "--" "no command given: expected render or bench (try --help)")
 hart_add_usage_test(hart_mistyped_bench_flag hart hart "bench|--sute|paper" "unknown flag --sute for bench (did you mean --suite?)")
-hart_add_usage_test(hart_mistyped_suite hart hart "bench|--suite|papr" "--suite: expected paper, quick or scaling, got papr (did you mean paper?)")
+hart_add_usage_test(hart_mistyped_suite hart hart "bench|--suite|papr" "--suite: expected paper, quick, scaling or csg, got papr (did you mean paper?)")
 hart_add_usage_test(scenegen_unknown_command hart-scenegen hart-scenegen "randm|--count|2" "unknown command randm (did you mean random?): expected paper, random or import-lp")
 hart_add_usage_test(scenegen_mistyped_layout hart-scenegen hart-scenegen "random|--count|2|--layout|wal|--out|x.json" "--layout: expected grid, uniform, clustered or wall, got wal (did you mean wall?)")
 hart_add_usage_test(imgdiff_mistyped_flag hart-imgdiff hart-imgdiff "a.png|b.png|--metrc|rmse" "unknown flag --metrc (did you mean --metric?)")

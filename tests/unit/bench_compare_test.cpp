@@ -340,6 +340,25 @@ TEST(BenchPlan, DistinctConfigsParse) {
     EXPECT_EQ(axes.path, (std::vector<std::string>{"fragment", "compute"}));
 }
 
+// The csg suite: LipschitzPruning's two scenes from its default view at its size; the whole
+// tree at every step for trees alone (the molecule's takes 20 s a frame).
+TEST(BenchPlan, CsgSuiteRunsLipschitzPruningsScenesAtItsSize) {
+    BenchPlanRequest request;
+    request.suite = "csg";
+    const BenchPlan plan = makeBenchPlan(request);
+    ASSERT_EQ(plan.scenes.size(), 2u);
+    EXPECT_EQ(plan.scenes[0].name, "trees");
+    EXPECT_EQ(plan.scenes[1].name, "molecule");
+    std::vector<std::string> ids;
+    for (const BenchCase& c : plan.cases) {
+        ids.push_back(c.id(plan.scenes));
+        EXPECT_EQ(c.width, 640u);
+        EXPECT_EQ(c.height, 360u);
+    }
+    EXPECT_EQ(ids, (std::vector<std::string>{"trees-default-none-640x360", "trees-default-scene-640x360", "trees-default-none-ray-640x360",
+                                             "molecule-default-scene-640x360", "molecule-default-scene-ray-640x360"}));
+}
+
 TEST(BenchPlan, TwoScenesOfOneNameAreRefused) {
     const std::string minimal = std::string(HART_TEST_DATA_DIR) + "/scenes/good/minimal.json";
     const std::string sameName = std::string(HART_TEST_DATA_DIR) + "/bench/bench_same_name.json"; // also named "minimal"
