@@ -42,6 +42,11 @@ std::optional<CsgOperator> findCsgOperator(std::string_view name) {
     return std::nullopt;
 }
 
+float csgUnionLowering(float blend, std::size_t children) {
+    if (children < 2) return 0.0f;
+    return blend * std::min(1.0f, 0.25f * static_cast<float>(children - 1));
+}
+
 std::size_t csgLeafCount(const SceneObject& group) {
     if (!group.isGroup()) return 1;
     std::size_t leaves = 0;
@@ -75,9 +80,10 @@ Aabb csgGroupAabb(const SceneObject& group, float grow) {
     if (c.empty()) return {glm::vec3(0.0f), glm::vec3(0.0f)};
     if (group.csgOperator == CsgOperator::Subtraction) return childAabb(c[0], grow);
     if (group.csgOperator == CsgOperator::Union) {
-        Aabb box = childAabb(c[0], grow + 0.25f * group.blend);
+        const float reach = grow + csgUnionLowering(group.blend, c.size());
+        Aabb box = childAabb(c[0], reach);
         for (std::size_t i = 1; i < c.size(); ++i) {
-            const Aabb next = childAabb(c[i], grow + 0.25f * group.blend);
+            const Aabb next = childAabb(c[i], reach);
             box = {glm::min(box.min, next.min), glm::max(box.max, next.max)};
         }
         return box;

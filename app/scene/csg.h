@@ -38,11 +38,17 @@ std::string_view objectTypeName(PrimitiveType type);
 // first two in whichever order needs less, max(min-order need of c0 and c1, 1 + need(c_i), i >= 2).
 std::size_t csgStackNeed(const SceneObject& object);
 
+// How far a smooth union of `children` folded left can lie below the smallest of them: k/4 for
+// two (the quadratic smooth minimum lowers the hard one by at most that, where a = b), and for
+// more min(k, (n - 1) k / 4): with x = min - fold, a fold adds at most k/4 to x, and leaves it
+// below d + (k - d)^2 / (4k) < k, d being how far the child lies above the fold so far.
+float csgUnionLowering(float blend, std::size_t children);
+
 // A box in the group's frame holding every point where the group's distance is at most grow
 // (grow 0: its surface and inside). Conservative by the operators' bounds: a union lies in the
-// union of its children's boxes, each grown by k / 4 more (the most the smooth minimum lowers the
-// hard one), an intersection in each child's (a smooth one only raises the hard maximum), a
-// subtraction in its first child's. An empty intersection is a point at the boxes' middle.
+// union of its children's boxes, each grown by csgUnionLowering more, an intersection in each
+// child's (a smooth one only raises the hard maximum, fold by fold), a subtraction in its first
+// child's. An intersection of disjoint boxes is a point at their middle (nothing is inside).
 Aabb csgGroupAabb(const SceneObject& group, float grow = 0.0f);
 
 } // namespace hart

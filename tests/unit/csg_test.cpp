@@ -66,6 +66,14 @@ std::vector<glm::vec3> randomPoints(std::size_t count, glm::vec3 lo, glm::vec3 h
     return points;
 }
 
+// Eight unit spheres at the origin under one smooth union of blend 0.4, as a scene file.
+fs::path temporaryScene() {
+    Scene scene = sceneOf({group(CsgOperator::Union, 0.4f, std::vector<SceneObject>(8, primitive(PrimitiveType::Sphere, {1.0f}, {})))});
+    const fs::path path = fs::temp_directory_path() / "hart_csg_coincident.json";
+    saveScene(scene, path);
+    return path;
+}
+
 class CsgDeviceTest : public ::testing::Test {
 protected:
     void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u); }
@@ -171,10 +179,14 @@ TEST_F(CsgDeviceTest, GroupTransformsComposeLikeObjects) {
 }
 
 // The host's group bound holds the surface: no point outside it (by more than rounding) has a
-// distance of zero or less, for every group of the hand-written scene and LipschitzPruning's.
+// distance of zero or less, for every group of the hand-written scene and LipschitzPruning's,
+// and for eight coincident spheres under one smooth union, whose fold lies about 0.6 k below
+// each (k/4 per fold would not hold it).
 TEST_F(CsgDeviceTest, GroupBoundsHoldEverythingInside) {
-    for (const char* file : {"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}) {
-        const Scene scene = loadScene(kScenesDir / file);
+    const fs::path coincident = temporaryScene();
+    for (const fs::path& file : {kScenesDir / "good/csg.json", kScenesDir / "lp/test.json", kScenesDir / "lp/trees.json",
+                                kScenesDir / "lp/molecule.json", coincident}) {
+        const Scene scene = loadScene(file);
         for (const SceneObject& object : scene.objects) {
             if (!object.isGroup()) continue;
             const Aabb box = worldAabb(object);
@@ -191,7 +203,7 @@ TEST_F(CsgDeviceTest, GroupBoundsHoldEverythingInside) {
                     if (!inBox) ++escaped;
                 }
             }
-            SCOPED_TRACE(file);
+            SCOPED_TRACE(file.string());
             EXPECT_GT(inside, 0u);
             EXPECT_EQ(escaped, 0u) << "points inside the group but outside its bound";
         }
