@@ -58,10 +58,10 @@ private:
 
     void writeLeaf(const SceneObject& leaf, const Frame& frame, CsgProgramRange& range) {
         gpu::GpuCsgNode node{};
-        // glm is column-major: linear[c][r]; rows are what the shader dots with p.
-        node.toLeaf0 = glm::vec4(frame.linear[0][0], frame.linear[1][0], frame.linear[2][0], frame.offset.x);
-        node.toLeaf1 = glm::vec4(frame.linear[0][1], frame.linear[1][1], frame.linear[2][1], frame.offset.y);
-        node.toLeaf2 = glm::vec4(frame.linear[0][2], frame.linear[1][2], frame.linear[2][2], frame.offset.z);
+        const std::array<glm::vec4, 3> rows = affineRowsOf(frame.linear, frame.offset);
+        node.toLeaf0 = rows[0];
+        node.toLeaf1 = rows[1];
+        node.toLeaf2 = rows[2];
         const PackedParams params = packPrimitiveParams(leaf.type, leaf.params);
         node.params0 = params.a;
         node.params1 = params.b;

@@ -41,7 +41,10 @@ ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
     return boundFromBox(primitiveObjectAabb(type, params), primitiveBoundingRadius(type, params));
 }
 
-ObjectBound groupBound(const SceneObject& group) { return boundFromBox(csgGroupAabb(group), objectBoundingRadius(group)); }
+ObjectBound groupBound(const SceneObject& group) {
+    const Aabb box = csgGroupAabb(group);
+    return boundFromBox(box, farthestCornerRadius(box));
+}
 
 std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
                                              bool allObjects) {

@@ -20,6 +20,12 @@ PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> para
     return {glm::vec4(packed[0], packed[1], packed[2], packed[3]), glm::vec4(packed[4], packed[5], packed[6], packed[7])};
 }
 
+std::array<glm::vec4, 3> affineRowsOf(const glm::mat3& linear, const glm::vec3& offset) {
+    // glm is column-major: linear[c][r].
+    return {glm::vec4(linear[0][0], linear[1][0], linear[2][0], offset.x), glm::vec4(linear[0][1], linear[1][1], linear[2][1], offset.y),
+            glm::vec4(linear[0][2], linear[1][2], linear[2][2], offset.z)};
+}
+
 std::uint32_t primitiveEvaluationCost(PrimitiveType type) {
     return static_cast<std::uint32_t>(std::lround(primitiveInfo(type).evaluationCost * gpu::kEvaluationCostScale));
 }
@@ -29,10 +35,10 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, s
     const glm::mat3 toObject = glm::transpose(objectRotation(object.rotationDegrees)) / object.scale;
     const glm::vec3 offset = -(toObject * object.position);
     gpu::GpuObject g{};
-    // glm is column-major: toObject[c][r]; rows are what the shader dots with p.
-    g.worldToObject0 = glm::vec4(toObject[0][0], toObject[1][0], toObject[2][0], offset.x);
-    g.worldToObject1 = glm::vec4(toObject[0][1], toObject[1][1], toObject[2][1], offset.y);
-    g.worldToObject2 = glm::vec4(toObject[0][2], toObject[1][2], toObject[2][2], offset.z);
+    const std::array<glm::vec4, 3> rows = affineRowsOf(toObject, offset);
+    g.worldToObject0 = rows[0];
+    g.worldToObject1 = rows[1];
+    g.worldToObject2 = rows[2];
     std::uint32_t evaluationCost = 0, evaluations = 1;
     if (object.isGroup()) {
         const CsgProgramRange program = appendCsgProgram(object, csgNodes);

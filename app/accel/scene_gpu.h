@@ -1,6 +1,7 @@
 // Scene objects packed into the GPU layout of shaders/gpu_types.h.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,10 @@ struct PackedParams {
     glm::vec4 a; // GpuObject.params0
     glm::vec4 b; // GpuObject.params1
 };
+
+// p -> linear p + offset as the three rows GpuObject.worldToObject* and GpuCsgNode.toLeaf* hold
+// (xyz: a row of linear, w: that row's offset), which shaders/affine.glsl dots with p.
+std::array<glm::vec4, 3> affineRowsOf(const glm::mat3& linear, const glm::vec3& offset);
 
 // Scene-file parameters to what shaders/sdf_primitives.glsl primitiveDistance takes.
 PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> params);

@@ -141,10 +141,10 @@ Aabb objectLocalAabb(const SceneObject& object) {
 }
 
 float objectBoundingRadius(const SceneObject& object) {
-    if (!object.isGroup()) return primitiveBoundingRadius(object.type, object.params);
-    const Aabb box = csgGroupAabb(object);
-    return glm::length(glm::max(glm::abs(box.min), glm::abs(box.max)));
+    return object.isGroup() ? farthestCornerRadius(csgGroupAabb(object)) : primitiveBoundingRadius(object.type, object.params);
 }
+
+float farthestCornerRadius(const Aabb& box) { return glm::length(glm::max(glm::abs(box.min), glm::abs(box.max))); }
 
 Aabb worldAabb(const SceneObject& object) { return transformedAabb(objectLocalAabb(object), object); }
 

@@ -32,6 +32,9 @@ Aabb objectLocalAabb(const SceneObject& object);
 // bounding radius, or for a group the farthest corner of its box.
 float objectBoundingRadius(const SceneObject& object);
 
+// The radius of the origin-centred sphere through the box's farthest corner.
+float farthestCornerRadius(const Aabb& box);
+
 // A box in the object's frame taken to its parent's (the world, or the group around it): rotated
 // (objectRotation), scaled and translated, then re-boxed.
 Aabb transformedAabb(const Aabb& local, const SceneObject& object);

@@ -26,14 +26,18 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kScenesDir = fs::path(HART_TEST_DATA_DIR) / "scenes";
 
-SceneObject primitive(PrimitiveType type, std::vector<float> params, glm::vec3 position, glm::vec3 rotation = {}, float scale = 1.0f) {
-    SceneObject o;
-    o.type = type;
-    o.params = std::move(params);
+SceneObject placed(SceneObject o, glm::vec3 position, glm::vec3 rotation, float scale) {
     o.position = position;
     o.rotationDegrees = rotation;
     o.scale = scale;
     return o;
+}
+
+SceneObject primitive(PrimitiveType type, std::vector<float> params, glm::vec3 position, glm::vec3 rotation = {}, float scale = 1.0f) {
+    SceneObject o;
+    o.type = type;
+    o.params = std::move(params);
+    return placed(std::move(o), position, rotation, scale);
 }
 
 SceneObject group(CsgOperator op, float blend, std::vector<SceneObject> children, glm::vec3 position = {}, glm::vec3 rotation = {},
@@ -43,10 +47,7 @@ SceneObject group(CsgOperator op, float blend, std::vector<SceneObject> children
     g.csgOperator = op;
     g.blend = blend;
     g.children = std::move(children);
-    g.position = position;
-    g.rotationDegrees = rotation;
-    g.scale = scale;
-    return g;
+    return placed(std::move(g), position, rotation, scale);
 }
 
 Scene sceneOf(std::vector<SceneObject> objects) {
