@@ -1,7 +1,9 @@
 // CSG groups: the one evaluator of a group's tree, shared by every path (the march, the tiled
 // path's list march, normals, colours and the scene probe). The host flattens each group into a
 // post-order program of GpuCsgNode records (app/accel/csg_program.cpp): no recursion here, a
-// stack of kCsgStackSize distances, which the host has checked the program fits.
+// stack of kCsgStackSize distances, which the host has checked the program fits. A group with a
+// pruning grid (app/accel/csg_pruning.h) runs, inside the grid, its point's cell's program: a list
+// of record indices that equals the whole program in that cell.
 #ifndef HART_CSG_EVAL_GLSL
 #define HART_CSG_EVAL_GLSL
 
@@ -9,6 +11,70 @@
 #include "sdf_primitives.glsl"
 
 layout(std430, set = 0, binding = kBindingCsgNodes) readonly buffer CsgNodeBuffer { GpuCsgNode csgNodes[]; };
+layout(std430, set = 0, binding = kBindingCsgCells) readonly buffer CsgCellBuffer { uint csgCells[]; };
+
+// The records a group runs at a point: [first, first + count) of csgNodes, or, indexed, the
+// record indices csgCells[first, first + count); its primitive evaluations and their cost.
+struct CsgProgram {
+    uint first;
+    uint count;
+    bool indexed;
+    uint evaluations;
+    uint work;
+    float emptyDistance; // indexed with no records: an empty cell, and this the group's distance bound at the point
+};
+
+// The program of the group whose GpuObject params0 is a, at q in its frame: its pruning grid's
+// cell's, or outside the grid (and for a group without one) the whole program, whose evaluations
+// and work are whole (GpuObject.info.w, .z). In an empty cell no surface lies within the cell's
+// bound of any of its points, so none lies within that bound plus the way to the cell's wall.
+CsgProgram csgProgramAt(vec4 a, vec3 q, uvec2 whole) {
+    CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0);
+    if (a.z <= 0.0) return program;
+    uint base = uint(a.z) - 1u;
+    vec3 origin, perUnit, cell;
+    uint entry;
+    for (uint level = 0u; level < 2u; ++level) {
+        origin = uintBitsToFloat(uvec3(csgCells[base], csgCells[base + 1u], csgCells[base + 2u]));
+        perUnit = uintBitsToFloat(uvec3(csgCells[base + 3u], csgCells[base + 4u], csgCells[base + 5u]));
+        uvec3 dims = uvec3(csgCells[base + 6u], csgCells[base + 7u], csgCells[base + 8u]);
+        cell = floor((q - origin) * perUnit);
+        if (level == 0u) {
+            // Written so that NaN falls outside too (and gets the whole program).
+            if (!(all(greaterThanEqual(cell, vec3(0.0))) && all(lessThan(cell, vec3(dims))))) {
+                if (!all(lessThan(abs(q), vec3(3.0e38)))) return program;
+                // Outside the grid: no surface lies nearer than the group's box, the grid's less its margin.
+                vec3 halfSize = 0.5 * vec3(dims) / perUnit;
+                float margin = uintBitsToFloat(csgCells[base + 9u]);
+                program = CsgProgram(0u, 0u, true, 0u, 0u, sdBox(q - (origin + halfSize), halfSize - margin));
+                return program;
+            }
+        } else {
+            cell = clamp(cell, vec3(0.0), vec3(dims - 1u)); // q is in the split cell, but for rounding
+        }
+        uvec3 c = uvec3(cell);
+        entry = base + kCsgGridHeaderWords + kCsgCellWords * (c.x + dims.x * (c.y + dims.y * c.z));
+        if (csgCells[entry + 1u] != kCsgSplitCell) break;
+        base = csgCells[entry];
+    }
+    program = CsgProgram(csgCells[entry], csgCells[entry + 1u], true, csgCells[entry + 2u], csgCells[entry + 3u], 0.0);
+    if (program.count == 0u) {
+        vec3 toLow = q - (origin + cell / perUnit), toHigh = origin + (cell + 1.0) / perUnit - q;
+        vec3 toWall = max(min(toLow, toHigh), vec3(0.0));
+        program.emptyDistance = uintBitsToFloat(program.first) + min(toWall.x, min(toWall.y, toWall.z));
+    }
+    return program;
+}
+
+// For a colour: the cell program, or the whole one in an empty cell (only a march that does not
+// stop at a surface gets there).
+CsgProgram csgColorProgramAt(vec4 a, vec3 q) {
+    CsgProgram program = csgProgramAt(a, q, uvec2(0u));
+    if (program.indexed && program.count == 0u) return CsgProgram(uint(a.x), uint(a.y), false, 0u, 0u, 0.0);
+    return program;
+}
+
+uint csgRecord(CsgProgram program, uint i) { return program.indexed ? csgCells[program.first + i] : program.first + i; }
 
 // max(k - |a - b|, 0)^2 / (4k): how far the quadratic smooth minimum lies below the hard one (at
 // most k / 4, where a = b); 0 for the hard operator, k = 0.
@@ -42,11 +108,13 @@ float csgLeafDistance(uint n, vec3 p) {
     return primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1) * csgNodes[n].color.w;
 }
 
-// The group's distance at p (in the group's frame): records [first, first + count).
-float csgDistance(uint first, uint count, vec3 p) {
+// The group's distance at p (in the group's frame).
+float csgDistance(CsgProgram program, vec3 p) {
+    if (program.indexed && program.count == 0u) return program.emptyDistance;
     float stack[kCsgStackSize];
     uint top = 0u;
-    for (uint n = first; n < first + count; ++n) {
+    for (uint i = 0u; i < program.count; ++i) {
+        uint n = csgRecord(program, i);
         uint op = csgNodes[n].info.x;
         if (op == kCsgLeaf) {
             stack[top++] = csgLeafDistance(n, p);
@@ -62,11 +130,12 @@ float csgDistance(uint first, uint count, vec3 p) {
 
 // The group's colour at p: each leaf's colour, blended at each operator by csgRightWeight. Run
 // once per hit pixel.
-vec3 csgColor(uint first, uint count, vec3 p) {
+vec3 csgColor(CsgProgram program, vec3 p) {
     float stack[kCsgStackSize];
     vec3 colors[kCsgStackSize];
     uint top = 0u;
-    for (uint n = first; n < first + count; ++n) {
+    for (uint i = 0u; i < program.count; ++i) {
+        uint n = csgRecord(program, i);
         uint op = csgNodes[n].info.x;
         if (op == kCsgLeaf) {
             stack[top] = csgLeafDistance(n, p);
@@ -88,10 +157,18 @@ vec3 csgColor(uint first, uint count, vec3 p) {
     return colors[0];
 }
 
-// An object's own distance in its frame: a primitive's SDF, or a group's program.
+// An object's own distance in its frame: a primitive's SDF, or a group's program at q.
 float objectSdf(uint type, vec3 q, vec4 a, vec4 b) {
-    if (type == kPrimCsg) return csgDistance(uint(a.x), uint(a.y), q);
+    if (type == kPrimCsg) return csgDistance(csgProgramAt(a, q, uvec2(0u)), q);
     return primitiveDistance(type, q, a, b);
+}
+
+// The primitive evaluations one objectSdf at q makes and their summed cost: whole (GpuObject
+// info.w and .z) but for a group inside its pruning grid, its cell program's.
+uvec2 objectEvaluationsAt(uint type, vec3 q, vec4 a, uvec2 whole) {
+    if (type != kPrimCsg) return whole;
+    CsgProgram program = csgProgramAt(a, q, whole);
+    return uvec2(program.evaluations, program.work);
 }
 
 #endif

@@ -35,7 +35,8 @@ HART_CONST(uint, kPrimMandelbulb, 12u);
 HART_CONST(uint, kPrimBevelBox, 13u);
 HART_CONST(uint, kPrimCount, 14u);
 // Not a primitive: a CSG group (GpuObject.info.x), whose distance is its post-order program of
-// GpuCsgNode records, params0.x = the first record, params0.y = how many (csg_eval.glsl).
+// GpuCsgNode records, params0.x = the first record, params0.y = how many, params0.z = its pruning
+// grid's first word plus one, or 0 (csg_eval.glsl).
 HART_CONST(uint, kPrimCsg, 15u);
 
 // The power-8 Mandelbulb set lies within this radius, 2^(1/7) (proof in app/primitive_extent.cpp).
@@ -94,6 +95,21 @@ HART_CONST(uint, kTileListTileSize, 8u);
 HART_CONST(uint, kTileListGroupWidth, 8u);
 HART_CONST(uint, kTileListGroupHeight, 4u);
 HART_CONST(uint, kBindingCsgNodes, 7u);  // every CSG group's program (GpuCsgNode), one array
+HART_CONST(uint, kBindingCsgCells, 8u);  // every CSG group's pruning grid, one array of words
+// A group's pruning grid (app/accel/csg_pruning.h) in the kBindingCsgCells words, from its first
+// (GpuObject.params0.z holds it plus one, as a float; 0: the group has none): the grid's origin
+// and its cells per unit along x, y, z as float bits, its cells along x, y, z, the margin by which
+// it exceeds the group's box on every side (float bits; 0 in a split cell's grid), then
+// kCsgCellWords per cell, x fastest: the first word of the cell's program (GpuCsgNode indices in
+// post-order, as a group's program), its length, the primitive evaluations it makes and their
+// summed cost (what GpuObject.info.w and .z say of the whole program). A cell of length 0 is
+// empty: its first word is a lower bound of the group's distance in it, as float bits. A cell of
+// length kCsgSplitCell is split: its first word is the first of a grid of kCsgSplit^3 cells over
+// it, laid out the same way (whose cells are not split again).
+HART_CONST(uint, kCsgGridHeaderWords, 10u);
+HART_CONST(uint, kCsgCellWords, 4u);
+HART_CONST(uint, kCsgSplit, 4u);
+HART_CONST(uint, kCsgSplitCell, 0xFFFFFFFFu);
 // Descriptor bindings of the distance probe (set 0).
 HART_CONST(uint, kBindingProbePoints, 0u);
 HART_CONST(uint, kBindingProbeDistances, 1u);

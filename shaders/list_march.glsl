@@ -87,10 +87,11 @@ void marchListedObject(ListedObject o, vec3 origin, vec3 direction, float hitEps
     m.firstEntry = min(m.firstEntry, t);
     while (t <= span.y && (m.found ? t < m.end : t <= m.end) && m.evaluations < maxSteps) {
         m.evaluations += 1u;
-        g_sdfEvals += o.evaluations;
-        g_sdfWork += o.cost;
         vec3 p = origin + t * direction;
         vec3 q = boundsToObjectSpace(o.bounds, p);
+        uvec2 e = objectEvaluationsAt(o.type, q, o.params0, uvec2(o.evaluations, o.cost));
+        g_sdfEvals += e.x;
+        g_sdfWork += e.y;
         float d = objectSdf(o.type, q, o.params0, o.params1) * o.bounds.scale;
         // As the union march: a distance below the epsilon (-inf too) is a hit, else NaN or +inf ends the ray.
         bool nonFinite = !(d < hitEpsilon) && (isnan(d) || isinf(d));

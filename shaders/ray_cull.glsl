@@ -230,7 +230,7 @@ MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float max
             if (!candidateLive(j)) continue;
             if (g_cullClear[j] <= t) {
                 uint object = g_cullObject[j];
-                countObjectEvaluation(object);
+                countObjectEvaluation(object, toObjectSpace(object, p));
                 float d = exactObjectDistance(object, p);
                 if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, object);
                 if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);

@@ -27,15 +27,20 @@ float exactObjectDistance(uint i, vec3 p) {
     return objectSdf(objects[i].info.x, toObjectSpace(i, p), objects[i].params0, objects[i].params1) * objects[i].color.w;
 }
 
-// Counts one evaluation of object i's SDF: info.w primitive evaluations (a group's leaves) and its cost.
-void countObjectEvaluation(uint i) {
-    g_sdfEvals += objects[i].info.w;
-    g_sdfWork += objects[i].info.z;
+// Counts one evaluation of object i's SDF at q (object space): its primitive evaluations (a
+// group's leaves, its cell program's inside its pruning grid) and their cost.
+void countObjectEvaluation(uint i, vec3 q) {
+    uvec2 e = objectEvaluationsAt(objects[i].info.x, q, objects[i].params0, objects[i].info.wz);
+    g_sdfEvals += e.x;
+    g_sdfWork += e.y;
 }
 
 // The object's colour at p: its own, or for a group the blend of its leaves' there.
 vec3 objectColor(uint i, vec3 p) {
-    if (objects[i].info.x == kPrimCsg) return csgColor(uint(objects[i].params0.x), uint(objects[i].params0.y), toObjectSpace(i, p));
+    if (objects[i].info.x == kPrimCsg) {
+        vec3 q = toObjectSpace(i, p);
+        return csgColor(csgColorProgramAt(objects[i].params0, q), q);
+    }
     return objects[i].color.rgb;
 }
 
@@ -51,7 +56,7 @@ float objectDistance(uint i, vec3 p, float boundThreshold) {
         float b = boundDistance(i, kind, q) * scale;
         if (b >= boundThreshold) return b;
     }
-    countObjectEvaluation(i);
+    countObjectEvaluation(i, q);
     return objectSdf(objects[i].info.x, q, objects[i].params0, objects[i].params1) * scale;
 }
 

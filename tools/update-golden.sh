@@ -27,6 +27,6 @@ for case in csg:good/csg.json:front csg:good/csg.json:close lp_test:lp/test.json
   IFS=: read -r stem file camera <<< "$case"
   out="$golden_dir/csg/${stem}_${camera}.png"
   "$hart" render "$tests_dir/scenes/$file" --camera "$camera" --width "$size" --height "$size" \
-    --accel paper --bounds none --shading lit --warmup 0 --out "$out"
+    --accel paper --bounds none --csg-pruning none --shading lit --warmup 0 --out "$out"
   echo "updated $out"
 done

@@ -26,37 +26,55 @@ Frame childFrame(const Frame& group, const SceneObject& child) {
 
 class ProgramWriter {
 public:
-    explicit ProgramWriter(std::vector<gpu::GpuCsgNode>& nodes) : nodes_(nodes) {}
+    ProgramWriter(std::vector<gpu::GpuCsgNode>& nodes, CsgTree* tree) : nodes_(nodes), tree_(tree) {}
 
-    void write(const SceneObject& object, const Frame& frame, CsgProgramRange& range) {
+    // treeNode: the object's node in tree_, when there is one.
+    void write(const SceneObject& object, const Frame& frame, CsgProgramRange& range, std::uint32_t treeNode) {
+        if (tree_) tree_->nodes[treeNode].object = &object;
         if (!object.isGroup()) {
-            writeLeaf(object, frame, range);
+            writeLeaf(object, frame, range, treeNode);
             return;
         }
         const auto& c = object.children;
+        std::uint32_t firstChildNode = 0;
+        if (tree_) {
+            firstChildNode = static_cast<std::uint32_t>(tree_->nodes.size());
+            tree_->nodes.resize(tree_->nodes.size() + c.size());
+            CsgTreeNode& node = tree_->nodes[treeNode];
+            node.firstChild = firstChildNode;
+            node.childCount = static_cast<std::uint32_t>(c.size());
+            node.blend = object.blend * frame.scale;
+        }
         // The first two in the order that needs the smaller stack (csgStackNeed's rule).
         const bool swapFirst = c.size() >= 2 && csgStackNeed(c[1]) > csgStackNeed(c[0]);
         const std::size_t firstChild = swapFirst ? 1 : 0;
-        write(c[firstChild], childFrame(frame, c[firstChild]), range);
+        const auto writeChild = [&](std::size_t i) {
+            write(c[i], childFrame(frame, c[i]), range, firstChildNode + static_cast<std::uint32_t>(i));
+        };
+        writeChild(firstChild);
         for (std::size_t i = 1; i < c.size(); ++i) {
-            const std::size_t next = i == 1 ? 1 - firstChild : i;
-            write(c[next], childFrame(frame, c[next]), range);
-            gpu::GpuCsgNode op{};
-            op.params0 = glm::vec4(object.blend * frame.scale, 0.0f, 0.0f, 0.0f);
-            op.info = glm::uvec4(static_cast<std::uint32_t>(object.csgOperator), 0u, 0u, i == 1 && swapFirst ? 1u : 0u);
-            push(op, range);
+            writeChild(i == 1 ? 1 - firstChild : i);
+            push(csgOperatorRecord(object.csgOperator, object.blend * frame.scale, i == 1 && swapFirst), range);
         }
     }
 
 private:
     std::vector<gpu::GpuCsgNode>& nodes_;
+    CsgTree* tree_;
 
     void push(const gpu::GpuCsgNode& node, CsgProgramRange& range) {
         nodes_.push_back(node);
         ++range.count;
     }
 
-    void writeLeaf(const SceneObject& leaf, const Frame& frame, CsgProgramRange& range) {
+    void writeLeaf(const SceneObject& leaf, const Frame& frame, CsgProgramRange& range, std::uint32_t treeNode) {
+        if (tree_) {
+            CsgTreeNode& node = tree_->nodes[treeNode];
+            node.record = static_cast<std::uint32_t>(nodes_.size());
+            node.toLeaf = frame.linear;
+            node.offset = frame.offset;
+            node.scale = frame.scale;
+        }
         gpu::GpuCsgNode node{};
         const std::array<glm::vec4, 3> rows = affineRowsOf(frame.linear, frame.offset);
         node.toLeaf0 = rows[0];
@@ -76,12 +94,20 @@ private:
 
 } // namespace
 
-CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuCsgNode>& nodes) {
+gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap) {
+    gpu::GpuCsgNode record{};
+    record.params0 = glm::vec4(blend, 0.0f, 0.0f, 0.0f);
+    record.info = glm::uvec4(static_cast<std::uint32_t>(op), 0u, 0u, swap ? 1u : 0u);
+    return record;
+}
+
+CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuCsgNode>& nodes, CsgTree* tree) {
     if (!group.isGroup() || group.children.empty()) throw std::invalid_argument("appendCsgProgram: a group with children expected");
     if (csgStackNeed(group) > gpu::kCsgStackSize) throw std::invalid_argument("appendCsgProgram: the group needs more than kCsgStackSize");
     CsgProgramRange range;
     range.first = static_cast<std::uint32_t>(nodes.size());
-    ProgramWriter(nodes).write(group, Frame{}, range);
+    if (tree) tree->nodes.assign(1, CsgTreeNode{});
+    ProgramWriter(nodes, tree).write(group, Frame{}, range, 0);
     return range;
 }
 

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "scene/scene.h"
 #include "shaders/gpu_types.h"
 
@@ -17,8 +19,30 @@ struct CsgProgramRange {
     std::uint32_t cost = 0;       // the leaves' evaluation costs summed, as GpuObject.info.z
 };
 
-// Appends the group's program to nodes, in the group's frame. The evaluation order is the one
-// csgStackNeed (scene/csg.h) counts, so the reader's check of kCsgStackSize holds here.
-CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuCsgNode>& nodes);
+// The group's tree as its program was written, for pruning (accel/csg_pruning.h): nodes[0] is
+// the group, each group's children lie together in the scene's order, and everything is in the
+// group's frame and units.
+struct CsgTreeNode {
+    const SceneObject* object = nullptr;
+    std::uint32_t firstChild = 0; // a group's children: nodes [firstChild, firstChild + childCount)
+    std::uint32_t childCount = 0; // 0 for a leaf
+    float blend = 0.0f;           // a group's k, in the group's units (as its operator records)
+    std::uint32_t record = 0;     // a leaf's record in the node array
+    glm::mat3 toLeaf{1.0f};       // a leaf's frame: p_leaf = toLeaf p + offset
+    glm::vec3 offset{0.0f};
+    float scale = 1.0f;           // a leaf's distances times scale are the group's
+};
+struct CsgTree {
+    std::vector<CsgTreeNode> nodes;
+};
+
+// Appends the group's program to nodes, in the group's frame, and fills tree when given. The
+// evaluation order is the one csgStackNeed (scene/csg.h) counts, so the reader's check of
+// kCsgStackSize holds here.
+CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuCsgNode>& nodes, CsgTree* tree = nullptr);
+
+// An operator record: combines the two distances on top of the stack with blend k (in the
+// group's units), the right one first when swap.
+gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap);
 
 } // namespace hart

@@ -1,7 +1,10 @@
 #include "accel/scene_gpu.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "accel/csg_program.h"
 #include "scene/object_transform.h"
@@ -30,7 +33,24 @@ std::uint32_t primitiveEvaluationCost(PrimitiveType type) {
     return static_cast<std::uint32_t>(std::lround(primitiveInfo(type).evaluationCost * gpu::kEvaluationCostScale));
 }
 
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, std::vector<gpu::GpuCsgNode>& csgNodes) {
+namespace {
+
+// The grids of several groups as one: their cells, programs and words summed, leaves averaged over every cell.
+void addPruningStats(CsgPruningStats& total, const CsgPruningStats& grid) {
+    const double withPrograms = static_cast<double>(total.cells - total.emptyCells), more = grid.cells - grid.emptyCells;
+    total.meanLeaves = withPrograms + more > 0 ? (total.meanLeaves * withPrograms + grid.meanLeaves * more) / (withPrograms + more) : 0.0;
+    total.cells += grid.cells;
+    total.programs += grid.programs;
+    total.emptyCells += grid.emptyCells;
+    total.splitCells += grid.splitCells;
+    total.words += grid.words;
+    total.maxLeaves = std::max(total.maxLeaves, grid.maxLeaves);
+    total.fullLeaves = std::max(total.fullLeaves, grid.fullLeaves);
+}
+
+} // namespace
+
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, float hitEpsilon, PackedScene& out) {
     // world -> object: p_obj = R^T (p - t) / s
     const glm::mat3 toObject = glm::transpose(objectRotation(object.rotationDegrees)) / object.scale;
     const glm::vec3 offset = -(toObject * object.position);
@@ -41,9 +61,20 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, s
     g.worldToObject2 = rows[2];
     std::uint32_t evaluationCost = 0, evaluations = 1;
     if (object.isGroup()) {
-        const CsgProgramRange program = appendCsgProgram(object, csgNodes);
-        // Record indices as floats: exact, as the scene's records number far fewer than 2^24.
-        g.params0 = glm::vec4(static_cast<float>(program.first), static_cast<float>(program.count), 0.0f, 0.0f);
+        CsgTree tree;
+        const CsgProgramRange program = appendCsgProgram(object, out.csgNodes, pruning == CsgPruning::Grid ? &tree : nullptr);
+        float grid = 0.0f; // its first word plus one; 0: none
+        if (pruning == CsgPruning::Grid) {
+            const auto start = std::chrono::steady_clock::now();
+            CsgPruningStats stats;
+            const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object), csgPruningMargin(object),
+                                                            {.emptyAbove = 2.0f * hitEpsilon / object.scale}, out.csgNodes, out.csgCells, &stats);
+            out.csgPruningMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            addPruningStats(out.csgPruning, stats);
+            grid = static_cast<float>(base + 1u);
+        }
+        // Record and word indices as floats: exact below 2^24, which packObjects checks.
+        g.params0 = glm::vec4(static_cast<float>(program.first), static_cast<float>(program.count), grid, 0.0f);
         evaluationCost = program.cost;
         evaluations = program.leaves;
     } else {
@@ -61,11 +92,16 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, s
     return g;
 }
 
-PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds) {
+PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds, CsgPruning pruning) {
     if (bounds.size() != scene.objects.size()) throw std::invalid_argument("packObjects: one bound per object expected");
     PackedScene out;
     out.objects.reserve(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], out.csgNodes));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], pruning, scene.march.hitEpsilon, out));
+    constexpr std::size_t kExactFloatIndices = std::size_t(1) << 24;
+    if (out.csgNodes.size() >= kExactFloatIndices || out.csgCells.size() >= kExactFloatIndices) {
+        throw std::runtime_error("the scene's CSG groups need " + std::to_string(out.csgNodes.size()) + " program records and " +
+                                 std::to_string(out.csgCells.size()) + " pruning words; at most 2^24 - 1 of each are addressed");
+    }
     return out;
 }
 

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "shaders/gpu_types.h"
+#include "accel/csg_pruning.h"
 #include "accel/object_bounds.h"
+#include "options/option_values.h"
 #include "scene/scene.h"
 
 namespace hart {
@@ -26,16 +28,21 @@ PackedParams packPrimitiveParams(PrimitiveType type, std::span<const float> para
 // One evaluation of the primitive's SDF in 1/kEvaluationCostScale march steps (GpuObject.info.z).
 std::uint32_t primitiveEvaluationCost(PrimitiveType type);
 
-// The scene's objects and every CSG group's program, as the shaders bind them.
+// The scene's objects, every CSG group's program and, with pruning, every group's pruning grid,
+// as the shaders bind them.
 struct PackedScene {
     std::vector<gpu::GpuObject> objects;
     std::vector<gpu::GpuCsgNode> csgNodes; // empty when the scene has no group
+    std::vector<std::uint32_t> csgCells;   // the grids' words (kBindingCsgCells); empty without any
+    CsgPruningStats csgPruning;            // the grids' cells, programs and words summed; leaves over every group's cells
+    double csgPruningMs = 0.0;             // building the grids, on the host
 };
 
 // bound: the object's early-out bound in object space; used when object.bound is not None. A
-// group's program is appended to csgNodes.
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, std::vector<gpu::GpuCsgNode>& csgNodes);
+// group's program is appended to out.csgNodes, and with pruning its grid to out.csgCells, its
+// empty cells those above twice the hit epsilon (in world units).
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, float hitEpsilon, PackedScene& out);
 // bounds: one per object, as computeObjectBounds returns them.
-PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds);
+PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds, CsgPruning pruning);
 
 } // namespace hart

@@ -1,5 +1,5 @@
 # hart_cli: the hart command's subcommands (render, bench), a library so the tests call them too.
-add_library(hart_cli STATIC bench_command.cpp bench_compare.cpp bench_plan.cpp bench_plots.cpp bench_progress.cpp bench_resume.cpp
+add_library(hart_cli STATIC bench_command.cpp bench_compare.cpp bench_plan.cpp bench_plots.cpp bench_progress.cpp bench_resume.cpp csg_pruning_json.cpp
                             render_command.cpp render_shots.cpp)
 target_link_libraries(hart_cli PUBLIC hart_render hart_measure hart_scenegen CLI11::CLI11 PRIVATE hart_warnings Threads::Threads)
 # hart bench runs tools/bench_report.py for its plots: the one of the checkout hart is built from.

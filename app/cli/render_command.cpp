@@ -21,6 +21,7 @@
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "render/scene_setup.h"
+#include "cli/csg_pruning_json.h"
 #include "cli/render_shots.h"
 
 namespace hart {
@@ -169,7 +170,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
 
     // --bounds auto is calibrated for the first shot's view.
     const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = &shots.front().camera, .width = width, .height = height});
-    Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
+    Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning);
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(shots.front().camera, width, height, timed);
@@ -189,6 +190,8 @@ int runRenderCommand(const RenderCommandOptions& o) {
         if (!o.stats.empty()) {
             const FrameResult counted = renderer.render(shot.camera, width, height, {.shading = shading, .recordCost = true, .traversal = prepared.traversal, .path = path});
             nlohmann::json stats = frameStatsJson(o, scene, prepared, acceleration, path, gpu.info, shot.camera, counted, frame, width, height);
+            stats["csg_pruning"] = optionName(prepared.csgPruning);
+            stats["csg_grid"] = csgGridJson(renderer);
             if (sequence) {
                 stats["image"] = shot.image.string();
                 sequenceStats["frames"].push_back(std::move(stats));

@@ -40,7 +40,7 @@ void onCloseSignal(int) { closeSignalled = 1; }
 struct LiveScene {
     LiveScene(PreparedScene scene, const GpuContext& gpu)
         : prepared(std::move(scene)), fileMarch(prepared.scene.march),
-          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr) {}
+          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning) {}
     LiveScene(const LiveScene&) = delete;
     LiveScene& operator=(const LiveScene&) = delete;
 

@@ -38,6 +38,7 @@ struct AccelerationOptions {
     // ray culling, prepareScene leaves it out where the whole scene fits one leaf, since a BVH of
     // one leaf adds a node test to every ray and culls nothing culling without one does not.
     bool bvhByPreset = false;
+    CsgPruning csgPruning = CsgPruning::Grid;
 };
 
 } // namespace hart

@@ -102,6 +102,18 @@ struct OptionTable<TracePath> {
     }};
 };
 
+// How a CSG group's tree is evaluated (--csg-pruning): the whole tree at every point, or the
+// program its pruning grid gives the point's cell (accel/csg_pruning.h), which equals it there.
+enum class CsgPruning : std::uint32_t { None, Grid };
+
+template <>
+struct OptionTable<CsgPruning> {
+    static constexpr std::array<OptionValue<CsgPruning>, 2> values{{
+        {CsgPruning::None, "none", "every group's whole tree at every point"},
+        {CsgPruning::Grid, "grid", "per cell of a grid over each group, only the primitives that can decide its distance there"},
+    }};
+};
+
 // The trace shader's colour (--shading); the shaders' kShading.
 enum class Shading : std::uint32_t { Paper = gpu::kShadingPaper, Lit = gpu::kShadingLit, Steps = gpu::kShadingSteps };
 

@@ -35,6 +35,8 @@ void addAccelerationFlags(CLI::App& app, AccelerationFlags& f) {
         ->check(oneOfFlag(offeredNames<Traversal>()));
     app.add_option("--bvh-build", f.bvhBuild, offeredHelp<BvhBuildMethod>() + " (default: binned)")->check(oneOfFlag(offeredNames<BvhBuildMethod>()));
     app.add_option("--bvh-leaf-size", f.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
+    app.add_option("--csg-pruning", f.csgPruning, offeredHelp<CsgPruning>())
+        ->check(oneOfFlag(offeredNames<CsgPruning>()))->capture_default_str();
     app.add_option("--path", f.path,
                    "Trace pipeline: auto (tiled for --bvh-traversal ray with 4 or more objects; else fragment), " +
                        offeredHelp<TracePath>())
@@ -49,6 +51,7 @@ AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
     a.traversal = parseOption<Traversal>(flags.bvhTraversal.empty() ? presetTraversal(preset) : flags.bvhTraversal, "--bvh-traversal");
     a.bvhBuild = flags.bvhBuild.empty() ? BvhBuildMethod::BinnedSah : parseOption<BvhBuildMethod>(flags.bvhBuild, "--bvh-build");
     a.bvhLeafSize = flags.bvhLeafSize;
+    a.csgPruning = parseOption<CsgPruning>(flags.csgPruning, "--csg-pruning");
     // A build flag without a BVH would be accepted and do nothing.
     if (a.bvh == BvhKind::None && !flags.bvhBuild.empty()) {
         throw UsageError("--bvh-build " + flags.bvhBuild + ": builds a BVH, and there is none (--bvh none" +

@@ -1,5 +1,5 @@
 // The flags hart render and hart-demo share, defined once: the acceleration (bounds, estimator,
-// threshold, BVH, traversal, build, leaf size, trace path) and the camera and device choice.
+// threshold, BVH, traversal, build, leaf size, trace path, CSG pruning) and the camera and device choice.
 // Values and help come from option_values.h; every flag refuses what it cannot use.
 #pragma once
 
@@ -23,6 +23,7 @@ struct AccelerationFlags {
     std::string bvhBuild;             // empty: binned
     unsigned bvhLeafSize = 0;         // --bvh-leaf-size; 0: the build method's default
     std::string path = "auto";        // --path: a TracePath or auto (render/trace_pipeline.h chooses)
+    std::string csgPruning = "grid";  // --csg-pruning: a CsgPruning
 };
 
 void addAccelerationFlags(CLI::App& app, AccelerationFlags& flags);

@@ -12,14 +12,14 @@
 
 namespace hart {
 Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
-                   std::uint64_t tileListBudgetBytes)
+                   std::uint64_t tileListBudgetBytes, CsgPruning pruning)
     : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext),
-      tileListBudget(std::min<std::uint64_t>(tileListBudgetBytes, gpuContext.info.maxStorageBufferRange)) {
-    buffers = createSceneBuffers(gpu, scene, bounds, bvh);
+      tileListBudget(std::min<std::uint64_t>(tileListBudgetBytes, gpuContext.info.maxStorageBufferRange)), csgPruning(pruning) {
+    buffers = createSceneBuffers(gpu, scene, bounds, bvh, csgPruning);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
     emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 
-    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 10},
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 12},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
@@ -42,6 +42,7 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
     const vk::DescriptorBufferInfo costInfo{.buffer = *costBuffer.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo nodeInfo{.buffer = *buffers.bvhNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const vk::DescriptorBufferInfo cellInfo{.buffer = *buffers.csgCells.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const std::array writes{
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingBvhNodes, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &nodeInfo},
@@ -51,6 +52,8 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &costInfo},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingCsgNodes, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &csgInfo},
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingCsgCells, .descriptorCount = 1,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &cellInfo},
     };
     gpu.device.updateDescriptorSets(writes, {});
     writeTileListDescriptor(set);

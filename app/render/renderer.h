@@ -38,8 +38,9 @@ public:
     // The scene must outlive the renderer: its march settings and background are read at every
     // render(), so changing them needs no new renderer. The tiled path's list buffer is kept within
     // tileListBudgetBytes (and maxStorageBufferRange) by tracing in bands of rows (tile_bands.h).
+    // csgPruning: whether CSG groups get their pruning grids (accel/csg_pruning.h).
     Renderer(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh = nullptr,
-             std::uint64_t tileListBudgetBytes = kTileListBudgetBytes);
+             std::uint64_t tileListBudgetBytes = kTileListBudgetBytes, CsgPruning csgPruning = CsgPruning::Grid);
 
     // Creates the targets and buffers for frames of this size (render() does it too), so that a size
     // beyond a device limit is refused before any frame is drawn. Throws std::runtime_error naming
@@ -48,7 +49,11 @@ public:
 
     // Re-reads the scene's objects (bound kinds, colours, ...; same count, same BVH) into the
     // object buffer, keeping the pipelines: `--bounds auto` renders each candidate this way.
-    void updateObjects(std::span<const ObjectBound> bounds, const FlatBvh* bvh) { updateObjectBuffer(buffers, scene, bounds, bvh); }
+    void updateObjects(std::span<const ObjectBound> bounds, const FlatBvh* bvh) { updateObjectBuffer(buffers, scene, bounds, bvh, csgPruning); }
+
+    // The scene's CSG pruning grids as uploaded, and the host time they took.
+    const CsgPruningStats& csgPruningStats() const { return buffers.csgPruning; }
+    double csgPruningMs() const { return buffers.csgPruningMs; }
 
     // readImage = false skips copying the image to the host (timed benchmark frames).
     FrameResult render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
@@ -78,6 +83,7 @@ private:
     SceneBuffers buffers;
     GpuBuffer unusedCosts;                 // bound where the variant writes no costs
     std::uint64_t tileListBudget;
+    CsgPruning csgPruning;
     TileBands tileBands;                   // the bands tileLists was made for; count 0: none made
     GpuBuffer tileLists;                   // one band's lists
     GpuBuffer emptyTileLists;              // one list, bound until tileLists is made (and while it is remade)

@@ -14,8 +14,8 @@ namespace {
 
 // The objects as the shaders see them: packed, in BVH leaf order when there is a BVH (the
 // groups' programs are indexed by record, whatever the objects' order).
-PackedScene packedInBufferOrder(const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
-    PackedScene packed = packObjects(scene, bounds);
+PackedScene packedInBufferOrder(const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh, CsgPruning csgPruning) {
+    PackedScene packed = packObjects(scene, bounds, csgPruning);
     if (!bvh) return packed;
     if (bvh->objectOrder.size() != packed.objects.size()) throw std::invalid_argument("scene buffers: the BVH does not cover the scene");
     std::vector<gpu::GpuObject> ordered;
@@ -27,13 +27,14 @@ PackedScene packedInBufferOrder(const Scene& scene, std::span<const ObjectBound>
 
 } // namespace
 
-SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
+SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
+                                CsgPruning csgPruning) {
     SceneBuffers b;
     if (bvh && bvh->depth > gpu::kBvhMaxDepth) {
         throw std::runtime_error("the BVH is " + std::to_string(bvh->depth) + " levels deep; the traversal stack holds " +
                                  std::to_string(gpu::kBvhMaxDepth) + " levels");
     }
-    PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh);
+    PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, csgPruning);
     const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
     if (bvh) {
         b.hasBvh = true;
@@ -50,11 +51,18 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     const std::vector<gpu::GpuCsgNode>& csg = scenePacked.csgNodes;
     checkStorageBufferRange(gpu, csg.size() * sizeof(gpu::GpuCsgNode), "the CSG program buffer (" + std::to_string(csg.size()) + " records)");
     b.csgNodes = createHostBufferWith<gpu::GpuCsgNode>(gpu, csg, vk::BufferUsageFlagBits::eStorageBuffer, "the CSG program buffer");
+    if (scenePacked.csgCells.empty()) scenePacked.csgCells.resize(1);
+    const std::vector<std::uint32_t>& cells = scenePacked.csgCells;
+    checkStorageBufferRange(gpu, cells.size() * sizeof(std::uint32_t), "the CSG pruning buffer (" + std::to_string(cells.size()) + " words)");
+    b.csgCells = createHostBufferWith<std::uint32_t>(gpu, cells, vk::BufferUsageFlagBits::eStorageBuffer, "the CSG pruning buffer");
+    b.csgPruning = scenePacked.csgPruning;
+    b.csgPruningMs = scenePacked.csgPruningMs;
     return b;
 }
 
-void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
-    const std::vector<gpu::GpuObject> packed = packedInBufferOrder(scene, bounds, bvh).objects;
+void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
+                        CsgPruning csgPruning) {
+    const std::vector<gpu::GpuObject> packed = packedInBufferOrder(scene, bounds, bvh, csgPruning).objects;
     if (packed.size() != buffers.objectCount) throw std::invalid_argument("updateObjectBuffer: the object count changed");
     std::memcpy(buffers.objects.mapped, packed.data(), packed.size() * sizeof(gpu::GpuObject));
 }

@@ -6,6 +6,7 @@
 
 #include "accel/bvh_builder.h"
 #include "gpu/gpu_buffer.h"
+#include "accel/csg_pruning.h"
 #include "accel/object_bounds.h"
 #include "scene/scene.h"
 
@@ -15,6 +16,9 @@ struct SceneBuffers {
     GpuBuffer objects;
     GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
     GpuBuffer csgNodes;      // every group's program; one unused record when there is no group
+    GpuBuffer csgCells;      // every group's pruning grid (accel/csg_pruning.h); one unused word without any
+    CsgPruningStats csgPruning; // the grids' sizes
+    double csgPruningMs = 0.0;  // building them, on the host
     bool hasBvh = false;
     BvhKind bvh = BvhKind::None; // the BVH's node bounds; None without one
     std::uint32_t objectCount = 0;
@@ -22,10 +26,12 @@ struct SceneBuffers {
 
 // Throws std::runtime_error naming the limit when a buffer exceeds maxStorageBufferRange or the
 // BVH is deeper than the traversal stack.
-SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
+SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
+                                CsgPruning csgPruning);
 
 // Rewrites the object buffer in place from the scene's current objects (same count, same BVH, same groups):
 // for `--bounds auto`, which tries bound kinds without rebuilding anything. No frame may be in flight.
-void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
+void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
+                        CsgPruning csgPruning);
 
 } // namespace hart

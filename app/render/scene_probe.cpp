@@ -23,9 +23,9 @@ vk::WriteDescriptorSet storageWrite(const vk::raii::DescriptorSet& set, std::uin
 
 SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepared)
     : gpu(gpuContext), boundThreshold(prepared.scene.march.boundThreshold),
-      buffers(createSceneBuffers(gpuContext, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr)) {
+      buffers(createSceneBuffers(gpuContext, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, prepared.csgPruning)) {
     const std::array bindings{storageBinding(gpu::kBindingObjects), storageBinding(gpu::kBindingBvhNodes),
-                              storageBinding(gpu::kBindingCsgNodes), storageBinding(gpu::kBindingScenePoints),
+                              storageBinding(gpu::kBindingCsgNodes), storageBinding(gpu::kBindingCsgCells), storageBinding(gpu::kBindingScenePoints),
                               storageBinding(gpu::kBindingSceneDistances)};
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
         .bindingCount = static_cast<std::uint32_t>(bindings.size()), .pBindings = bindings.data()});
@@ -33,7 +33,7 @@ SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepar
     const vk::DescriptorSetLayout layouts[] = {*setLayout};
     pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
         .setLayoutCount = 1, .pSetLayouts = layouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
-    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 5};
+    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 6};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize});
     vk::raii::DescriptorSets sets(gpu.device, vk::DescriptorSetAllocateInfo{
@@ -69,10 +69,12 @@ std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Trave
         const vk::DescriptorBufferInfo objectInfo{.buffer = *buffers.objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo nodeInfo{.buffer = *buffers.bvhNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+        const vk::DescriptorBufferInfo cellInfo{.buffer = *buffers.csgCells.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo pointInfo{.buffer = *points.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo resultInfo{.buffer = *results.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const std::array writes{storageWrite(set, gpu::kBindingObjects, objectInfo), storageWrite(set, gpu::kBindingBvhNodes, nodeInfo),
-                                storageWrite(set, gpu::kBindingCsgNodes, csgInfo), storageWrite(set, gpu::kBindingScenePoints, pointInfo),
+                                storageWrite(set, gpu::kBindingCsgNodes, csgInfo), storageWrite(set, gpu::kBindingCsgCells, cellInfo),
+                                storageWrite(set, gpu::kBindingScenePoints, pointInfo),
                                 storageWrite(set, gpu::kBindingSceneDistances, resultInfo)};
         gpu.device.updateDescriptorSets(writes, {});
     }

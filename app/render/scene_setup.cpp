@@ -13,6 +13,7 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
     }
     if (options.boundThreshold) scene.march.boundThreshold = *options.boundThreshold;
     if (options.relaxation) scene.march.relaxation = *options.relaxation;
+    prepared.csgPruning = options.csgPruning;
 
     const bool culled = options.traversal == Traversal::Ray;
     const std::uint32_t leafSize = options.bvhLeafSize ? options.bvhLeafSize : BvhBuildOptions{}.maxLeafSize;

@@ -20,6 +20,7 @@ struct PreparedScene {
     Scene scene;                      // with the overrides applied
     std::vector<ObjectBound> bounds;  // one per object, object space
     std::optional<FlatBvh> bvh;
+    CsgPruning csgPruning = CsgPruning::Grid; // how CSG groups are evaluated (accel/csg_pruning.h)
     bool bvhLeftOut = false;          // --accel auto's BVH not built: the scene fits one leaf (AccelerationOptions::bvhByPreset)
     Traversal traversal = Traversal::Linear;
     double boundsMs = 0.0;            // estimating the bounds (analytic ones take microseconds)

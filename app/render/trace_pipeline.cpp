@@ -29,6 +29,8 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
                                        .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingCsgNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = kTraceStages},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingCsgCells, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTraceImage, .descriptorType = vk::DescriptorType::eStorageImage,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingTileLists, .descriptorType = vk::DescriptorType::eStorageBuffer,

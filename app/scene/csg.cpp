@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <vector>
 
 namespace hart {
 namespace {
@@ -63,16 +64,22 @@ double objectEvaluationCost(const SceneObject& object) {
 
 std::string_view objectTypeName(PrimitiveType type) { return type == PrimitiveType::Csg ? "group" : primitiveInfo(type).name; }
 
+std::size_t csgFoldStackNeed(std::span<const std::size_t> c) {
+    if (c.empty()) return 1;
+    std::size_t need = c[0];
+    if (c.size() >= 2) need = std::min(std::max(c[0], 1 + c[1]), std::max(c[1], 1 + c[0]));
+    for (std::size_t i = 2; i < c.size(); ++i) need = std::max(need, 1 + c[i]);
+    return need;
+}
+
+bool csgSwapsFirstTwo(std::span<const std::size_t> childNeeds) { return childNeeds.size() >= 2 && childNeeds[1] > childNeeds[0]; }
+
 std::size_t csgStackNeed(const SceneObject& object) {
     if (!object.isGroup() || object.children.empty()) return 1;
-    const auto& c = object.children;
-    std::size_t need = csgStackNeed(c[0]);
-    if (c.size() >= 2) {
-        const std::size_t first = need, second = csgStackNeed(c[1]);
-        need = std::min(std::max(first, 1 + second), std::max(second, 1 + first));
-    }
-    for (std::size_t i = 2; i < c.size(); ++i) need = std::max(need, 1 + csgStackNeed(c[i]));
-    return need;
+    std::vector<std::size_t> needs;
+    needs.reserve(object.children.size());
+    for (const SceneObject& child : object.children) needs.push_back(csgStackNeed(child));
+    return csgFoldStackNeed(needs);
 }
 
 Aabb csgGroupAabb(const SceneObject& group, float grow) {

@@ -38,6 +38,13 @@ std::string_view objectTypeName(PrimitiveType type);
 // first two in whichever order needs less, max(min-order need of c0 and c1, 1 + need(c_i), i >= 2).
 std::size_t csgStackNeed(const SceneObject& object);
 
+// The same rule over a fold's children given their own needs, in the children's order (a
+// pruned tree's, accel/csg_pruning.cpp, as well as the scene's).
+std::size_t csgFoldStackNeed(std::span<const std::size_t> childNeeds);
+
+// Whether the first two children are evaluated second-first: where that needs the smaller stack.
+bool csgSwapsFirstTwo(std::span<const std::size_t> childNeeds);
+
 // How far a smooth union of `children` folded left can lie below the smallest of them: k/4 for
 // two (the quadratic smooth minimum lowers the hard one by at most that, where a = b), and for
 // more min(k, (n - 1) k / 4): with x = min - fold, a fold adds at most k/4 to x, and leaves it

@@ -136,6 +136,21 @@ float primitiveBoundingRadius(PrimitiveType type, std::span<const float> params)
     throw std::invalid_argument("unknown primitive type " + std::to_string(static_cast<std::uint32_t>(type)));
 }
 
+std::optional<float> primitiveInnerRadius(PrimitiveType type, std::span<const float> params) {
+    requireParamCount(type, params);
+    switch (type) {
+    case PrimitiveType::Sphere: return params[0];
+    case PrimitiveType::Box:
+    case PrimitiveType::BevelBox: return std::min({params[0], params[1], params[2]});
+    case PrimitiveType::RoundBox: { // an edge radius above a half extent is no longer a rounded box
+        const float smallest = std::min({params[0], params[1], params[2]});
+        if (params[3] <= smallest) return smallest;
+        return std::nullopt;
+    }
+    default: return std::nullopt;
+    }
+}
+
 Aabb objectLocalAabb(const SceneObject& object) {
     return object.isGroup() ? csgGroupAabb(object) : primitiveObjectAabb(object.type, object.params);
 }

@@ -3,6 +3,7 @@
 // themselves live only in shaders/sdf_primitives.glsl.
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -24,6 +25,12 @@ Aabb primitiveObjectAabb(PrimitiveType type, std::span<const float> params);
 // Radius of the tightest sphere centred at the object-space origin that holds the surface
 // (conservative for the Mandelbulb). Throws std::invalid_argument when params has the wrong count.
 float primitiveBoundingRadius(PrimitiveType type, std::span<const float> params);
+
+// Radius of a ball centred at the object-space origin that lies inside the solid, for the
+// primitives whose solid holds it for every choice of parameters: the sphere (its radius), and
+// the box, bevel box and a round box whose radius is at most that (their smallest half extent:
+// roundings cut only edges and corners, which the ball does not reach). nullopt for the rest.
+std::optional<float> primitiveInnerRadius(PrimitiveType type, std::span<const float> params);
 
 // The object's box in its own frame: its primitive's, or a group's conservative box (scene/csg.h).
 Aabb objectLocalAabb(const SceneObject& object);

@@ -1,7 +1,8 @@
 # CSG scenes: hand-written groups (tests/scenes/good/csg.json: hard and smooth, nested, rotated,
 # scaled, every operator) and LipschitzPruning's three scenes as import-lp converts them
 # (tests/scenes/lp/). Each is rendered brute force (every leaf of the whole tree at every step,
-# no early out) and compared with its golden in tests/golden/csg/; every acceleration is
+# no early out, no pruning grid) and compared with its golden in tests/golden/csg/; every
+# acceleration (each with the default pruning grid) is
 # compared with the same golden by hart-imgdiff's default metric, its hit count within
 # HART_MAX_HIT_DELTA pixels of brute force's. All in lit shading (golden_tests.cmake says why).
 set(HART_CSG_CASES
@@ -28,7 +29,7 @@ while(HART_CSG_CASES)
   set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/csg/${stem}_${camera}.png)
   get_filename_component(file_stem ${scene} NAME_WE) # the driver names its outputs by it
   set(reference_stats ${out_root}/brute/${stem}/${file_stem}_${camera}.json)
-  set(configs "brute" "--accel|paper|--bounds|none" ${HART_CSG_CONFIGS})
+  set(configs "brute" "--accel|paper|--bounds|none|--csg-pruning|none" ${HART_CSG_CONFIGS})
   while(configs)
     list(POP_FRONT configs config flags)
     if(flags STREQUAL "-")

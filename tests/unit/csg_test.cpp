@@ -1,7 +1,9 @@
 // CSG groups: the evaluator on the device (through the scene probe, the shaders' own code)
 // against what the operators must give, the program's operand order, the host's group bounds,
-// the evaluation-stack rule, and the scene-file round trip of groups.
+// the evaluation-stack rule, the pruning grid against the whole tree, and the scene-file round
+// trip of groups.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "accel/csg_program.h"
+#include "accel/csg_pruning.h"
 #include "render/scene_probe.h"
 #include "render/scene_setup.h"
 #include "scene/csg.h"
@@ -79,11 +82,34 @@ class CsgDeviceTest : public ::testing::Test {
 protected:
     void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u); }
 
-    // The scene's distance at every point, brute force, no early out: the whole tree.
-    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points) {
-        const PreparedScene prepared = prepareScene(scene, AccelerationOptions{}, gpu);
+    // The scene's distance at every point, brute force: by default the whole tree (no pruning grid).
+    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points, CsgPruning pruning = CsgPruning::None) {
+        AccelerationOptions options;
+        options.csgPruning = pruning;
+        const PreparedScene prepared = prepareScene(scene, options, gpu);
         SceneProbe probe(gpu, prepared);
         return probe.distances(points, Traversal::Linear);
+    }
+
+    // Appends up to `count` points within rounding of the scene's surface: 20 bisections (of the
+    // whole tree, through the probe) of segments between consecutive points on either side of it.
+    // Returns how many: none where the tree has no surface.
+    std::size_t addSurfacePoints(const Scene& scene, std::vector<glm::vec3>& points, std::size_t count) {
+        const std::vector<float> d = distances(scene, points);
+        std::vector<glm::vec3> inside, outside;
+        for (std::size_t i = 0; i + 1 < points.size() && inside.size() < count; ++i) {
+            if ((d[i] <= 0.0f) == (d[i + 1] <= 0.0f)) continue;
+            inside.push_back(d[i] <= 0.0f ? points[i] : points[i + 1]);
+            outside.push_back(d[i] <= 0.0f ? points[i + 1] : points[i]);
+        }
+        for (int step = 0; step < 20; ++step) {
+            std::vector<glm::vec3> middle(inside.size());
+            for (std::size_t i = 0; i < middle.size(); ++i) middle[i] = 0.5f * (inside[i] + outside[i]);
+            const std::vector<float> m = distances(scene, middle);
+            for (std::size_t i = 0; i < middle.size(); ++i) (m[i] <= 0.0f ? inside[i] : outside[i]) = middle[i];
+        }
+        points.insert(points.end(), outside.begin(), outside.end());
+        return outside.size();
     }
 
     GpuContext gpu{GpuContextOptions{}};
@@ -208,6 +234,107 @@ TEST_F(CsgDeviceTest, GroupBoundsHoldEverythingInside) {
             EXPECT_GT(inside, 0u);
             EXPECT_EQ(escaped, 0u) << "points inside the group but outside its bound";
         }
+    }
+}
+
+// A random tree: nested groups of every operator, hard and smooth, rotated and scaled, over
+// spheres, boxes, tori, capsules and bevel boxes; depth levels below the top.
+SceneObject randomTree(std::mt19937& rng, int depth) {
+    const auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * static_cast<float>(rng() >> 8) / 16777216.0f; };
+    const auto position = [&] { return glm::vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)); };
+    const auto rotation = [&] { return glm::vec3(uniform(0, 360), uniform(0, 360), uniform(0, 360)); };
+    std::vector<SceneObject> children;
+    const int count = 2 + static_cast<int>(rng() % 5);
+    for (int i = 0; i < count; ++i) {
+        if (depth > 0 && rng() % 3 == 0) {
+            children.push_back(randomTree(rng, depth - 1));
+            continue;
+        }
+        switch (rng() % 5) {
+        case 0: children.push_back(primitive(PrimitiveType::Sphere, {uniform(0.1f, 0.5f)}, position())); break;
+        case 1: children.push_back(primitive(PrimitiveType::Box, {uniform(0.1f, 0.4f), uniform(0.1f, 0.4f), uniform(0.1f, 0.4f)}, position(), rotation(), uniform(0.6f, 1.5f))); break;
+        case 2: children.push_back(primitive(PrimitiveType::Torus, {uniform(0.2f, 0.4f), uniform(0.05f, 0.15f)}, position(), rotation())); break;
+        case 3: children.push_back(primitive(PrimitiveType::Capsule, {uniform(0.2f, 0.6f), uniform(0.05f, 0.2f)}, position(), rotation())); break;
+        default: children.push_back(primitive(PrimitiveType::BevelBox, {0.3f, 0.2f, 0.25f, 0.05f, 0.1f, 0.0f, 0.2f, 0.05f}, position(), rotation(), uniform(0.7f, 1.4f))); break;
+        }
+    }
+    const CsgOperator op = std::array{CsgOperator::Union, CsgOperator::Union, CsgOperator::Intersection, CsgOperator::Subtraction}[rng() % 4];
+    const float blend = rng() % 3 == 0 ? 0.0f : uniform(0.02f, 0.3f);
+    return group(op, blend, std::move(children), position() * 0.3f, rotation(), uniform(0.8f, 1.3f));
+}
+
+// The pruning grid's programs equal the whole tree where a march can stop (|d| within twice the
+// hit epsilon, where no cell is empty), and elsewhere give a distance no surface lies within:
+// where the grid's is above the tree's (an empty cell's bound plus the way to its wall), points
+// inside that ball are all outside the tree. At 10^5 points around each group of
+// LipschitzPruning's scenes, the hand-written one and random trees, through the probes (the
+// shaders' own lookup and evaluator), without early outs.
+TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (const char* file : {"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}) scenes.emplace_back(file, loadScene(kScenesDir / file));
+    std::mt19937 rng(11);
+    for (int i = 0; i < 4; ++i) {
+        Scene random = sceneOf({});
+        random.objects.push_back(randomTree(rng, 2));
+        scenes.emplace_back("random tree " + std::to_string(i), random);
+    }
+    for (auto& [name, scene] : scenes) {
+        SCOPED_TRACE(name);
+        for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
+        const float margin = 2.0f * scene.march.hitEpsilon;
+        for (const SceneObject& object : scene.objects) {
+            if (!object.isGroup()) continue;
+            const Aabb box = worldAabb(object);
+            const glm::vec3 size = box.max - box.min;
+            std::vector<glm::vec3> points = randomPoints(100000, box.min - 0.2f * size, box.max + 0.2f * size, 7);
+            Scene alone = scene;
+            alone.objects = {object};
+            const std::size_t onSurface = addSurfacePoints(alone, points, 4000);
+            const std::vector<float> whole = distances(alone, points, CsgPruning::None);
+            const std::vector<float> pruned = distances(alone, points, CsgPruning::Grid);
+            std::size_t near = 0, differing = 0;
+            std::vector<glm::vec3> inBalls; // points within the grid's distance of those where it is above the tree's
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const float rounding = 1e-5f * std::max(1.0f, std::abs(whole[i]));
+                if (std::abs(whole[i]) < margin) {
+                    ++near;
+                    if (std::abs(pruned[i] - whole[i]) > rounding) ++differing;
+                } else if (pruned[i] > whole[i] + rounding) {
+                    for (const glm::vec3& u : randomPoints(4, glm::vec3(-1.0f), glm::vec3(1.0f), static_cast<std::uint32_t>(i))) {
+                        if (glm::length(u) > 1e-3f) inBalls.push_back(points[i] + 0.999f * pruned[i] * glm::min(glm::length(u), 1.0f) * glm::normalize(u));
+                    }
+                }
+            }
+            EXPECT_GE(near, onSurface) << "the bisected points should all be near the surface";
+            EXPECT_EQ(differing, 0u) << "pruned programs that differ from the tree near its surface";
+            const std::vector<float> ballDistances = distances(alone, inBalls, CsgPruning::None);
+            const std::size_t reached = static_cast<std::size_t>(std::count_if(ballDistances.begin(), ballDistances.end(), [](float d) { return d <= 0.0f; }));
+            EXPECT_EQ(reached, 0u) << "of " << inBalls.size() << " points within an empty cell's distance, some are inside the tree";
+        }
+    }
+}
+
+// The grid prunes: on LipschitzPruning's scenes its programs evaluate a small part of the tree,
+// most cells are empty, and no program needs more than the tree.
+TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
+    for (const char* file : {"lp/trees.json", "lp/molecule.json"}) {
+        SCOPED_TRACE(file);
+        const Scene scene = loadScene(kScenesDir / file);
+        const SceneObject& object = scene.objects.at(0);
+        std::vector<gpu::GpuCsgNode> nodes;
+        CsgTree tree;
+        const CsgProgramRange whole = appendCsgProgram(object, nodes, &tree);
+        ASSERT_EQ(tree.nodes[0].childCount, object.children.size());
+        std::vector<std::uint32_t> words;
+        CsgPruningStats stats;
+        const std::uint32_t base = appendCsgPruningGrid(tree, whole, csgPruningRegion(object), csgPruningMargin(object), {}, nodes, words, &stats);
+        EXPECT_EQ(base, 0u);
+        EXPECT_EQ(stats.fullLeaves, whole.leaves);
+        EXPECT_GT(stats.emptyCells, stats.cells / 4);
+        EXPECT_LT(stats.meanLeaves, 0.2 * whole.leaves);
+        EXPECT_LE(stats.maxLeaves, whole.leaves);
+        EXPECT_GT(stats.splitCells, 0u);
+        EXPECT_EQ(stats.words, words.size());
     }
 }
 
