@@ -23,14 +23,15 @@ import sys
 from pathlib import Path
 
 # What makes one case's configuration differ from another's on the same scene, camera and size.
-CONFIG_FIELDS = ("bounds", "bvh", "traversal", "relaxation", "path")
+CONFIG_FIELDS = ("bounds", "bvh", "traversal", "relaxation", "path", "csg_pruning")
 # Fields results files from before a field existed lack, with the value they meant.
-CONFIG_DEFAULTS = {"path": "fragment", "relaxation": "0"}
+CONFIG_DEFAULTS = {"path": "fragment", "relaxation": "0", "csg_pruning": "grid"}
 # Configuration fields that are numbers in results.json (kept as their text here).
 NUMERIC_CONFIG_FIELDS = ("relaxation",)
 # Display order of known values; others follow alphabetically.
 VALUE_ORDER = {"bounds": ["none", "sphere", "box", "scene"], "bvh": ["none", "sphere", "box"],
-               "traversal": ["none", "paper", "pruned", "nearest", "ray"], "path": ["fragment", "compute"]}
+               "traversal": ["none", "paper", "pruned", "nearest", "ray"], "path": ["fragment", "compute"],
+               "csg_pruning": ["none", "grid"]}
 PLOT_PREFIXES = ("frame_time-", "speedup", "paper_medians", "paper_best_2core", "scaling-")
 # The largest figure, in inches at 100 dpi (1000 × 1300 pixels): a page, read without zooming.
 # Tables of more rows or columns than fit continue on further pages (speedup-2.png, ...).

@@ -11,6 +11,7 @@
 
 #include "cli/bench_compare.h"
 #include "cli/bench_plan.h"
+#include "cli/csg_pruning_json.h"
 #include "cli/bench_plots.h"
 #include "cli/bench_progress.h"
 #include "cli/bench_resume.h"
@@ -62,6 +63,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
         acceleration.bvhBuild = acceleration.traversal == Traversal::Paper ? BvhBuildMethod::Paper : BvhBuildMethod::BinnedSah;
     }
     acceleration.relaxation = c.relaxation;
+    acceleration.csgPruning = parseOption<CsgPruning>(c.csgPruning, "--configs csg_pruning");
     const Camera* planCamera = plan.scenes[c.scene].findCamera(c.camera);
     if (!planCamera) throw std::runtime_error(plan.scenes[c.scene].name + ": no camera named " + c.camera);
     const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu, {.camera = planCamera, .width = c.width, .height = c.height});
@@ -77,6 +79,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     r.traversal = c.traversal;
     r.path = c.path;
     r.relaxation = c.relaxation;
+    r.csgPruning = c.csgPruning;
     if (prepared.bvh) {
         r.bvhNodes = static_cast<std::uint32_t>(prepared.bvh->nodes.size());
         r.bvhBuildMs = prepared.bvh->buildMs;
@@ -91,7 +94,8 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
         r.autoBounds = toJson(*prepared.autoBounds);
         r.autoBoundsMs = prepared.autoBoundsMs;
     }
-    Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr);
+    Renderer renderer(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning);
+    r.csgGrid = csgGridJson(renderer);
 
     const TracePath path = parseOption<TracePath>(c.path, "--configs path");
     const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};

@@ -39,7 +39,7 @@ std::vector<std::string> splitValues(const std::string& text) {
     return out;
 }
 
-const std::vector<std::string> kConfigKeys{"bounds", "bvh", "traversal", "relaxation", "path"};
+const std::vector<std::string> kConfigKeys{"bounds", "bvh", "traversal", "relaxation", "path", "csg_pruning"};
 
 [[noreturn]] void badRequest(const std::string& message) { throw UsageError(message); }
 
@@ -115,7 +115,9 @@ std::vector<std::string> cameraNames(const Scene& scene) {
 std::string BenchCase::id(const std::vector<Scene>& scenes) const {
     const std::string bvhPart = bvh == "none" ? (traversal == "ray" ? "-ray" : "") : "-bvh" + bvh + "-" + traversal;
     const std::string pathPart = path == "fragment" ? "" : "-" + path;
-    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + relaxationIdPart(relaxation) + pathPart + "-" + std::to_string(width) + "x" + std::to_string(height);
+    const std::string pruningPart = csgPruning == "none" ? "-unpruned" : "";
+    return scenes.at(scene).name + "-" + camera + "-" + bounds + bvhPart + relaxationIdPart(relaxation) + pathPart + pruningPart + "-" +
+           std::to_string(width) + "x" + std::to_string(height);
 }
 
 BenchConfigAxes parseConfigAxes(const std::string& text) {
@@ -160,8 +162,12 @@ BenchConfigAxes parseConfigAxes(const std::string& text) {
         } else if (key == "path") {
             checkValues(word, key, values, offeredNames<TracePath>({"auto"}));
             axes.path = values;
+        } else if (key == "csg_pruning") {
+            checkValues(word, key, values, offeredNames<CsgPruning>());
+            axes.csgPruning = values;
         } else {
-            badRequest("--configs " + word + ": unknown key " + key + didYouMean(key, kConfigKeys) + " (expected bounds, bvh, traversal, relaxation or path)");
+            badRequest("--configs " + word + ": unknown key " + key + didYouMean(key, kConfigKeys) +
+                       " (expected bounds, bvh, traversal, relaxation, path or csg_pruning)");
         }
         // A value twice would run its cases twice, under one id.
         for (auto v = values.begin(); v != values.end(); ++v) {
@@ -302,12 +308,32 @@ void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, cons
     plan.cases = std::move(cases);
 }
 
+// Each case of a scene with a CSG group once per pruning, side by side (the csg suite: the whole
+// tree and the grid); the others once, as pruning changes nothing without a group.
+void expandPruning(BenchPlan& plan, const std::vector<std::string>& prunings) {
+    std::vector<BenchCase> cases;
+    for (const BenchCase& c : plan.cases) {
+        const auto& objects = plan.scenes[c.scene].objects;
+        if (std::none_of(objects.begin(), objects.end(), [](const SceneObject& o) { return o.isGroup(); })) {
+            cases.push_back(c);
+            continue;
+        }
+        for (const std::string& pruning : prunings) {
+            cases.push_back(c);
+            cases.back().csgPruning = pruning;
+        }
+    }
+    plan.cases = std::move(cases);
+}
+
 } // namespace
 
 BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     BenchPlan plan = makeSuitePlan(request);
     expandVariants(plan, request.axes.relaxation.empty() ? std::vector<float>{0.0f} : request.axes.relaxation,
                    orDefault(request.axes.path, {"fragment"}));
+    expandPruning(plan, orDefault(request.axes.csgPruning, plan.suite == "csg" ? std::vector<std::string>{"none", "grid"}
+                                                                                  : std::vector<std::string>{"grid"}));
     if (plan.cases.empty()) {
         std::string why;
         for (const auto& [reason, count] : plan.skipped) why += (why.empty() ? "" : "; ") + reason;

@@ -23,9 +23,10 @@ struct BenchCase {
     std::uint32_t height = 600;
     std::string path = "fragment"; // fragment, compute or tiled (the trace pipeline; path=auto is resolved to one)
     float relaxation = 0.0f;       // over-relaxation of the march (0: the plain march)
+    std::string csgPruning = "grid"; // grid or none (CsgPruning); none only in scenes with a CSG group
 
     // A file-name-safe identifier, unique within a run:
-    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>][-relax<w>][-compute]-<W>x<H>.
+    // <scene>-<camera>-<bounds>[-ray | -bvh<kind>-<traversal>][-relax<w>][-compute][-unpruned]-<W>x<H>.
     std::string id(const std::vector<Scene>& scenes) const;
 };
 
@@ -52,6 +53,7 @@ struct BenchConfigAxes {
     std::vector<std::string> traversal;
     std::vector<std::string> path;
     std::vector<float> relaxation;
+    std::vector<std::string> csgPruning;
 };
 
 // Parses --configs; throws UsageError naming the offending word. A key given twice, a value

@@ -26,7 +26,7 @@ std::string number(double v) {
 } // namespace
 
 nlohmann::json toJson(const BenchRecord& r) {
-    return {{"id", r.id},
+    nlohmann::json j = {{"id", r.id},
             {"scene", r.scene},
             {"camera", r.camera},
             {"bounds", r.bounds},
@@ -34,6 +34,7 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"traversal", r.traversal},
             {"path", r.path},
             {"relaxation", r.relaxation},
+            {"csg_pruning", r.csgPruning},
             {"bvh_nodes", r.bvhNodes},
             {"bvh_build_ms", r.bvhBuildMs},
             {"width", r.width},
@@ -50,6 +51,8 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"auto_bounds_ms", r.autoBoundsMs},
             {"image", r.image},
             {"heatmap", r.heatmap}};
+    if (!r.csgGrid.is_null()) j["csg_grid"] = r.csgGrid; // results.json only: a case of a scene with pruned CSG groups
+    return j;
 }
 
 namespace {
@@ -63,7 +66,7 @@ constexpr std::string_view kLeadingColumns[] = {
     "sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel", "step_limit_pixels", "non_finite_pixels"};
 
 // Fields of a case that hold more than one value: in results.json only.
-constexpr std::string_view kJsonOnlyFields[] = {"gpu_frame_ms", "wall_frame_ms", "auto_bounds"};
+constexpr std::string_view kJsonOnlyFields[] = {"gpu_frame_ms", "wall_frame_ms", "auto_bounds", "csg_grid"};
 
 // Objects of a case whose fields are columns, and what their names are prefixed with.
 struct CsvSection {

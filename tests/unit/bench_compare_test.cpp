@@ -355,8 +355,12 @@ TEST(BenchPlan, CsgSuiteRunsLipschitzPruningsScenesAtItsSize) {
         EXPECT_EQ(c.width, 640u);
         EXPECT_EQ(c.height, 360u);
     }
-    EXPECT_EQ(ids, (std::vector<std::string>{"trees-default-none-640x360", "trees-default-scene-640x360", "trees-default-none-ray-640x360",
-                                             "molecule-default-scene-640x360", "molecule-default-scene-ray-640x360"}));
+    // Each configuration with the whole tree and with the pruning grid, side by side.
+    EXPECT_EQ(ids, (std::vector<std::string>{"trees-default-none-unpruned-640x360", "trees-default-none-640x360",
+                                             "trees-default-scene-unpruned-640x360", "trees-default-scene-640x360",
+                                             "trees-default-none-ray-unpruned-640x360", "trees-default-none-ray-640x360",
+                                             "molecule-default-scene-unpruned-640x360", "molecule-default-scene-640x360",
+                                             "molecule-default-scene-ray-unpruned-640x360", "molecule-default-scene-ray-640x360"}));
 }
 
 TEST(BenchPlan, TwoScenesOfOneNameAreRefused) {
