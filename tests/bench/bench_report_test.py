@@ -115,7 +115,7 @@ MALFORMED = [
     ("duplicate_id", edited(lambda d: set_at(d, ["cases", 1, "id"], d["cases"][0]["id"])),
      'results.json: cases[1].id: "link-close-none-600x600" is also the id of cases[0]'),
     ("duplicate_configuration", edited(lambda d: set_at(d, ["cases", 1, "bounds"], "none")),
-     "results.json: cases[1]: same scene, camera, size and (bounds, bvh, traversal, relaxation, path) as cases[0]"),
+     "results.json: cases[1]: same scene, camera, size and (bounds, bvh, traversal, relaxation, path, csg_pruning) as cases[0]"),
 ]
 
 
