@@ -1,5 +1,6 @@
 #include "accel/csg_program.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -46,7 +47,7 @@ public:
             node.blend = object.blend * frame.scale;
         }
         // The first two in the order that needs the smaller stack (csgStackNeed's rule).
-        const bool swapFirst = c.size() >= 2 && csgStackNeed(c[1]) > csgStackNeed(c[0]);
+        const bool swapFirst = c.size() >= 2 && csgSwapsFirstTwo(std::array{csgStackNeed(c[0]), csgStackNeed(c[1])});
         const std::size_t firstChild = swapFirst ? 1 : 0;
         const auto writeChild = [&](std::size_t i) {
             write(c[i], childFrame(frame, c[i]), range, firstChildNode + static_cast<std::uint32_t>(i));

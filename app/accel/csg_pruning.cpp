@@ -204,7 +204,7 @@ private:
             emit(node.firstChild + kept[0], program, leaves, cost);
             return;
         }
-        const bool swap = need_[node.firstChild + kept[1]] > need_[node.firstChild + kept[0]]; // csgSwapsFirstTwo's rule
+        const bool swap = csgSwapsFirstTwo(std::array{need_[node.firstChild + kept[0]], need_[node.firstChild + kept[1]]});
         emit(node.firstChild + kept[swap ? 1 : 0], program, leaves, cost);
         for (std::size_t j = 1; j < kept.size(); ++j) {
             emit(node.firstChild + kept[j == 1 ? (swap ? 0 : 1) : j], program, leaves, cost);
