@@ -10,9 +10,9 @@ set(HART_PAPER_CAMERAS close normal)
 set(HART_GOLDEN_SIZE 200)
 set(paper_scene_dir ${CMAKE_BINARY_DIR}/test-scenes/paper)
 
-add_test(NAME golden.generate_paper_scenes
+add_test(NAME scenes.generate_paper
          COMMAND $<TARGET_FILE:hart-scenegen> paper --out ${paper_scene_dir})
-set_tests_properties(golden.generate_paper_scenes PROPERTIES FIXTURES_SETUP paper_scenes)
+set_tests_properties(scenes.generate_paper PROPERTIES FIXTURES_SETUP paper_scenes)
 
 # Configurations: name, then hart render flags ('|'-separated). Every one but "default" runs under
 # --accel paper, so that a flag it leaves out means what it meant in the paper (no BVH, the
