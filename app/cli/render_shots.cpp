@@ -3,7 +3,7 @@
 #include <set>
 
 #include "render/camera_orbit.h"
-#include "util/command_line.h"
+#include "util/usage_error.h"
 #include "util/file_name.h"
 
 namespace hart {

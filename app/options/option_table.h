@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "util/command_line.h"
+#include "util/usage_error.h"
 #include "util/message_text.h"
 #include "util/suggest.h"
 

@@ -1,6 +1,6 @@
 #include "scene/scene.h"
 
-#include "util/command_line.h"
+#include "util/usage_error.h"
 #include "util/message_text.h"
 #include "util/suggest.h"
 

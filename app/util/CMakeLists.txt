@@ -1,6 +1,6 @@
 # hart_util: files, messages and images, with no renderer in them: every executable links it,
 # hart-imgdiff included.
-add_library(hart_util STATIC atomic_file.cpp bitmap_font.cpp build_info.cpp command_line.cpp file_name.cpp image_io.cpp message_text.cpp suggest.cpp text_file.cpp)
+add_library(hart_util STATIC atomic_file.cpp bitmap_font.cpp build_info.cpp command_line.cpp file_name.cpp image_io.cpp message_text.cpp suggest.cpp text_file.cpp usage_error.cpp)
 target_include_directories(hart_util PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hart_util PUBLIC hart_common nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE hart_warnings PkgConfig::OIIO)
 # The commit is taken at every build, not once at configure time (cmake/write_git_commit.cmake).

@@ -1,7 +1,6 @@
 #include "util/command_line.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -76,11 +75,6 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, const char* const* 
     } catch (const CLI::ParseError& e) {
         return printFailure(app.get_name(), usageErrorText(app, argc, argv, e), kExitUsage);
     }
-}
-
-int printFailure(std::string_view program, std::string_view message, int status) {
-    std::fprintf(stderr, "%s\n", printableMessage(std::string(program) + ": " + std::string(message)).c_str());
-    return status;
 }
 
 } // namespace hart

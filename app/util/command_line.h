@@ -5,23 +5,14 @@
 #pragma once
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
 
+#include "util/usage_error.h"
+
 namespace hart {
-
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitUsage = 2;
-
-// A mistake in what the user asked for, found after the flags parsed (a camera the scene lacks,
-// flags that cannot go together, a bench matrix with no case): exit 2, as a bad flag.
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // Names the program and adds --version. (Each option with a fixed default shows it in the help
 // through capture_default_str; one whose default depends on the scene or on --accel says so.)
@@ -30,9 +21,6 @@ void setUpCommandLine(CLI::App& app, std::string_view program);
 // Parses argv. Returns the exit status when the program is done (0 after --help or --version,
 // 2 after a usage error, printed), or nothing when it should go on.
 std::optional<int> parseCommandLine(CLI::App& app, int argc, const char* const* argv);
-
-// Prints "PROGRAM: message" as one line on stderr and returns status.
-int printFailure(std::string_view program, std::string_view message, int status);
 
 // The usage error parseCommandLine reports for argv when CLI11 refused it: an unknown flag or
 // command named with the closest known one, else CLI11's own message. Exposed for its tests.

@@ -1,6 +1,6 @@
 #include "util/image_io.h"
 
-#include "util/command_line.h"
+#include "util/usage_error.h"
 
 #include <cctype>
 #include <memory>
