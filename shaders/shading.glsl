@@ -16,13 +16,14 @@ vec3 shadePaper(vec3 objectColor, uint steps) {
 // The offset h follows the pixel's footprint at the hit (footprint: the pixel's width at unit
 // distance), so a normal averages over what the pixel covers: fractal surfaces then shade
 // smoothly instead of as per-pixel noise that any change in the step sequence reshuffles.
+// A loop the compiler may not unroll: the SDF is inlined once instead of four times, which keeps
+// the pipeline's compile time (tens of seconds per copy on lavapipe's LLVM) and code size down.
 vec3 objectNormal(uint object, vec3 p, float t, float footprint) {
     float h = max(0.0005, 0.5 * t * footprint);
-    const vec2 k = vec2(1.0, -1.0);
-    return normalize(k.xyy * exactObjectDistance(object, p + k.xyy * h) +
-                     k.yyx * exactObjectDistance(object, p + k.yyx * h) +
-                     k.yxy * exactObjectDistance(object, p + k.yxy * h) +
-                     k.xxx * exactObjectDistance(object, p + k.xxx * h));
+    const vec3 vertices[4] = vec3[4](vec3(1.0, -1.0, -1.0), vec3(-1.0, -1.0, 1.0), vec3(-1.0, 1.0, -1.0), vec3(1.0));
+    vec3 n = vec3(0.0);
+    [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) n += vertices[i] * exactObjectDistance(object, p + vertices[i] * h);
+    return normalize(n);
 }
 
 vec3 shadeLit(vec3 objectColor, vec3 normal, vec3 viewDirection) {

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // The sphere tracer as a full-screen fragment shader: one ray per pixel.
 
 #include "gpu_types.h"
