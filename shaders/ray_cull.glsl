@@ -188,10 +188,6 @@ float fullSceneDistance(vec3 p, uint objectCount, float boundThreshold, bool thr
     return sceneDistance(p, objectCount, boundThreshold);
 }
 
-uint fullSceneClosestObject(vec3 p, uint objectCount, bool throughBvh) {
-    return throughBvh ? bvhClosestObject(p) : closestObject(p, objectCount);
-}
-
 // The march of march.glsl with culling: the same hit test (an object's distance below the hit
 // epsilon) and step limit. Each step evaluates only the objects whose clear point the ray has
 // reached, and moves to the nearest clear point or the horizon, whichever comes first: each
@@ -220,7 +216,8 @@ MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float max
         if (horizon <= t) {
             // More objects reach t than the list holds: one step by the full scene distance.
             float d = fullSceneDistance(p, objectCount, boundThreshold, throughBvh);
-            if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, fullSceneClosestObject(p, objectCount, throughBvh));
+            // The object hit is left to tracePixel's sceneClosestObject, the one place that inlines it.
+            if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, kNoObject);
             if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);
             t += d;
             continue;

@@ -14,8 +14,9 @@ float sceneQuery(vec3 p, uint objectCount, float boundThreshold) {
     return sceneDistance(p, objectCount, boundThreshold);
 }
 
+// The object nearest to a hit that the march did not name: through the BVH where there is one.
 uint sceneClosestObject(vec3 p, uint objectCount) {
-    if (kTraversal == kTraversalLinear) return closestObject(p, objectCount);
+    if (kTraversal == kTraversalLinear || kBvhKind == kBvhNone) return closestObject(p, objectCount);
     return bvhClosestObject(p);
 }
 
