@@ -170,6 +170,13 @@ HART_CONST(uint, kSpecRecordCost, 1u); // trace_pixel.glsl kRecordCost: write a 
 HART_CONST(uint, kSpecTraversal, 2u);  // scene_query.glsl kTraversal: kTraversal*
 HART_CONST(uint, kSpecBvhKind, 3u);    // bvh_traversal.glsl kBvhKind: kBvh*
 HART_CONST(uint, kSpecTileCull, 4u);   // trace.comp kTileCull: read the tiled path's lists
+HART_CONST(uint, kSpecTrivialPass, 5u); // trace_pixel.glsl kTrivialPass: kTrivial*
+
+// The trace pipeline's trivial passes, hart bench's floor: a pass of a frame's size on its path
+// that traces nothing, so a report shows what the device costs beside what hart's tracing adds.
+HART_CONST(uint, kTrivialNone, 0u);     // the sphere tracer
+HART_CONST(uint, kTrivialConstant, 1u); // every pixel the background colour
+HART_CONST(uint, kTrivialRays, 2u);     // every pixel its camera ray's direction as a colour: ray generation alone
 
 // BVH node bound kinds (kBvhNone: no BVH).
 HART_CONST(uint, kBvhNone, 0u);

@@ -5,6 +5,7 @@
 
 layout(constant_id = kSpecShading) const uint kShading = kShadingPaper;
 layout(constant_id = kSpecRecordCost) const bool kRecordCost = false; // separate variant so timed frames never pay for it
+layout(constant_id = kSpecTrivialPass) const uint kTrivialPass = kTrivialNone;
 
 #include "frame_push.glsl"
 
@@ -21,8 +22,10 @@ bool marchFromTileList(vec3 origin, vec3 direction, float hitEpsilon, float maxD
 
 // pixel: integer coordinates, y = 0 at the top.
 vec4 tracePixel(uvec2 pixel) {
+    if (kTrivialPass == kTrivialConstant) return vec4(frame.background.rgb, 1.0);
     vec3 origin = frame.cameraOrigin.xyz;
     vec3 direction = cameraRayDirection(frame, vec2(pixel) + 0.5);
+    if (kTrivialPass == kTrivialRays) return vec4(0.5 + 0.5 * direction, 1.0);
     uint objectCount = frame.sizes.z;
     float boundThreshold = frame.march.z;
     MarchResult result;

@@ -51,6 +51,20 @@ std::string utcNow() {
     return buffer;
 }
 
+// Frames timed as every case is: exactly o.frames, or o.seconds and at least o.minFrames.
+template <class OnFrame>
+void timeFrames(Renderer& renderer, const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
+                const BenchCommandOptions& o, std::vector<double>& gpuMs, std::vector<double>& wallMs, OnFrame onFrame) {
+    const Clock::time_point start = Clock::now();
+    while (o.frames ? gpuMs.size() < o.frames : (gpuMs.size() < o.minFrames || secondsSince(start) < o.seconds)) {
+        stopIfInterrupted();
+        const FrameResult f = renderer.render(camera, width, height, variant, false);
+        gpuMs.push_back(f.gpuMs);
+        wallMs.push_back(f.wallMs);
+        onFrame(gpuMs.size());
+    }
+}
+
 BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCase& c, const BenchCommandOptions& o,
                     const std::filesystem::path& outDir, BenchProgress& progress) {
     AccelerationOptions acceleration;
@@ -103,14 +117,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     progress.phase("warming up");
     for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
     progress.phase("timing");
-    const Clock::time_point start = Clock::now();
-    while (o.frames ? r.gpuMs.size() < o.frames : (r.gpuMs.size() < o.minFrames || secondsSince(start) < o.seconds)) {
-        stopIfInterrupted();
-        const FrameResult f = renderer.render(*camera, c.width, c.height, timed, false);
-        r.gpuMs.push_back(f.gpuMs);
-        r.wallMs.push_back(f.wallMs);
-        progress.timedFrame(r.gpuMs.size());
-    }
+    timeFrames(renderer, *camera, c.width, c.height, timed, o, r.gpuMs, r.wallMs, [&](std::size_t frames) { progress.timedFrame(frames); });
     r.gpu = frameStatistics(r.gpuMs);
     r.wall = frameStatistics(r.wallMs);
 
@@ -123,6 +130,38 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     writePng(outDir / r.image, counted.image);
     writePng(outDir / r.heatmap, evaluationHeatmapWithLegend(counted.costs, c.width, c.height));
     return r;
+}
+
+// The plan's trivial passes (benchFloorCases), each timed as a case is, as run.floors. The pass
+// reads no object, so it runs over the scene's first object alone, without bounds or pruning.
+nlohmann::json measureFloors(const GpuContext& gpu, const BenchPlan& plan, const BenchCommandOptions& o) {
+    nlohmann::json floors = nlohmann::json::array();
+    for (const BenchFloorCase& f : benchFloorCases(plan)) {
+        stopIfInterrupted();
+        Scene one = plan.scenes[f.scene];
+        if (one.objects.size() > 1) one.objects.resize(1);
+        AccelerationOptions acceleration;
+        acceleration.bounds = BoundKind::None;
+        acceleration.csgPruning = CsgPruning::None;
+        const PreparedScene prepared = prepareScene(one, acceleration, gpu);
+        const Camera* camera = prepared.scene.findCamera(f.camera);
+        if (!camera) throw std::runtime_error(prepared.scene.name + ": no camera named " + f.camera);
+        Renderer renderer(gpu, prepared.scene, prepared.bounds, nullptr, kTileListBudgetBytes, CsgPruning::None);
+        const TraceVariant variant{.shading = Shading::Paper, .recordCost = false, .traversal = Traversal::Linear,
+                                   .path = parseOption<TracePath>(f.path, "floor path"),
+                                   .trivial = f.pass == "constant" ? TrivialPass::Constant : TrivialPass::Rays};
+        for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, f.width, f.height, variant, false);
+        std::vector<double> gpuMs, wallMs;
+        timeFrames(renderer, *camera, f.width, f.height, variant, o, gpuMs, wallMs, [](std::size_t) {});
+        const FrameStatistics statistics = frameStatistics(gpuMs);
+        std::fprintf(stderr, "hart bench: floor %ux%u %s %s: median %s ms [p5 %s, p95 %s], %zu frames\n", f.width, f.height, f.path.c_str(),
+                     f.pass.c_str(), formatMs(statistics.median).c_str(), formatMs(statistics.p5).c_str(), formatMs(statistics.p95).c_str(),
+                     statistics.frames);
+        floors.push_back({{"width", f.width}, {"height", f.height}, {"path", f.path}, {"pass", f.pass}, {"scene", prepared.scene.name},
+                          {"camera", f.camera}, {"warmup_frames", o.warmup}, {"gpu", toJson(statistics)},
+                          {"wall", toJson(frameStatistics(wallMs))}, {"gpu_frame_ms", gpuMs}});
+    }
+    return floors;
 }
 
 } // namespace
@@ -202,6 +241,7 @@ void reportRun(const BenchCommandOptions& o, const std::filesystem::path& outDir
     for (const nlohmann::json& c : finished.cases) cases.push_back(benchReportCase(c));
     for (const BenchRecord& r : records) cases.push_back(benchReportCase(toJson(r)));
     std::printf("\n%s\n", formatBenchSummary(cases).c_str());
+    if (const std::string floors = formatBenchFloors(benchFloors(run)); !floors.empty()) std::printf("%s\n", floors.c_str());
     std::fflush(stdout);
 
     BenchPlots plots;
@@ -317,6 +357,9 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     try {
+        // The device's floor first, beside which every case is reported; a resumed run keeps the
+        // floors its first session measured with its first cases.
+        if (!run.contains("floors")) run["floors"] = measureFloors(gpu, plan, settings);
         for (const BenchCase& c : plan.cases) {
             if (done.count(c.id(plan.scenes))) continue;
             stopIfInterrupted();

@@ -7,7 +7,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
+#include "measure/bench_report.h"
 #include "scenegen/lp_import.h"
 #include "scenegen/paper_scenes.h"
 #include "scenegen/random_scene.h"
@@ -342,6 +344,17 @@ BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     }
     refuseRepeatedIds(plan);
     return plan;
+}
+
+std::vector<BenchFloorCase> benchFloorCases(const BenchPlan& plan) {
+    std::vector<BenchFloorCase> floors;
+    std::set<std::tuple<std::uint32_t, std::uint32_t, std::string>> seen;
+    for (const BenchCase& c : plan.cases) {
+        const std::string path = floorPathOf(c.path);
+        if (!seen.insert({c.width, c.height, path}).second) continue;
+        for (const char* pass : {"constant", "rays"}) floors.push_back({c.scene, c.camera, c.width, c.height, path, pass});
+    }
+    return floors;
 }
 
 } // namespace hart

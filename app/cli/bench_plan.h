@@ -44,6 +44,20 @@ struct BenchPlan {
     std::map<std::string, std::size_t> skipped; // combinations of the axes that run no case, by reason
 };
 
+// A trivial pass hart bench times beside its cases, the device's floor (measure/bench_report.h
+// BenchFloor): both passes for every image size and kind of pass (fragment, or compute for the
+// compute and tiled paths) of the plan's cases, from the first such case's scene and camera.
+struct BenchFloorCase {
+    std::size_t scene = 0;
+    std::string camera;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::string path; // fragment or compute
+    std::string pass; // constant or rays
+};
+
+std::vector<BenchFloorCase> benchFloorCases(const BenchPlan& plan);
+
 // Axes from --configs, e.g. "bounds=none,sphere,box bvh=none,box traversal=paper,pruned path=fragment,compute
 // relaxation=0,0.5".
 // An empty axis: the suite's own.

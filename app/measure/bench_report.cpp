@@ -188,6 +188,62 @@ std::vector<BenchView> benchViews(const std::vector<BenchReportCase>& cases) {
     return views;
 }
 
+std::string floorPathOf(const std::string& path) { return path == "fragment" ? "fragment" : "compute"; }
+
+std::vector<BenchFloor> benchFloors(const Json& run) {
+    std::vector<BenchFloor> floors;
+    const auto it = run.is_object() ? run.find("floors") : run.end();
+    if (!run.is_object() || it == run.end() || !it->is_array()) return floors;
+    for (const Json& f : *it) {
+        BenchFloor floor;
+        floor.width = field<std::uint32_t>(f, "width", 0);
+        floor.height = field<std::uint32_t>(f, "height", 0);
+        floor.path = field<std::string>(f, "path", "");
+        floor.pass = field<std::string>(f, "pass", "");
+        const Json& gpu = section(f, "gpu");
+        floor.frames = field<std::uint64_t>(gpu, "frames", 0);
+        floor.medianMs = field<double>(gpu, "median_ms", 0.0);
+        floor.p5Ms = field<double>(gpu, "p5_ms", 0.0);
+        floor.p95Ms = field<double>(gpu, "p95_ms", 0.0);
+        floors.push_back(std::move(floor));
+    }
+    return floors;
+}
+
+const BenchFloor* floorFor(const std::vector<BenchFloor>& floors, const BenchReportCase& c) {
+    const std::string path = floorPathOf(c.path);
+    for (const BenchFloor& f : floors) {
+        if (f.width == c.width && f.height == c.height && f.path == path && f.pass == "rays") return &f;
+    }
+    return nullptr;
+}
+
+namespace {
+
+std::string overFloorText(const std::vector<BenchFloor>& floors, const BenchReportCase& c) {
+    const BenchFloor* f = floorFor(floors, c);
+    return f && f->medianMs > 0.0 ? printed("%.2f", c.medianMs / f->medianMs) + "×" : "—";
+}
+
+// One row per size and kind of pass: each trivial pass's median and spread.
+std::vector<std::vector<std::string>> floorRows(const std::vector<BenchFloor>& floors, bool markdown) {
+    std::vector<std::vector<std::string>> rows;
+    for (const BenchFloor& f : floors) {
+        const std::string size = std::to_string(f.width) + "x" + std::to_string(f.height);
+        const std::string unit = markdown ? "" : " ms";
+        rows.push_back({size, f.path, f.pass, formatMs(f.medianMs) + unit, formatMs(f.p5Ms) + "–" + formatMs(f.p95Ms) + unit, std::to_string(f.frames)});
+    }
+    return rows;
+}
+
+} // namespace
+
+std::string formatBenchFloors(const std::vector<BenchFloor>& floors) {
+    if (floors.empty()) return "";
+    return "Floor (a pass of the same size and kind that traces nothing: constant = one colour, rays = ray generation alone):\n" +
+           textTable({"size", "pass", "work", "median", "p5–p95", "frames"}, {false, false, false, true, true, true}, floorRows(floors, false));
+}
+
 std::string formatBenchSummary(const std::vector<BenchReportCase>& cases) {
     const std::vector<BenchView> views = benchViews(cases);
     if (views.empty()) return "";
@@ -235,14 +291,26 @@ std::string benchReportMarkdown(const Json& run, const std::vector<BenchReportCa
             "from a separate, untimed counting pass, per pixel over the whole image. results.json holds every frame and "
             "statistic.\n\n";
 
+    const std::vector<BenchFloor> floors = benchFloors(run);
     text += "## Fastest per view\n\n";
     std::vector<std::vector<std::string>> rows;
     for (const BenchView& view : views) {
         const BenchReportCase& c = *view.fastest;
         rows.push_back({c.scene, c.camera, sizeText(c), configurationLabel(c), formatMs(c.medianMs), spreadText(c), std::to_string(c.frames),
                         speedupText(view, c)});
+        if (!floors.empty()) rows.back().push_back(overFloorText(floors, c));
     }
-    text += markdownTable({"scene", "camera", "size", "fastest configuration", "median ms", "p5–p95 ms", "frames", "speedup over brute force"}, rows);
+    std::vector<std::string> header{"scene", "camera", "size", "fastest configuration", "median ms", "p5–p95 ms", "frames", "speedup over brute force"};
+    if (!floors.empty()) header.push_back("over the floor");
+    text += markdownTable(header, rows);
+
+    if (!floors.empty()) {
+        text += "\n## Floor\n\nWhat the device costs for a pass of each size and kind (the fragment path, or the compute dispatch of the "
+                "compute and tiled paths) that traces nothing: `constant` writes one colour, `rays` each pixel's camera ray direction "
+                "(ray generation alone). \"Over the floor\" above is the fastest median over the `rays` floor of its size and kind: "
+                "how far hart's tracing is from the least any tracer pays on this device.\n\n";
+        text += markdownTable({"size", "pass", "work", "median ms", "p5–p95 ms", "frames"}, floorRows(floors, true));
+    }
 
     text += "\n## Cases\n";
     std::vector<std::string> scenes;

@@ -12,11 +12,6 @@
 namespace hart {
 namespace {
 
-nlohmann::json statisticsJson(const FrameStatistics& s) {
-    return {{"frames", s.frames}, {"median_ms", s.median}, {"trimmed_mean_ms", s.trimmedMean}, {"mean_ms", s.mean},
-            {"p5_ms", s.p5}, {"p95_ms", s.p95}, {"min_ms", s.min}, {"max_ms", s.max}};
-}
-
 std::string number(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.6g", v);
@@ -24,6 +19,11 @@ std::string number(double v) {
 }
 
 } // namespace
+
+nlohmann::json toJson(const FrameStatistics& s) {
+    return {{"frames", s.frames}, {"median_ms", s.median}, {"trimmed_mean_ms", s.trimmedMean}, {"mean_ms", s.mean},
+            {"p5_ms", s.p5}, {"p95_ms", s.p95}, {"min_ms", s.min}, {"max_ms", s.max}};
+}
 
 nlohmann::json toJson(const BenchRecord& r) {
     nlohmann::json j = {{"id", r.id},
@@ -41,8 +41,8 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"height", r.height},
             {"objects", r.objects},
             {"warmup_frames", r.warmupFrames},
-            {"gpu", statisticsJson(r.gpu)},
-            {"wall", statisticsJson(r.wall)},
+            {"gpu", toJson(r.gpu)},
+            {"wall", toJson(r.wall)},
             {"gpu_frame_ms", r.gpuMs},
             {"wall_frame_ms", r.wallMs},
             {"counters", toJson(r.cost)},

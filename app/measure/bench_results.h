@@ -44,6 +44,10 @@ struct BenchRecord {
 
 nlohmann::json toJson(const BenchRecord& record);
 
+// {"frames", "median_ms", "trimmed_mean_ms", "mean_ms", "p5_ms", "p95_ms", "min_ms", "max_ms"}: a
+// case's "gpu" and "wall", and a floor's (run.floors).
+nlohmann::json toJson(const FrameStatistics& statistics);
+
 // results.csv is made from each case's JSON object (toJson above), so the two cannot disagree: a
 // column for every scalar of it, named as in it. A field of the case is its own column ("scene"),
 // and so is each field of "counters" ("sdf_evals_per_pixel") and of "gpu" ("median_ms"); a field

@@ -198,6 +198,9 @@ void Renderer::recordReadback(vk::CommandBuffer cmd, vk::PipelineStageFlags2 cos
 
 FrameResult Renderer::render(const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
                              bool readImage) {
+    if (variant.recordCost && variant.trivial != TrivialPass::None) {
+        throw std::logic_error("a trivial pass records no costs: it traces nothing to count");
+    }
     prepareSize(width, height, variant.recordCost);
     if (usesTileLists(variant)) prepareTileLists(width, height);
     const vk::raii::Pipeline& pipe = pipeline(variant);

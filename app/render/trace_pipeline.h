@@ -14,12 +14,16 @@ namespace hart {
 
 constexpr bool isComputePath(TracePath path) { return path != TracePath::Fragment; }
 
+// A pass that traces nothing, hart bench's floor (gpu_types.h kTrivial*); None: the sphere tracer.
+enum class TrivialPass : std::uint32_t { None = gpu::kTrivialNone, Constant = gpu::kTrivialConstant, Rays = gpu::kTrivialRays };
+
 struct TraceVariant {
     Shading shading = Shading::Paper;
     bool recordCost = false; // write a PixelCost per pixel (the counting pass, never the timed one)
     Traversal traversal = Traversal::Linear;
     BvhKind bvh = BvhKind::Box; // the renderer's BVH decides
     TracePath path = TracePath::Fragment;
+    TrivialPass trivial = TrivialPass::None; // a trivial pass records no costs; on the tiled path it runs as on the compute path
 
     auto operator<=>(const TraceVariant&) const = default;
 };
@@ -27,7 +31,7 @@ struct TraceVariant {
 // Whether the variant runs the list pass and reads its lists: the tiled path with ray culling
 // (hart-demo can pick tiled with another traversal; that traces as the compute path does).
 constexpr bool usesTileLists(const TraceVariant& variant) {
-    return variant.path == TracePath::Tiled && variant.traversal == Traversal::Ray;
+    return variant.path == TracePath::Tiled && variant.traversal == Traversal::Ray && variant.trivial == TrivialPass::None;
 }
 
 // Layouts shared by every variant and the tiled path's list pass: set 0 = {objects, pixel costs,

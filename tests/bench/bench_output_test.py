@@ -9,7 +9,7 @@ plain: stderr not a terminal: one plain line per finished case (no carriage retu
   view with its speedup over brute force, then "wrote DIR/results.json, DIR/results.csv,
   DIR/report.md"; report.md has the summary and a row per case; --no-plots leaves plots/ unmade.
 terminal: stderr a terminal: a status line rewritten in place while a case runs, and at the end one
-  line per case still on the screen, then the summary.
+  line per floor and one per case still on the screen, then the summary.
 no_brute_force: a run without brute-force cases says "—" for their speedup.
 plots: with a python3 that has matplotlib (--python, as $HART_PYTHON), plots/ is made by
   tools/bench_report.py, report.md embeds each plot, and the last line names them.
@@ -185,6 +185,11 @@ def terminal(args):
     if not status:
         fail(failures, f"no status line with the time left was drawn: {text!r}")
     shown = [l for l in visible_lines(text) if not l.startswith("hart: warning")]
+    # The floors come first, one line each (hart bench times them before the first case).
+    floors = [l for l in shown if l.startswith("hart bench: floor ")]
+    if len(floors) != 2 or shown[:2] != floors:
+        fail(failures, f"the screen should start with one line per floor, constant and rays: {shown!r}")
+    shown = shown[len(floors):]
     ids = [CASE_LINE.match(l).group(3) if CASE_LINE.match(l) else l for l in shown]
     if ids != [c["id"] for c in results]:
         fail(failures, f"the screen should show one line per case, in order, and nothing else: {shown!r}")

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks a `hart bench` output folder: results.json has every field for every case, every timed
 frame is positive and finite, each case's image and heatmap exist as PNGs (the heatmap with its
-colour-bar strip below), and results.csv has
+colour-bar strip below), run.floors has both trivial passes for every size and kind of pass of the
+cases, and results.csv has
 the documented columns, every counter as a column under its results.json name, and one row per
 case that agrees with results.json. Prints every problem and exits 1 if there is one.
 
@@ -128,6 +129,34 @@ def check_csv(path, cases, problems):
                 problems.append(f"{path}: row {case.get('id')}: {name} is {row[name]!r}, results.json says {value!r}")
 
 
+def check_floors(run, cases, frames, at_least, problems):
+    """run.floors: both trivial passes, constant and rays, for every size and kind of pass (fragment,
+    or compute for the compute and tiled paths) that the cases ran, each timed as a case is."""
+    wanted = {(c.get("width"), c.get("height"), "fragment" if c.get("path") == "fragment" else "compute") for c in cases}
+    found = set()
+    for index, floor in enumerate(run.get("floors", [])):
+        where = f"run.floors[{index}]"
+        key = (floor.get("width"), floor.get("height"), floor.get("path"))
+        if key not in wanted:
+            problems.append(f"{where}: {key} is no size and kind of pass of a case")
+        if floor.get("pass") not in ("constant", "rays"):
+            problems.append(f"{where}: pass is {floor.get('pass')!r}, expected constant or rays")
+        found.add(key + (floor.get("pass"),))
+        gpu = floor.get("gpu", {})
+        for field in STATISTICS:
+            if not positive_finite(gpu.get(field)):
+                problems.append(f"{where}: gpu.{field} is {gpu.get(field)!r}, expected positive and finite")
+        count = gpu.get("frames")
+        if not isinstance(count, int) or (count < frames if at_least else count != frames):
+            problems.append(f"{where}: gpu.frames is {count!r}, expected {'at least ' if at_least else ''}{frames}")
+        if not isinstance(floor.get("gpu_frame_ms"), list) or len(floor["gpu_frame_ms"]) != count:
+            problems.append(f"{where}: gpu_frame_ms does not hold its {count!r} frames")
+    for key in sorted(wanted):
+        for pass_ in ("constant", "rays"):
+            if key + (pass_,) not in found:
+                problems.append(f"run.floors: no {pass_} pass for {key}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out_dir", type=Path)
@@ -172,6 +201,7 @@ def main():
         if sorted(found) != sorted(paths):
             problems.append(f"configuration {key} ran on paths {found}, expected each of {paths} once")
     check_csv(args.out_dir / "results.csv", cases, problems)
+    check_floors(run, cases, frames, at_least, problems)
 
     for problem in problems:
         print(f"{args.out_dir}: {problem}", file=sys.stderr)

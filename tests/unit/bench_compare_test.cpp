@@ -383,5 +383,28 @@ TEST(BenchPlan, EverySuiteCaseHasItsOwnId) {
     }
 }
 
+// The floor: both trivial passes once per image size and kind of pass that the cases use (the
+// compute and tiled paths share the compute dispatch's), from the first such case's view.
+TEST(BenchPlan, FloorsCoverEverySizeAndKindOfPassOnce) {
+    BenchPlanRequest request;
+    request.suite = "quick";
+    request.axes = parseConfigAxes("path=fragment,compute,tiled traversal=ray");
+    BenchPlan plan = makeBenchPlan(request);
+    ASSERT_FALSE(plan.cases.empty());
+    BenchCase wide = plan.cases.front();
+    wide.width *= 2;
+    plan.cases.push_back(wide);
+    std::vector<std::string> floors;
+    for (const BenchFloorCase& f : benchFloorCases(plan)) {
+        floors.push_back(std::to_string(f.width) + "x" + std::to_string(f.height) + " " + f.path + " " + f.pass);
+        EXPECT_EQ(plan.scenes[f.scene].name, plan.scenes[plan.cases.front().scene].name);
+        EXPECT_NE(plan.scenes[f.scene].findCamera(f.camera), nullptr);
+    }
+    const std::string size = std::to_string(plan.cases.front().width) + "x" + std::to_string(plan.cases.front().height);
+    const std::string wideSize = std::to_string(wide.width) + "x" + std::to_string(wide.height);
+    EXPECT_EQ(floors, (std::vector<std::string>{size + " fragment constant", size + " fragment rays", size + " compute constant",
+                                                size + " compute rays", wideSize + " fragment constant", wideSize + " fragment rays"}));
+}
+
 } // namespace
 } // namespace hart

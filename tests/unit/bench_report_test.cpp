@@ -134,5 +134,42 @@ TEST(BenchReport, ARunOfExactFramesSaysSo) {
     EXPECT_NE(benchReportMarkdown(run, quickCases(), {}).find("| per case | 5 frames timed, after 1 warm-up frames |"), std::string::npos);
 }
 
+Json floorJson(const std::string& path, const std::string& pass, double medianMs) {
+    return {{"width", 64}, {"height", 64}, {"path", path}, {"pass", pass}, {"scene", "link"}, {"camera", "close"},
+            {"gpu", {{"frames", 40}, {"median_ms", medianMs}, {"p5_ms", medianMs * 0.9}, {"p95_ms", medianMs * 1.1}}}};
+}
+
+TEST(BenchReport, EachCaseIsSetAgainstTheRayFloorOfItsSizeAndKindOfPass) {
+    const Json run{{"floors", {floorJson("fragment", "constant", 0.2), floorJson("fragment", "rays", 0.25), floorJson("compute", "rays", 0.4)}}};
+    const std::vector<BenchFloor> floors = benchFloors(run);
+    ASSERT_EQ(floors.size(), 3u);
+    EXPECT_EQ(floors[1].pass, "rays");
+    EXPECT_EQ(floors[1].frames, 40u);
+    EXPECT_DOUBLE_EQ(floors[1].medianMs, 0.25);
+    const std::vector<BenchReportCase> cases = reportCases({caseJson("low", "normal", "none", "box", "ray", 3.0, "tiled"),
+                                                            caseJson("low", "normal", "none", "box", "ray", 3.0, "fragment"),
+                                                            caseJson("low", "normal", "none", "box", "ray", 3.0, "fragment", 128)});
+    ASSERT_NE(floorFor(floors, cases[0]), nullptr);
+    EXPECT_EQ(floorFor(floors, cases[0])->path, "compute"); // the tiled path's dispatch is a compute one
+    EXPECT_EQ(floorFor(floors, cases[1])->pass, "rays");
+    EXPECT_EQ(floorFor(floors, cases[2]), nullptr); // no floor of its size
+    EXPECT_TRUE(benchFloors(Json{{"suite", "quick"}}).empty());
+
+    const std::string text = benchReportMarkdown(run, quickCases(), {});
+    for (const std::string& line : {
+             std::string("| scene | camera | size | fastest configuration | median ms | p5–p95 ms | frames | speedup over brute force | over the floor |"),
+             std::string("| link | close | 64x64 | bounds=box | 0.500 | 0.450–0.600 | 12 | 4.00× | 2.00× |"),
+             std::string("## Floor"), std::string("| 64x64 | fragment | rays | 0.250 | 0.225–0.275 | 40 |")}) {
+        EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+    }
+    const std::string lines = formatBenchFloors(floors);
+    EXPECT_EQ(lines.rfind("Floor (", 0), 0u) << lines;
+    EXPECT_NE(lines.find("compute"), std::string::npos) << lines;
+    EXPECT_NE(lines.find("0.400 ms"), std::string::npos) << lines;
+    EXPECT_EQ(formatBenchFloors({}), "");
+    // A run without floors keeps the report it had.
+    EXPECT_EQ(benchReportMarkdown(Json::object(), quickCases(), {}).find("over the floor"), std::string::npos);
+}
+
 } // namespace
 } // namespace hart

@@ -113,6 +113,31 @@ TEST_F(RenderTest, ComputePathMatchesTheFragmentPath) {
     }
 }
 
+// hart bench's floor: the trivial passes trace nothing (the sphere in front of the camera leaves
+// no trace), on every path alike, and write what they say they write.
+TEST_F(RenderTest, TrivialPassesTraceNothing) {
+    const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
+    Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
+    const std::uint32_t W = 33, H = 21;
+    for (const TracePath path : {TracePath::Fragment, TracePath::Compute, TracePath::Tiled}) {
+        const FrameResult constant = renderer.render(scene.cameras[0], W, H, {.traversal = Traversal::Ray, .path = path, .trivial = TrivialPass::Constant});
+        for (std::size_t i = 0; i < constant.image.pixels.size(); ++i) {
+            ASSERT_EQ(constant.image.pixels[i], 255) << optionName(path) << ": byte " << i << " is not the white background";
+        }
+        const FrameResult rays = renderer.render(scene.cameras[0], W, H, {.traversal = Traversal::Ray, .path = path, .trivial = TrivialPass::Rays});
+        // The centre pixel's ray is the camera's forward, (0, 0, -1): 0.5 + 0.5 * it is (0.5, 0.5, 0).
+        const std::uint8_t* centre = &rays.image.pixels[((H / 2) * W + W / 2) * 4];
+        EXPECT_NEAR(centre[0], 128, 1) << optionName(path);
+        EXPECT_NEAR(centre[1], 128, 1) << optionName(path);
+        EXPECT_EQ(centre[2], 0) << optionName(path);
+        // The top-left pixel's ray points left (-x) and up (+y).
+        EXPECT_LT(rays.image.pixels[0], centre[0]) << optionName(path);
+        EXPECT_GT(rays.image.pixels[1], centre[1]) << optionName(path);
+        EXPECT_GT(rays.gpuMs, 0.0);
+    }
+    EXPECT_THROW(renderer.render(scene.cameras[0], W, H, {.recordCost = true, .trivial = TrivialPass::Rays}), std::logic_error);
+}
+
 // Over-relaxed steps save steps and keep the hits: a thin torus in front of a sphere, where a
 // relaxed step could jump over the torus's tube unless the overlap test steps back.
 TEST_F(RenderTest, OverRelaxationSavesStepsAndKeepsTheHits) {
