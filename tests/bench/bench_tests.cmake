@@ -273,9 +273,11 @@ function(hart_add_pinned_counters_test name file)
     string(JSON arg GET "${pinned_json}" run bench_args ${i})
     string(APPEND pinned_args "|${arg}")
   endforeach()
+  # Bound by compiling pipelines on a cold shader cache (a minute or more per tiled variant on
+  # lavapipe), which the first test to use a variant pays: 213 s has been seen, so a margin.
   hart_add_bench_test(pinned_${name}_counters CLEAN_DIR ${bench_out}/bench-pinned-${name}
     ARGS "bench${pinned_args}|--no-plots|--out|${bench_out}/bench-pinned-${name}|--compare|${file}"
-    STDOUT "${compared}, 0 counter regression.*, 0 case.s. only in old, 0 only in new" TIMEOUT 300)
+    STDOUT "${compared}, 0 counter regression.*, 0 case.s. only in old, 0 only in new" TIMEOUT 600)
 endfunction()
 hart_add_pinned_counters_test(paper ${HART_PINNED_COUNTERS})
 hart_add_pinned_counters_test(tiled ${CMAKE_CURRENT_SOURCE_DIR}/pinned/tiled_counters.json)
