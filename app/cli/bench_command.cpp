@@ -136,28 +136,36 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
 // reads no object, so it runs over the scene's first object alone, without bounds or pruning.
 nlohmann::json measureFloors(const GpuContext& gpu, const BenchPlan& plan, const BenchCommandOptions& o) {
     nlohmann::json floors = nlohmann::json::array();
+    // One renderer per scene the floors come from (usually one), kept across its floors.
+    std::optional<std::size_t> sceneIndex;
+    std::optional<PreparedScene> prepared;
+    std::optional<Renderer> renderer;
     for (const BenchFloorCase& f : benchFloorCases(plan)) {
         stopIfInterrupted();
-        Scene one = plan.scenes[f.scene];
-        if (one.objects.size() > 1) one.objects.resize(1);
-        AccelerationOptions acceleration;
-        acceleration.bounds = BoundKind::None;
-        acceleration.csgPruning = CsgPruning::None;
-        const PreparedScene prepared = prepareScene(one, acceleration, gpu);
-        const Camera* camera = prepared.scene.findCamera(f.camera);
-        if (!camera) throw std::runtime_error(prepared.scene.name + ": no camera named " + f.camera);
-        Renderer renderer(gpu, prepared.scene, prepared.bounds, nullptr, kTileListBudgetBytes, CsgPruning::None);
+        if (sceneIndex != f.scene) {
+            renderer.reset();
+            Scene one = plan.scenes[f.scene];
+            if (one.objects.size() > 1) one.objects.resize(1);
+            AccelerationOptions acceleration;
+            acceleration.bounds = BoundKind::None;
+            acceleration.csgPruning = CsgPruning::None;
+            prepared = prepareScene(one, acceleration, gpu);
+            renderer.emplace(gpu, prepared->scene, prepared->bounds, nullptr, kTileListBudgetBytes, CsgPruning::None);
+            sceneIndex = f.scene;
+        }
+        const Camera* camera = prepared->scene.findCamera(f.camera);
+        if (!camera) throw std::runtime_error(prepared->scene.name + ": no camera named " + f.camera);
         const TraceVariant variant{.shading = Shading::Paper, .recordCost = false, .traversal = Traversal::Linear,
                                    .path = parseOption<TracePath>(f.path, "floor path"),
                                    .trivial = f.pass == "constant" ? TrivialPass::Constant : TrivialPass::Rays};
-        for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, f.width, f.height, variant, false);
+        for (unsigned i = 0; i < o.warmup; ++i) renderer->render(*camera, f.width, f.height, variant, false);
         std::vector<double> gpuMs, wallMs;
-        timeFrames(renderer, *camera, f.width, f.height, variant, o, gpuMs, wallMs, [](std::size_t) {});
+        timeFrames(*renderer, *camera, f.width, f.height, variant, o, gpuMs, wallMs, [](std::size_t) {});
         const FrameStatistics statistics = frameStatistics(gpuMs);
         std::fprintf(stderr, "hart bench: floor %ux%u %s %s: median %s ms [p5 %s, p95 %s], %zu frames\n", f.width, f.height, f.path.c_str(),
                      f.pass.c_str(), formatMs(statistics.median).c_str(), formatMs(statistics.p5).c_str(), formatMs(statistics.p95).c_str(),
                      statistics.frames);
-        floors.push_back({{"width", f.width}, {"height", f.height}, {"path", f.path}, {"pass", f.pass}, {"scene", prepared.scene.name},
+        floors.push_back({{"width", f.width}, {"height", f.height}, {"path", f.path}, {"pass", f.pass}, {"scene", prepared->scene.name},
                           {"camera", f.camera}, {"warmup_frames", o.warmup}, {"gpu", toJson(statistics)},
                           {"wall", toJson(frameStatistics(wallMs))}, {"gpu_frame_ms", gpuMs}});
     }
