@@ -159,14 +159,14 @@ vec3 csgColor(CsgProgram program, vec3 p) {
 
 // An object's own distance in its frame: a primitive's SDF, or a group's program at q.
 float objectSdf(uint type, vec3 q, vec4 a, vec4 b) {
-    if (type == kPrimCsg) return csgDistance(csgProgramAt(a, q, uvec2(0u)), q);
+    if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgDistance(csgProgramAt(a, q, uvec2(0u)), q);
     return primitiveDistance(type, q, a, b);
 }
 
 // The primitive evaluations one objectSdf at q makes and their summed cost: whole (GpuObject
 // info.w and .z) but for a group inside its pruning grid, its cell program's.
 uvec2 objectEvaluationsAt(uint type, vec3 q, vec4 a, uvec2 whole) {
-    if (type != kPrimCsg) return whole;
+    if (!scenePrimitiveType(kPrimCsg) || type != kPrimCsg) return whole;
     CsgProgram program = csgProgramAt(a, q, whole);
     return uvec2(program.evaluations, program.work);
 }

@@ -171,6 +171,10 @@ HART_CONST(uint, kSpecTraversal, 2u);  // scene_query.glsl kTraversal: kTraversa
 HART_CONST(uint, kSpecBvhKind, 3u);    // bvh_traversal.glsl kBvhKind: kBvh*
 HART_CONST(uint, kSpecTileCull, 4u);   // trace.comp kTileCull: read the tiled path's lists
 HART_CONST(uint, kSpecTrivialPass, 5u); // trace_pixel.glsl kTrivialPass: kTrivial*
+HART_CONST(uint, kSpecPrimitiveTypes, 6u); // sdf_primitives.glsl kPrimitiveTypes: the scene's types, bit per kPrim*
+
+// kPrimitiveTypes where any type may come (the scene probe serves every scene): every bit set.
+HART_CONST(uint, kAllPrimitiveTypes, 0xFFFFFFFFu);
 
 // The trace pipeline's trivial passes, hart bench's floor: a pass of a frame's size on its path
 // that traces nothing, so a report shows what the device costs beside what hart's tracing adds.

@@ -37,7 +37,7 @@ void countObjectEvaluation(uint i, vec3 q) {
 
 // The object's colour at p: its own, or for a group the blend of its leaves' there.
 vec3 objectColor(uint i, vec3 p) {
-    if (objects[i].info.x == kPrimCsg) {
+    if (scenePrimitiveType(kPrimCsg) && objects[i].info.x == kPrimCsg) {
         vec3 q = toObjectSpace(i, p);
         return csgColor(csgColorProgramAt(objects[i].params0, q), q);
     }

@@ -159,24 +159,36 @@ float sdBevelBox(vec3 p, vec3 b, float e, vec4 c) {
     return min(max(w.x, w.y), 0.0) + length(max(w, 0.0)) - e;
 }
 
+// The primitive types the scene has, bit kPrim* for each (kPrimCsg's: it has a group; a group's
+// leaves set theirs). A trace pipeline is built per scene with these (app/render/scene_buffers.h),
+// so its distance code holds only the scene's SDFs: the trace shader inlines it at a dozen call
+// sites, and on lavapipe compiling the SDFs no scene uses was most of a pipeline's compile time.
+// With one type the dispatch goes too. kAllPrimitiveTypes: any scene.
+layout(constant_id = kSpecPrimitiveTypes) const uint kPrimitiveTypes = kAllPrimitiveTypes;
+
+bool scenePrimitiveType(uint type) { return (kPrimitiveTypes & (1u << type)) != 0u; }
+
 // Distance to primitive `type` in its own frame. a, b: parameters packed by app/scene_gpu.cpp.
 // b (GpuObject.params1) is read by the bevel box alone.
 float primitiveDistance(uint type, vec3 p, vec4 a, vec4 b) {
+    // Constant once specialised: a scene of one primitive type switches on a constant.
+    uint leafTypes = kPrimitiveTypes & ((1u << kPrimCount) - 1u);
+    if (bitCount(leafTypes) == 1) type = uint(findLSB(leafTypes));
     switch (type) {
-    case kPrimSphere: return sdSphere(p, a.x);
-    case kPrimBox: return sdBox(p, a.xyz);
-    case kPrimRoundBox: return sdRoundBox(p, a.xyz, a.w);
-    case kPrimBoxFrame: return sdBoxFrame(p, a.xyz, a.w);
-    case kPrimTorus: return sdTorus(p, a.xy);
-    case kPrimLink: return sdLink(p, a.x, a.y, a.z);
-    case kPrimCapsule: return sdVerticalCapsule(p, a.x, a.y);
-    case kPrimCappedCylinder: return sdCappedCylinder(p, a.x, a.y);
-    case kPrimCone: return sdCone(p, a.xy, a.z);
-    case kPrimOctahedron: return sdOctahedron(p, a.x);
-    case kPrimPyramid: return sdPyramid(p, a.x);
-    case kPrimHexPrism: return sdHexPrism(p, a.xy);
-    case kPrimMandelbulb: return sdMandelbulb(p);
-    case kPrimBevelBox: return sdBevelBox(p, a.xyz, a.w, b);
+    case kPrimSphere: if (scenePrimitiveType(kPrimSphere)) return sdSphere(p, a.x); break;
+    case kPrimBox: if (scenePrimitiveType(kPrimBox)) return sdBox(p, a.xyz); break;
+    case kPrimRoundBox: if (scenePrimitiveType(kPrimRoundBox)) return sdRoundBox(p, a.xyz, a.w); break;
+    case kPrimBoxFrame: if (scenePrimitiveType(kPrimBoxFrame)) return sdBoxFrame(p, a.xyz, a.w); break;
+    case kPrimTorus: if (scenePrimitiveType(kPrimTorus)) return sdTorus(p, a.xy); break;
+    case kPrimLink: if (scenePrimitiveType(kPrimLink)) return sdLink(p, a.x, a.y, a.z); break;
+    case kPrimCapsule: if (scenePrimitiveType(kPrimCapsule)) return sdVerticalCapsule(p, a.x, a.y); break;
+    case kPrimCappedCylinder: if (scenePrimitiveType(kPrimCappedCylinder)) return sdCappedCylinder(p, a.x, a.y); break;
+    case kPrimCone: if (scenePrimitiveType(kPrimCone)) return sdCone(p, a.xy, a.z); break;
+    case kPrimOctahedron: if (scenePrimitiveType(kPrimOctahedron)) return sdOctahedron(p, a.x); break;
+    case kPrimPyramid: if (scenePrimitiveType(kPrimPyramid)) return sdPyramid(p, a.x); break;
+    case kPrimHexPrism: if (scenePrimitiveType(kPrimHexPrism)) return sdHexPrism(p, a.xy); break;
+    case kPrimMandelbulb: if (scenePrimitiveType(kPrimMandelbulb)) return sdMandelbulb(p); break;
+    case kPrimBevelBox: if (scenePrimitiveType(kPrimBevelBox)) return sdBevelBox(p, a.xyz, a.w, b); break;
     }
     return 1e30;
 }

@@ -97,6 +97,11 @@ PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds,
     PackedScene out;
     out.objects.reserve(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], pruning, scene.march.hitEpsilon, out));
+    // Read back from the records, so the set is what the shaders will switch on.
+    for (const gpu::GpuObject& object : out.objects) out.primitiveTypes |= 1u << object.info.x;
+    for (const gpu::GpuCsgNode& node : out.csgNodes) {
+        if (node.info.x == gpu::kCsgLeaf) out.primitiveTypes |= 1u << node.info.y;
+    }
     constexpr std::size_t kExactFloatIndices = std::size_t(1) << 24;
     if (out.csgNodes.size() >= kExactFloatIndices || out.csgCells.size() >= kExactFloatIndices) {
         throw std::runtime_error("the scene's CSG groups need " + std::to_string(out.csgNodes.size()) + " program records and " +

@@ -36,6 +36,7 @@ struct PackedScene {
     std::vector<std::uint32_t> csgCells;   // the grids' words (kBindingCsgCells); empty without any
     CsgPruningStats csgPruning;            // the grids' cells, programs and words summed; leaves over every group's cells
     double csgPruningMs = 0.0;             // building the grids, on the host
+    std::uint32_t primitiveTypes = 0;      // bit kPrim* of every type packed, groups' leaves included (the trace shader's kPrimitiveTypes)
 };
 
 // bound: the object's early-out bound in object space; used when object.bound is not None. A

@@ -113,6 +113,7 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
     }
     TraceVariant variant = requested;
     variant.bvh = buffers.bvh;
+    variant.primitiveTypes = buffers.primitiveTypes;
     auto it = pipelines.find(variant);
     if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
     return it->second;

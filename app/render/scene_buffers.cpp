@@ -57,13 +57,17 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     b.csgCells = createHostBufferWith<std::uint32_t>(gpu, cells, vk::BufferUsageFlagBits::eStorageBuffer, "the CSG pruning buffer");
     b.csgPruning = scenePacked.csgPruning;
     b.csgPruningMs = scenePacked.csgPruningMs;
+    b.primitiveTypes = scenePacked.primitiveTypes;
     return b;
 }
 
 void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                         CsgPruning csgPruning) {
-    const std::vector<gpu::GpuObject> packed = packedInBufferOrder(scene, bounds, bvh, csgPruning).objects;
+    PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, csgPruning);
+    const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
     if (packed.size() != buffers.objectCount) throw std::invalid_argument("updateObjectBuffer: the object count changed");
+    // The pipelines built so far hold only the types they were specialised to.
+    if (scenePacked.primitiveTypes != buffers.primitiveTypes) throw std::invalid_argument("updateObjectBuffer: the primitive types changed");
     std::memcpy(buffers.objects.mapped, packed.data(), packed.size() * sizeof(gpu::GpuObject));
 }
 

@@ -22,6 +22,7 @@ struct SceneBuffers {
     bool hasBvh = false;
     BvhKind bvh = BvhKind::None; // the BVH's node bounds; None without one
     std::uint32_t objectCount = 0;
+    std::uint32_t primitiveTypes = 0; // PackedScene::primitiveTypes: the trace pipelines are specialised to these
 };
 
 // Throws std::runtime_error naming the limit when a buffer exceeds maxStorageBufferRange or the

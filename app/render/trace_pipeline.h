@@ -24,6 +24,7 @@ struct TraceVariant {
     BvhKind bvh = BvhKind::Box; // the renderer's BVH decides
     TracePath path = TracePath::Fragment;
     TrivialPass trivial = TrivialPass::None; // a trivial pass records no costs; on the tiled path it runs as on the compute path
+    std::uint32_t primitiveTypes = gpu::kAllPrimitiveTypes; // the scene's (the renderer decides): the SDFs compiled in
 
     auto operator<=>(const TraceVariant&) const = default;
 };

@@ -16,6 +16,7 @@
 
 #include "accel/csg_program.h"
 #include "accel/csg_pruning.h"
+#include "accel/scene_gpu.h"
 #include "render/scene_probe.h"
 #include "render/scene_setup.h"
 #include "scene/csg.h"
@@ -336,6 +337,24 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
         EXPECT_GT(stats.splitCells, 0u);
         EXPECT_EQ(stats.words, words.size());
     }
+}
+
+// The trace pipelines compile only the types packScene reports (sdf_primitives.glsl
+// kPrimitiveTypes): a type missing here would render as nothing.
+TEST(CsgPacking, PrimitiveTypesAreTheObjectsAndEveryGroupsLeaves) {
+    const Scene scene = sceneOf({
+        primitive(PrimitiveType::Torus, {1.0f, 0.25f}, {3, 0, 0}),
+        group(CsgOperator::Union, 0.1f, {primitive(PrimitiveType::Box, {0.5f, 0.5f, 0.5f}, {}),
+                                         group(CsgOperator::Subtraction, 0.0f, {primitive(PrimitiveType::Mandelbulb, {}, {}),
+                                                                                primitive(PrimitiveType::Sphere, {0.5f}, {})})}),
+    });
+    const std::vector<ObjectBound> bounds(scene.objects.size());
+    const auto bit = [](PrimitiveType type) { return 1u << static_cast<std::uint32_t>(type); };
+    EXPECT_EQ(packObjects(scene, bounds, CsgPruning::None).primitiveTypes,
+              bit(PrimitiveType::Torus) | bit(PrimitiveType::Csg) | bit(PrimitiveType::Box) | bit(PrimitiveType::Mandelbulb) |
+                  bit(PrimitiveType::Sphere));
+    const Scene spheres = sceneOf({primitive(PrimitiveType::Sphere, {1.0f}, {}), primitive(PrimitiveType::Sphere, {2.0f}, {4, 0, 0})});
+    EXPECT_EQ(packObjects(spheres, std::vector<ObjectBound>(2), CsgPruning::None).primitiveTypes, bit(PrimitiveType::Sphere));
 }
 
 TEST(CsgStack, LeftDeepChainsNeedTwoAndEachLaterNestingOneMore) {
