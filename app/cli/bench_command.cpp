@@ -162,9 +162,8 @@ nlohmann::json measureFloors(const GpuContext& gpu, const BenchPlan& plan, const
         std::vector<double> gpuMs, wallMs;
         timeFrames(*renderer, *camera, f.width, f.height, variant, o, gpuMs, wallMs, [](std::size_t) {});
         const FrameStatistics statistics = frameStatistics(gpuMs);
-        std::fprintf(stderr, "hart bench: floor %ux%u %s %s: median %s ms [p5 %s, p95 %s], %zu frames\n", f.width, f.height, f.path.c_str(),
-                     f.pass.c_str(), formatMs(statistics.median).c_str(), formatMs(statistics.p5).c_str(), formatMs(statistics.p95).c_str(),
-                     statistics.frames);
+        std::fprintf(stderr, "hart bench: floor %ux%u %s %s: %s\n", f.width, f.height, f.path.c_str(), f.pass.c_str(),
+                     formatFrameSummary(statistics).c_str());
         floors.push_back({{"width", f.width}, {"height", f.height}, {"path", f.path}, {"pass", f.pass}, {"scene", prepared->scene.name},
                           {"camera", f.camera}, {"warmup_frames", o.warmup}, {"gpu", toJson(statistics)},
                           {"wall", toJson(frameStatistics(wallMs))}, {"gpu_frame_ms", gpuMs}});

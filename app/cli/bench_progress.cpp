@@ -118,8 +118,7 @@ std::string BenchProgress::statusText() const {
 }
 
 std::string BenchProgress::finishedText(const BenchRecord& r) const {
-    return "hart bench: [" + std::to_string(done + 1) + "/" + std::to_string(total) + "] " + r.id + ": median " + formatMs(r.gpu.median) +
-           " ms [p5 " + formatMs(r.gpu.p5) + ", p95 " + formatMs(r.gpu.p95) + "], " + std::to_string(r.gpu.frames) + " frames, case " +
+    return "hart bench: [" + std::to_string(done + 1) + "/" + std::to_string(total) + "] " + r.id + ": " + formatFrameSummary(r.gpu) + ", case " +
            duration(secondsBetween(caseStart, Clock::now()));
 }
 

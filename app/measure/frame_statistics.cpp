@@ -43,4 +43,8 @@ std::string formatMs(double ms) {
     return text;
 }
 
+std::string formatFrameSummary(const FrameStatistics& s) {
+    return "median " + formatMs(s.median) + " ms [p5 " + formatMs(s.p5) + ", p95 " + formatMs(s.p95) + "], " + std::to_string(s.frames) + " frames";
+}
+
 } // namespace hart

@@ -24,4 +24,7 @@ FrameStatistics frameStatistics(std::span<const double> times);
 // decimals below 10 ms, two below 100, one above (0.412, 12.34, 123.4).
 std::string formatMs(double ms);
 
+// "median 12.34 ms [p5 12.01, p95 13.50], 40 frames": how hart bench's lines sum up a timing.
+std::string formatFrameSummary(const FrameStatistics& statistics);
+
 } // namespace hart

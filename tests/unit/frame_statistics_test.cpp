@@ -58,5 +58,10 @@ TEST(FrameStatistics, MillisecondsArePrintedWithThreeOrFourDigits) {
     EXPECT_EQ(formatMs(2345.0), "2345.0");
 }
 
+TEST(FrameStatistics, SummaryGivesMedianSpreadAndFrames) {
+    const FrameStatistics s{.frames = 40, .median = 12.346, .p5 = 9.9994, .p95 = 123.46};
+    EXPECT_EQ(formatFrameSummary(s), "median 12.35 ms [p5 9.999, p95 123.5], 40 frames");
+}
+
 } // namespace
 } // namespace hart
