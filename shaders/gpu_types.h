@@ -172,6 +172,11 @@ HART_CONST(uint, kSpecBvhKind, 3u);    // bvh_traversal.glsl kBvhKind: kBvh*
 HART_CONST(uint, kSpecTileCull, 4u);   // trace.comp kTileCull: read the tiled path's lists
 HART_CONST(uint, kSpecTrivialPass, 5u); // trace_pixel.glsl kTrivialPass: kTrivial*
 HART_CONST(uint, kSpecPrimitiveTypes, 6u); // sdf_primitives.glsl kPrimitiveTypes: the scene's types, bit per kPrim*
+HART_CONST(uint, kSpecSmallObjectCount, 7u); // scene_distance.glsl kSmallObjectCount: the count of a small scene, else 0
+
+// A scene of at most this many objects gets trace pipelines that know its object count
+// (kSmallObjectCount), so that loops over its objects unroll and index them by constants.
+HART_CONST(uint, kSmallSceneObjectsMax, 4u);
 
 // kPrimitiveTypes where any type may come (the scene probe serves every scene): every bit set.
 HART_CONST(uint, kAllPrimitiveTypes, 0xFFFFFFFFu);

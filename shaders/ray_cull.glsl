@@ -111,6 +111,13 @@ void considerCandidate(uint i, vec2 span, float t, float tMax, inout float horiz
 float gatherAllObjects(vec3 origin, vec3 direction, float t, float tMax, uint objectCount, float pad) {
     g_cullCount = 0u;
     float horizon = kNoEntry;
+    if (kSmallObjectCount > 0u) {
+        // Constant indices (see kSmallObjectCount): the bound tests' loads are scalar.
+        [[unroll]] for (uint i = 0u; i < kSmallSceneObjectsMax; ++i) {
+            if (i < kSmallObjectCount) considerCandidate(i, objectInterval(i, origin, direction, pad), t, tMax, horizon);
+        }
+        return horizon;
+    }
     for (uint i = 0u; i < objectCount; ++i) considerCandidate(i, objectInterval(i, origin, direction, pad), t, tMax, horizon);
     return horizon;
 }
@@ -226,7 +233,7 @@ MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float max
         for (uint j = 0u; j < g_cullCount; ++j) {
             if (!candidateLive(j)) continue;
             if (g_cullClear[j] <= t) {
-                uint object = g_cullObject[j];
+                uint object = sceneObjectIndex(g_cullObject[j]);
                 countObjectEvaluation(object, toObjectSpace(object, p));
                 float d = exactObjectDistance(object, p);
                 if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, object);

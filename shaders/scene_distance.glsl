@@ -8,6 +8,19 @@
 
 layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer { GpuObject objects[]; };
 
+// The scene's object count when it has at most kSmallSceneObjectsMax objects, else 0 (then
+// frame.sizes.z says). Why it matters: lavapipe loads a storage buffer with one scalar load only
+// where the index is a constant or a push constant; an index that merely is the same in every lane
+// (a loop counter) costs a load per lane and per float, about 7 ms per object per 600x600 frame
+// for one object's bounds. With the count known, the loops over objects unroll to constant indices.
+layout(constant_id = kSpecSmallObjectCount) const uint kSmallObjectCount = 0u;
+
+// The loops' trip count: the constant where the scene is small.
+uint sceneObjectCount(uint objectCount) { return kSmallObjectCount > 0u ? kSmallObjectCount : objectCount; }
+
+// Object i as a constant where the scene has one object (its only index is 0).
+uint sceneObjectIndex(uint i) { return kSmallObjectCount == 1u ? 0u : i; }
+
 // Evaluations since the start of the invocation, for the cost counters (dead code, and
 // removed by the compiler, in pipeline variants that do not record costs).
 uint g_sdfEvals = 0u;
@@ -62,7 +75,7 @@ float objectDistance(uint i, vec3 p, float boundThreshold) {
 
 float sceneDistance(vec3 p, uint objectCount, float boundThreshold) {
     float d = 1e30;
-    for (uint i = 0u; i < objectCount; ++i) d = min(d, objectDistance(i, p, boundThreshold));
+    for (uint i = 0u; i < sceneObjectCount(objectCount); ++i) d = min(d, objectDistance(i, p, boundThreshold));
     return d;
 }
 
@@ -70,7 +83,7 @@ float sceneDistance(vec3 p, uint objectCount, float boundThreshold) {
 uint closestObject(vec3 p, uint objectCount) {
     uint best = 0u;
     float bestDistance = 1e30;
-    for (uint i = 0u; i < objectCount; ++i) {
+    for (uint i = 0u; i < sceneObjectCount(objectCount); ++i) {
         float d = exactObjectDistance(i, p);
         if (d < bestDistance) { bestDistance = d; best = i; }
     }

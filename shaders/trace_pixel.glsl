@@ -42,8 +42,8 @@ vec4 tracePixel(uvec2 pixel) {
 
     bool hit = (result.flags & kCostHit) != 0u;
     uint object = !hit ? kNoObject
-                : result.object != kNoObject ? result.object
-                : sceneClosestObject(origin + result.t * direction, objectCount);
+                : result.object != kNoObject ? sceneObjectIndex(result.object)
+                : sceneObjectIndex(sceneClosestObject(origin + result.t * direction, objectCount));
     vec3 color = frame.background.rgb;
     if (kShading == kShadingSteps) {
         color = shadeSteps(result.steps);

@@ -114,6 +114,7 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
     TraceVariant variant = requested;
     variant.bvh = buffers.bvh;
     variant.primitiveTypes = buffers.primitiveTypes;
+    variant.smallObjectCount = buffers.objectCount <= gpu::kSmallSceneObjectsMax ? buffers.objectCount : 0;
     auto it = pipelines.find(variant);
     if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
     return it->second;

@@ -54,10 +54,11 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         vk::Bool32 tileCull;
         std::uint32_t trivial;
         std::uint32_t primitiveTypes;
+        std::uint32_t smallObjectCount;
     } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
                      static_cast<std::uint32_t>(variant.traversal), static_cast<std::uint32_t>(variant.bvh),
                      usesTileLists(variant) ? VK_TRUE : VK_FALSE, static_cast<std::uint32_t>(variant.trivial),
-                     variant.primitiveTypes};
+                     variant.primitiveTypes, variant.smallObjectCount};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = gpu::kSpecShading, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = gpu::kSpecRecordCost, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
@@ -66,6 +67,7 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         vk::SpecializationMapEntry{.constantID = gpu::kSpecTileCull, .offset = offsetof(SpecData, tileCull), .size = sizeof(vk::Bool32)},
         vk::SpecializationMapEntry{.constantID = gpu::kSpecTrivialPass, .offset = offsetof(SpecData, trivial), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = gpu::kSpecPrimitiveTypes, .offset = offsetof(SpecData, primitiveTypes), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecSmallObjectCount, .offset = offsetof(SpecData, smallObjectCount), .size = sizeof(std::uint32_t)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};

@@ -25,6 +25,7 @@ struct TraceVariant {
     TracePath path = TracePath::Fragment;
     TrivialPass trivial = TrivialPass::None; // a trivial pass records no costs; on the tiled path it runs as on the compute path
     std::uint32_t primitiveTypes = gpu::kAllPrimitiveTypes; // the scene's (the renderer decides): the SDFs compiled in
+    std::uint32_t smallObjectCount = 0; // the scene's object count if at most kSmallSceneObjectsMax, else 0 (the renderer decides)
 
     auto operator<=>(const TraceVariant&) const = default;
 };

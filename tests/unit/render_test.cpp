@@ -3,6 +3,8 @@
 // from ctest) and every test fails on any validation message.
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -110,6 +112,46 @@ TEST_F(RenderTest, ComputePathMatchesTheFragmentPath) {
             ASSERT_EQ(a.costs[i].sdfEvals, b.costs[i].sdfEvals) << "pixel " << i;
         }
         EXPECT_GT(b.gpuMs, 0.0);
+    }
+}
+
+// Scenes of up to kSmallSceneObjectsMax objects get pipelines that index their objects by
+// constants (scene_distance.glsl kSmallObjectCount); with more objects the same loops index by
+// counter. Each small scene must trace as it does among objects that can never be reached: far
+// behind the camera, they add a fifth object and so take it past the small-scene pipelines.
+TEST_F(RenderTest, SmallScenesTraceAsAmongMoreObjects) {
+    const std::vector<SceneObject> visible{
+        {.type = PrimitiveType::Sphere, .params = {0.6f}, .position = {-1.2f, 0.6f, 0}, .color = {1, 0, 0}},
+        {.type = PrimitiveType::Box, .params = {0.4f, 0.5f, 0.4f}, .position = {1.2f, 0.6f, 0}, .rotationDegrees = {20, 30, 0}, .color = {0, 1, 0}},
+        {.type = PrimitiveType::Torus, .params = {0.6f, 0.2f}, .position = {-1.2f, -0.8f, 0}, .rotationDegrees = {60, 0, 0}, .color = {0, 0, 1}},
+        {.type = PrimitiveType::Octahedron, .params = {0.7f}, .position = {1.2f, -0.8f, 0}, .color = {1, 1, 0}},
+    };
+    static_assert(gpu::kSmallSceneObjectsMax == 4, "one scene per small count below");
+    for (std::size_t count = 1; count <= visible.size(); ++count) {
+        Scene small = sphereScene(1.0f, 5.0f, 60.0f);
+        small.objects.assign(visible.begin(), visible.begin() + static_cast<std::ptrdiff_t>(count));
+        Scene padded = small;
+        while (padded.objects.size() <= gpu::kSmallSceneObjectsMax) {
+            padded.objects.push_back({.type = PrimitiveType::Sphere, .params = {0.5f}, .position = {0, 0, 200.0f + float(padded.objects.size())}});
+        }
+        Renderer smallRenderer(gpu, small, computeObjectBounds(small, BoundEstimator::Auto, gpu, true));
+        Renderer paddedRenderer(gpu, padded, computeObjectBounds(padded, BoundEstimator::Auto, gpu, true));
+        for (const Traversal traversal : {Traversal::Linear, Traversal::Ray}) {
+            SCOPED_TRACE(std::to_string(count) + " objects, " + std::string(optionName(traversal)));
+            const TraceVariant variant{.shading = Shading::Lit, .recordCost = true, .traversal = traversal};
+            const FrameResult a = smallRenderer.render(small.cameras[0], 128, 96, variant);
+            const FrameResult b = paddedRenderer.render(padded.cameras[0], 128, 96, variant);
+            EXPECT_EQ(a.image.pixels, b.image.pixels);
+            ASSERT_EQ(a.costs.size(), b.costs.size());
+            std::size_t hits = 0;
+            for (std::size_t i = 0; i < a.costs.size(); ++i) {
+                ASSERT_EQ(a.costs[i].steps, b.costs[i].steps) << "pixel " << i;
+                ASSERT_EQ(a.costs[i].flags, b.costs[i].flags) << "pixel " << i;
+                ASSERT_EQ(a.costs[i].objectIndex, b.costs[i].objectIndex) << "pixel " << i;
+                hits += (a.costs[i].flags & gpu::kCostHit) != 0u;
+            }
+            EXPECT_GT(hits, 50u * count); // every object is in view
+        }
     }
 }
 
