@@ -339,7 +339,7 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
     }
 }
 
-// The trace pipelines compile only the types packScene reports (sdf_primitives.glsl
+// The trace pipelines compile only the types packObjects reports (sdf_primitives.glsl
 // kPrimitiveTypes): a type missing here would render as nothing.
 TEST(CsgPacking, PrimitiveTypesAreTheObjectsAndEveryGroupsLeaves) {
     const Scene scene = sceneOf({
