@@ -9,9 +9,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include <OpenImageIO/imageio.h>
-
 #include "util/atomic_file.h"
+#include "util/image_codec.h"
 
 namespace hart::imgdiff {
 
@@ -26,7 +25,7 @@ constexpr std::array<std::pair<DiffMetric, std::string_view>, 3> kMetricNames{{
 // Dark enough that the bad-pixel colour stands out, light enough to recognise the scene.
 constexpr float kVisualizationBrightness = 0.3f;
 
-// OIIO errors can span lines; our errors are one line each.
+// OpenImageIO's errors can span lines; ours are one line each.
 std::string oneLine(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
     std::replace(text.begin(), text.end(), '\n', ' ');
@@ -87,21 +86,22 @@ float toUnitRange(float value) {
 
 // Opens an image and checks its header, before anything is allocated for its pixels: a corrupt or
 // hostile header may claim billions of them.
-std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path) {
-    // OIIO's own message for a missing file repeats the path and gives no reason.
+std::unique_ptr<ImageFileReader> openImage(const std::filesystem::path& path) {
+    // OpenImageIO's own message for a missing file repeats the path and gives no reason.
     if (std::error_code error; !std::filesystem::exists(path, error) && !error) throw readError(path, "no such file");
-    // Without this OIIO premultiplies RGBA files on read, and "drop alpha" would darken them.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path.string(), &config);
-    if (!input) throw readError(path, OIIO::geterror());
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.depth != 1) throw readError(path, "volume images are not supported");
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw readError(path, "empty image (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
-                                  std::to_string(spec.nchannels) + " channels)");
-    if (static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height) > kMaxImagePixels)
-        throw readError(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is more than the " +
+    std::unique_ptr<ImageFileReader> input;
+    try {
+        input = imageCodec().open(path);
+    } catch (const std::runtime_error& error) {
+        throw readError(path, error.what());
+    }
+    const ImageHeader header = input->header();
+    if (header.depth != 1) throw readError(path, "volume images are not supported");
+    if (header.width <= 0 || header.height <= 0 || header.channels <= 0)
+        throw readError(path, "empty image (" + std::to_string(header.width) + "x" + std::to_string(header.height) + ", " +
+                                  std::to_string(header.channels) + " channels)");
+    if (static_cast<std::uint64_t>(header.width) * static_cast<std::uint64_t>(header.height) > kMaxImagePixels)
+        throw readError(path, std::to_string(header.width) + "x" + std::to_string(header.height) + " is more than the " +
                                   std::to_string(kMaxImagePixels) + " pixels hart-imgdiff compares");
     return input;
 }
@@ -109,21 +109,24 @@ std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path) {
 } // namespace
 
 ImageSize readImageSize(const std::filesystem::path& path) {
-    const auto input = openImage(path);
-    return {input->spec().width, input->spec().height};
+    const ImageHeader header = openImage(path)->header();
+    return {header.width, header.height};
 }
 
 FloatImage readImage(const std::filesystem::path& path) {
     const auto input = openImage(path);
-    const OIIO::ImageSpec& spec = input->spec();
+    const ImageHeader header = input->header();
 
     // Read only RGB (or only grey): alpha and any extra channels never reach memory.
-    const int storedChannels = spec.nchannels >= 3 ? 3 : 1;
-    FloatImage image{.width = spec.width, .height = spec.height, .rgb = {}};
+    const int storedChannels = header.channels >= 3 ? 3 : 1;
+    FloatImage image{.width = header.width, .height = header.height, .rgb = {}};
     const std::size_t pixels = pixelCountOf(image);
-    std::vector<float> stored(pixels * static_cast<std::size_t>(storedChannels));
-    if (!input->read_image(0, 0, 0, storedChannels, OIIO::TypeDesc::FLOAT, stored.data()))
-        throw readError(path, input->geterror());
+    std::vector<float> stored;
+    try {
+        stored = input->readFloat(storedChannels);
+    } catch (const std::runtime_error& error) {
+        throw readError(path, error.what());
+    }
 
     if (storedChannels == 3) {
         image.rgb = std::move(stored);
@@ -140,11 +143,11 @@ void writeImage(const std::filesystem::path& path, const FloatImage& image) {
     // atomic_file.h: a temporary beside the target renamed onto it (a device such as /dev/null is
     // written through, not replaced); its messages name path.
     replaceFileAtomically(path, [&](const std::filesystem::path& temporary) {
-        auto output = OIIO::ImageOutput::create("png");
-        if (!output) throw writeError(temporary, OIIO::geterror());
-        const OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-        if (!output->open(temporary.string(), spec) || !output->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) || !output->close())
-            throw writeError(temporary, output->geterror());
+        try {
+            imageCodec().writePngFromRgbFloat(temporary, image.width, image.height, image.rgb.data());
+        } catch (const std::runtime_error& error) {
+            throw writeError(temporary, error.what());
+        }
     });
 }
 

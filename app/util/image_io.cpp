@@ -3,23 +3,18 @@
 #include "util/usage_error.h"
 
 #include <cctype>
-#include <memory>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
-
 #include "util/atomic_file.h"
+#include "util/image_codec.h"
 
 namespace hart {
 
 void writePngFile(const std::filesystem::path& path, const Rgba8Image& image) {
-    // By format name, not the file's extension: PendingFile's temporaries have none.
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("png");
-    if (!out) throw std::runtime_error(path.string() + ": cannot write PNG: " + OIIO::geterror());
-    // Channel 4 (alpha) is always 1: write RGB and let the stride skip it.
-    const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data(), 4) || !out->close()) {
-        throw std::runtime_error(path.string() + ": cannot write PNG: " + out->geterror());
+    try {
+        imageCodec().writePngFromRgba8(path, static_cast<int>(image.width), static_cast<int>(image.height), image.pixels.data());
+    } catch (const std::runtime_error& error) {
+        throw std::runtime_error(path.string() + ": cannot write PNG: " + error.what());
     }
 }
 

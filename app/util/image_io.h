@@ -1,4 +1,4 @@
-// PNG output through OpenImageIO, written atomically.
+// PNG output, written atomically (the pixels are encoded by image_codec.h's module).
 #pragma once
 
 #include <cstdint>

@@ -132,6 +132,13 @@ foreach(exe hart hart-demo hart-scenegen hart-imgdiff)
   set_tests_properties(cli.version_names_commit.${exe} PROPERTIES TIMEOUT 30)
 endforeach()
 
+# Starting an executable does not load OpenImageIO; writing an image does (app/util/image_codec.h).
+add_test(NAME cli.image_codec_loads_with_the_first_image
+  COMMAND ${CMAKE_COMMAND} "-DEXES=$<TARGET_FILE:hart>;$<TARGET_FILE:hart-demo>;$<TARGET_FILE:hart-scenegen>;$<TARGET_FILE:hart-imgdiff>"
+          -DHART=$<TARGET_FILE:hart> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/minimal.json
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/image_codec -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/image_codec_on_demand.cmake)
+set_tests_properties(cli.image_codec_loads_with_the_first_image PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 60)
+
 # Fastest by default, and still right: random scenes of mixed, rotated and scaled primitives
 # rendered with no flags against brute force (default_vs_brute.cmake says what is checked).
 foreach(args "uniform_60|--count|60|--seed|3|--layout|uniform" "clustered_200|--count|200|--seed|5|--layout|clustered"
