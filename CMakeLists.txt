@@ -36,6 +36,8 @@ add_subdirectory(shaders)
 add_subdirectory(app)
 add_subdirectory(tools)
 add_subdirectory(scenegen)
+include(cmake/precompiled_headers.cmake)
+hart_reuse_precompiled_headers(hart_gpu hart_accel hart_render hart_cli hart hart_demo_headless hart-demo)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -36,6 +36,7 @@ target_link_libraries(hart_tests PRIVATE hart_cli hart_demo_headless hart_sceneg
 target_compile_definitions(hart_tests PRIVATE
   HART_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HART_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+hart_precompile_headers(hart_tests <gtest/gtest.h>)
 
 # Validation layers on for every test; any validation message fails the test (gpu_context.cpp).
 set(HART_TEST_ENV "HART_VALIDATION=1" "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"

@@ -9,6 +9,8 @@
 #include <ctime>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/bench_compare.h"
 #include "cli/bench_plan.h"
 #include "cli/csg_pruning_json.h"

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
+#include "util/cli_forward.h"
 
 #include "options/shared_flags.h"
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "demo/demo_input.h"
 #include "util/command_line.h"
 #include "util/flag_checks.h"

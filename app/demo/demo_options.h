@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include <CLI/CLI.hpp>
+#include "util/cli_forward.h"
 
 #include "demo/demo_settings.h"
 #include "demo/scene_builder.h"

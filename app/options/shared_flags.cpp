@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <CLI/CLI.hpp>
+
 #include "util/command_line.h"
 #include "util/flag_checks.h"
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
+#include "util/cli_forward.h"
 
 #include "options/acceleration_options.h"
 

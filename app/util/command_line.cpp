@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "util/build_info.h"
 #include "util/message_text.h"
 #include "util/suggest.h"

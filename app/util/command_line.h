@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include <CLI/CLI.hpp>
+#include "util/cli_forward.h"
 
 #include "util/usage_error.h"
 

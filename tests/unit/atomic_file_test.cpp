@@ -70,7 +70,10 @@ TEST(AtomicFile, ADirectoryIsRefusedByName) {
 
 TEST(AtomicFile, ANameNearTheFileSystemLimitStillGetsATemporary) {
     TemporaryDirectory dir("atomic_long_name");
-    const fs::path file = dir.path() / (std::string(250, 'a') + ".png");
+    // Appended in place: GCC 12 sees a false array bound in operator+ on a temporary string.
+    std::string name(250, 'a');
+    name += ".png";
+    const fs::path file = dir.path() / name;
     writeFileAtomically(file, "x");
     EXPECT_EQ(readText(file), "x");
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <CLI/CLI.hpp>
 
 #include "options/option_values.h"
 #include "options/shared_flags.h"
