@@ -281,6 +281,14 @@ function(hart_add_pinned_counters_test name file)
 endfunction()
 hart_add_pinned_counters_test(paper ${HART_PINNED_COUNTERS})
 hart_add_pinned_counters_test(tiled ${CMAKE_CURRENT_SOURCE_DIR}/pinned/tiled_counters.json)
+# The two longest tests of the suite (300 s and 180 s on a cold cache): a COST makes a fresh
+# clone's ctest, which has no timings of its own yet, start them first instead of last.
+if(TEST bench.pinned_paper_counters)
+  set_tests_properties(bench.pinned_paper_counters PROPERTIES COST 300)
+endif()
+if(TEST bench.pinned_tiled_counters)
+  set_tests_properties(bench.pinned_tiled_counters PROPERTIES COST 180)
+endif()
 
 add_custom_target(update-pinned-counters
   COMMAND ${CMAKE_SOURCE_DIR}/tools/update-pinned-counters.sh ${CMAKE_BINARY_DIR}

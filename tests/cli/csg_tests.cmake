@@ -51,6 +51,13 @@ while(HART_CSG_CASES)
                -DGOLDEN=${golden} -DOUT_DIR=${out_root}/${config}/${stem}
                -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_and_compare.cmake)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}")
+    # Compile-bound on a cold cache, the tiled configurations most (70-150 s): a COST puts them
+    # early in a fresh clone's ctest, which has no timings of its own yet.
+    if(config MATCHES "tiled")
+      set_tests_properties(${name} PROPERTIES COST 120)
+    else()
+      set_tests_properties(${name} PROPERTIES COST 40)
+    endif()
     if(config STREQUAL "brute")
       set_tests_properties(${name} PROPERTIES FIXTURES_SETUP csg_brute_${stem}_${camera})
     else()
