@@ -7,21 +7,19 @@
 
 layout(constant_id = kSpecBvhKind) const uint kBvhKind = kBvhBox;
 
-layout(std430, set = 0, binding = kBindingBvhNodes) readonly buffer BvhBuffer { GpuBvhNode nodes[]; };
-
 // Nodes visited since the start of the invocation, for the cost counters.
 uint g_nodesVisited = 0u;
 
 float nodeDistance(uint n, vec3 p) {
-    if (kBvhKind == kBvhSphere) return length(p - nodes[n].boundA.xyz) - nodes[n].boundA.w;
-    vec3 centre = 0.5 * (nodes[n].boundA.xyz + nodes[n].boundB.xyz);
-    return sdBox(p - centre, 0.5 * (nodes[n].boundB.xyz - nodes[n].boundA.xyz));
+    if (kBvhKind == kBvhSphere) return length(p - bvhNode(n, boundA).xyz) - bvhNode(n, boundA).w;
+    vec3 centre = 0.5 * (bvhNode(n, boundA).xyz + bvhNode(n, boundB).xyz);
+    return sdBox(p - centre, 0.5 * (bvhNode(n, boundB).xyz - bvhNode(n, boundA).xyz));
 }
 
 float leafDistance(uint n, vec3 p, float boundThreshold) {
     float d = 1e30;
-    uint first = nodes[n].link.x;
-    uint end = first + nodes[n].link.y;
+    uint first = bvhNode(n, link).x;
+    uint end = first + bvhNode(n, link).y;
     for (uint i = first; i < end; ++i) d = min(d, objectDistance(i, p, boundThreshold));
     return d;
 }
@@ -39,10 +37,10 @@ float bvhDistancePaper(vec3 p, float boundThreshold) {
         float nd = nodeDistance(n, p);
         if (nd >= boundThreshold) {
             d = min(d, nd);
-        } else if (nodes[n].link.y > 0u) {
+        } else if (bvhNode(n, link).y > 0u) {
             d = min(d, leafDistance(n, p, boundThreshold));
         } else {
-            stack[top++] = nodes[n].link.x; // right
+            stack[top++] = bvhNode(n, link).x; // right
             stack[top++] = n + 1u;          // left, next in depth-first order
         }
     }
@@ -72,7 +70,7 @@ float bvhDistanceBranchAndBound(vec3 p, float boundThreshold, bool interiorEarly
         float nd = stackDistance[top];
         if (nd >= best) continue;
         g_nodesVisited += 1u;
-        bool leaf = nodes[n].link.y > 0u;
+        bool leaf = bvhNode(n, link).y > 0u;
         if (nd >= boundThreshold && (leaf || interiorEarlyOut)) {
             best = nd;
             continue;
@@ -81,7 +79,7 @@ float bvhDistanceBranchAndBound(vec3 p, float boundThreshold, bool interiorEarly
             best = min(best, leafDistance(n, p, boundThreshold));
             continue;
         }
-        uint left = n + 1u, right = nodes[n].link.x;
+        uint left = n + 1u, right = bvhNode(n, link).x;
         float dl = nodeDistance(left, p), dr = nodeDistance(right, p);
         // Push the farther first so the nearer is popped next.
         bool leftNearer = dl <= dr;
@@ -106,15 +104,15 @@ uint bvhClosestObject(vec3 p) {
         --top;
         uint n = stack[top];
         if (stackDistance[top] >= best) continue;
-        if (nodes[n].link.y > 0u) {
-            uint first = nodes[n].link.x;
-            for (uint i = first; i < first + nodes[n].link.y; ++i) {
+        if (bvhNode(n, link).y > 0u) {
+            uint first = bvhNode(n, link).x;
+            for (uint i = first; i < first + bvhNode(n, link).y; ++i) {
                 float d = exactObjectDistance(i, p);
                 if (d < best) { best = d; bestObject = i; }
             }
             continue;
         }
-        uint left = n + 1u, right = nodes[n].link.x;
+        uint left = n + 1u, right = bvhNode(n, link).x;
         float dl = nodeDistance(left, p), dr = nodeDistance(right, p);
         bool leftNearer = dl <= dr;
         if (max(dl, dr) < best) { stack[top] = leftNearer ? right : left; stackDistance[top++] = max(dl, dr); }

@@ -173,6 +173,12 @@ HART_CONST(uint, kSpecTileCull, 4u);   // trace.comp kTileCull: read the tiled p
 HART_CONST(uint, kSpecTrivialPass, 5u); // trace_pixel.glsl kTrivialPass: kTrivial*
 HART_CONST(uint, kSpecPrimitiveTypes, 6u); // sdf_primitives.glsl kPrimitiveTypes: the scene's types, bit per kPrim*
 HART_CONST(uint, kSpecSmallObjectCount, 7u); // scene_distance.glsl kSmallObjectCount: the count of a small scene, else 0
+HART_CONST(uint, kSpecObjectChunkBits, 8u);  // scene_storage.glsl: log2 of the objects one descriptor of kBindingObjects holds, 0: one holds all
+HART_CONST(uint, kSpecBvhNodeChunkBits, 9u); // scene_storage.glsl: the same for kBindingBvhNodes
+
+// Descriptors of kBindingObjects and of kBindingBvhNodes (each an array over one buffer), so that
+// the format's 2 000 000 objects fit devices whose maxStorageBufferRange is 128 MiB (lavapipe).
+HART_CONST(uint, kStorageChunksMax, 8u);
 
 // A scene of at most this many objects gets trace pipelines that know its object count
 // (kSmallObjectCount), so that loops over its objects unroll and index them by constants.

@@ -45,8 +45,8 @@ struct ListedObject {
 };
 
 ListedObject loadListedObject(uint i) {
-    return ListedObject(loadObjectBounds(i), objects[i].params0, objects[i].params1, objects[i].info.x, objects[i].info.z,
-                        objects[i].info.w, i);
+    return ListedObject(loadObjectBounds(i), sceneObject(i, params0), sceneObject(i, params1), sceneObject(i, info).x, sceneObject(i, info).z,
+                        sceneObject(i, info).w, i);
 }
 
 ListedObject broadcastListedObject(ListedObject o, uint lane) {

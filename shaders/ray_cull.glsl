@@ -42,8 +42,8 @@ struct ObjectBounds {
 vec3 boundsToObjectSpace(ObjectBounds b, vec3 p) { return affineRows(b.worldToObject0, b.worldToObject1, b.worldToObject2, p); }
 
 ObjectBounds loadObjectBounds(uint i) {
-    return ObjectBounds(objects[i].worldToObject0, objects[i].worldToObject1, objects[i].worldToObject2, objects[i].boundSphere,
-                        objects[i].boundBoxCentre, objects[i].boundBoxHalf, objects[i].color.w);
+    return ObjectBounds(sceneObject(i, worldToObject0), sceneObject(i, worldToObject1), sceneObject(i, worldToObject2), sceneObject(i, boundSphere),
+                        sceneObject(i, boundBoxCentre), sceneObject(i, boundBoxHalf), sceneObject(i, color).w);
 }
 
 // The object's interval along the ray, both of its bounds intersected, each grown by pad (world
@@ -128,8 +128,8 @@ void pushNodeIfReached(uint n, vec3 origin, vec3 direction, vec3 invDirection, f
     g_nodesVisited += 1u;
     float nodePad = 2.0 * pad;
     vec2 span = kBvhKind == kBvhSphere
-        ? raySphereInterval(origin, direction, nodes[n].boundA.xyz, nodes[n].boundA.w + nodePad)
-        : rayBoxInterval(origin, invDirection, nodes[n].boundA.xyz - nodePad, nodes[n].boundB.xyz + nodePad);
+        ? raySphereInterval(origin, direction, bvhNode(n, boundA).xyz, bvhNode(n, boundA).w + nodePad)
+        : rayBoxInterval(origin, invDirection, bvhNode(n, boundA).xyz - nodePad, bvhNode(n, boundB).xyz + nodePad);
     float enter = max(span.x, t);
     if (enter > min(span.y, tMax)) return;
     g_cullStack[g_cullTop] = n;
@@ -159,11 +159,11 @@ float openNodesUpTo(inout float t, vec3 origin, vec3 direction, float tMax, floa
             }
         }
         uint n = g_cullStack[g_cullTop - 1u];
-        uint count = nodes[n].link.y;
+        uint count = bvhNode(n, link).y;
         if (count > 0u) {
             if (g_cullCount + count > kRayCullListSize) return stackHorizon();
             g_cullTop -= 1u;
-            uint first = nodes[n].link.x;
+            uint first = bvhNode(n, link).x;
             for (uint i = first; i < first + count; ++i) {
                 vec2 span = objectInterval(i, origin, direction, pad);
                 float enter = max(span.x, t);
@@ -172,7 +172,7 @@ float openNodesUpTo(inout float t, vec3 origin, vec3 direction, float tMax, floa
             continue;
         }
         g_cullTop -= 1u;
-        uint left = n + 1u, right = nodes[n].link.x;
+        uint left = n + 1u, right = bvhNode(n, link).x;
         // Far child first, so the near one is opened next: the order only affects speed.
         uint before = g_cullTop;
         pushNodeIfReached(left, origin, direction, invDirection, t, tMax, pad);

@@ -5,8 +5,7 @@
 
 #include "affine.glsl"
 #include "csg_eval.glsl"
-
-layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer { GpuObject objects[]; };
+#include "scene_storage.glsl"
 
 // The scene's object count when it has at most kSmallSceneObjectsMax objects, else 0 (then
 // frame.sizes.z says). Why it matters: lavapipe loads a storage buffer with one scalar load only
@@ -27,34 +26,34 @@ uint g_sdfEvals = 0u;
 uint g_sdfWork = 0u; // the same evaluations weighted by their cost (GpuObject.info.z)
 uint g_boundEvals = 0u;
 
-vec3 toObjectSpace(uint i, vec3 p) { return affineRows(objects[i].worldToObject0, objects[i].worldToObject1, objects[i].worldToObject2, p); }
+vec3 toObjectSpace(uint i, vec3 p) { return affineRows(sceneObject(i, worldToObject0), sceneObject(i, worldToObject1), sceneObject(i, worldToObject2), p); }
 
 // Distance to object i's early-out bound, in object space.
 float boundDistance(uint i, uint kind, vec3 p) {
-    if (kind == kBoundSphere) return length(p - objects[i].boundSphere.xyz) - objects[i].boundSphere.w;
-    return sdBox(p - objects[i].boundBoxCentre.xyz, objects[i].boundBoxHalf.xyz);
+    if (kind == kBoundSphere) return length(p - sceneObject(i, boundSphere).xyz) - sceneObject(i, boundSphere).w;
+    return sdBox(p - sceneObject(i, boundBoxCentre).xyz, sceneObject(i, boundBoxHalf).xyz);
 }
 
 // The object's own SDF, no early out. The uniform scale takes it back to world units.
 float exactObjectDistance(uint i, vec3 p) {
-    return objectSdf(objects[i].info.x, toObjectSpace(i, p), objects[i].params0, objects[i].params1) * objects[i].color.w;
+    return objectSdf(sceneObject(i, info).x, toObjectSpace(i, p), sceneObject(i, params0), sceneObject(i, params1)) * sceneObject(i, color).w;
 }
 
 // Counts one evaluation of object i's SDF at q (object space): its primitive evaluations (a
 // group's leaves, its cell program's inside its pruning grid) and their cost.
 void countObjectEvaluation(uint i, vec3 q) {
-    uvec2 e = objectEvaluationsAt(objects[i].info.x, q, objects[i].params0, objects[i].info.wz);
+    uvec2 e = objectEvaluationsAt(sceneObject(i, info).x, q, sceneObject(i, params0), sceneObject(i, info).wz);
     g_sdfEvals += e.x;
     g_sdfWork += e.y;
 }
 
 // The object's colour at p: its own, or for a group the blend of its leaves' there.
 vec3 objectColor(uint i, vec3 p) {
-    if (scenePrimitiveType(kPrimCsg) && objects[i].info.x == kPrimCsg) {
+    if (scenePrimitiveType(kPrimCsg) && sceneObject(i, info).x == kPrimCsg) {
         vec3 q = toObjectSpace(i, p);
-        return csgColor(csgColorProgramAt(objects[i].params0, q), q);
+        return csgColor(csgColorProgramAt(sceneObject(i, params0), q), q);
     }
-    return objects[i].color.rgb;
+    return sceneObject(i, color).rgb;
 }
 
 // The paper's early out: while p is at least boundThreshold outside the object's bound, the
@@ -62,15 +61,15 @@ vec3 objectColor(uint i, vec3 p) {
 // stands in for the object's; otherwise the object's own SDF.
 float objectDistance(uint i, vec3 p, float boundThreshold) {
     vec3 q = toObjectSpace(i, p);
-    float scale = objects[i].color.w;
-    uint kind = objects[i].info.y;
+    float scale = sceneObject(i, color).w;
+    uint kind = sceneObject(i, info).y;
     if (kind != kBoundNone) {
         g_boundEvals += 1u;
         float b = boundDistance(i, kind, q) * scale;
         if (b >= boundThreshold) return b;
     }
     countObjectEvaluation(i, q);
-    return objectSdf(objects[i].info.x, q, objects[i].params0, objects[i].params1) * scale;
+    return objectSdf(sceneObject(i, info).x, q, sceneObject(i, params0), sceneObject(i, params1)) * scale;
 }
 
 float sceneDistance(vec3 p, uint objectCount, float boundThreshold) {

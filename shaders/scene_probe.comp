@@ -1,5 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#ifdef HART_SPLIT_STORAGE
+#extension GL_EXT_nonuniform_qualifier : require
+#endif
 // The scene probe: the scene distance exactly as the march queries it (brute force or either
 // BVH traversal, by specialization constant), at points the host chooses. BVH tests compare
 // traversals on the device with the real shader code instead of a CPU re-implementation.

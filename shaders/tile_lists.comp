@@ -1,5 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#ifdef HART_SPLIT_STORAGE
+#extension GL_EXT_nonuniform_qualifier : require
+#endif
 #extension GL_EXT_control_flow_attributes : require
 // The tiled compute path's list pass: for every 4x4 patch of pixels of the current band of rows,
 // the list of every object whose world bounding sphere, grown by twice the hit epsilon, touches
@@ -105,16 +108,16 @@ uint patchBits(PlaneSpans s, uint patches) {
 
 // Node n's bound, grown by pad, across the tile's planes.
 PlaneSpans nodeSpans(uint n, TileFrustum f, vec3 origin, float pad) {
-    if (kBvhKind == kBvhSphere) return sphereSpans(f, origin, nodes[n].boundA.xyz, nodes[n].boundA.w + pad);
-    return boxSpans(f, origin, 0.5 * (nodes[n].boundA.xyz + nodes[n].boundB.xyz), 0.5 * (nodes[n].boundB.xyz - nodes[n].boundA.xyz) + pad);
+    if (kBvhKind == kBvhSphere) return sphereSpans(f, origin, bvhNode(n, boundA).xyz, bvhNode(n, boundA).w + pad);
+    return boxSpans(f, origin, 0.5 * (bvhNode(n, boundA).xyz + bvhNode(n, boundB).xyz), 0.5 * (bvhNode(n, boundB).xyz - bvhNode(n, boundA).xyz) + pad);
 }
 
 // Object i's bounding sphere in world space: p = s^2 M^T (q - o) inverts q = M p + o, M = R^T / s.
 vec4 worldBoundSphere(uint i) {
-    vec3 q = objects[i].boundSphere.xyz - vec3(objects[i].worldToObject0.w, objects[i].worldToObject1.w, objects[i].worldToObject2.w);
-    float scale = objects[i].color.w;
-    vec3 p = q.x * objects[i].worldToObject0.xyz + q.y * objects[i].worldToObject1.xyz + q.z * objects[i].worldToObject2.xyz;
-    return vec4(scale * scale * p, objects[i].boundSphere.w * scale);
+    vec3 q = sceneObject(i, boundSphere).xyz - vec3(sceneObject(i, worldToObject0).w, sceneObject(i, worldToObject1).w, sceneObject(i, worldToObject2).w);
+    float scale = sceneObject(i, color).w;
+    vec3 p = q.x * sceneObject(i, worldToObject0).xyz + q.y * sceneObject(i, worldToObject1).xyz + q.z * sceneObject(i, worldToObject2).xyz;
+    return vec4(scale * scale * p, sceneObject(i, boundSphere).w * scale);
 }
 
 // The patches, among patches, whose frusta object i's bounding sphere (world), grown by pad,
@@ -169,14 +172,14 @@ void main() {
     if (kBvhKind != kBvhNone) {
         // Stackless, in depth-first order: a culled node or a finished leaf continues at its skip
         // index (the node after its subtree), an entered interior node at its left child.
-        uint last = nodes[0].link.z;
+        uint last = bvhNode(0, link).z;
         for (uint n = 0u; n < last && g_overflowed != patches;) {
             g_nodesVisited += 1u;
             // The patches with room whose frusta reach the node: by the patches, not the tile's
             // outer planes, which also pass bounds behind the camera that no patch's frustum
             // reaches (its planes meet at the camera).
             uint reached = patchBits(nodeSpans(n, f, origin, pad), patches & ~g_overflowed);
-            uvec4 link = nodes[n].link;
+            uvec4 link = bvhNode(n, link);
             if (link.y == 0u) {
                 n = reached == 0u ? link.z : n + 1u;
                 continue;

@@ -1,5 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#ifdef HART_SPLIT_STORAGE
+#extension GL_EXT_nonuniform_qualifier : require
+#endif
 #extension GL_EXT_control_flow_attributes : require
 // The sphere tracer as a full-screen fragment shader: one ray per pixel.
 

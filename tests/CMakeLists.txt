@@ -28,6 +28,7 @@ add_executable(hart_tests
   unit/render_test.cpp
   unit/scene_json_test.cpp
   unit/scenegen_test.cpp
+  unit/storage_chunks_test.cpp
   unit/suggest_test.cpp
   unit/tile_bands_test.cpp
   unit/trace_path_test.cpp

@@ -40,4 +40,5 @@ PY
 
 frame=(--width 200 --height 200 --frames 1 --warmup 0)
 pin "$root/tests/pinned/paper_counters.json" --suite paper "${frame[@]}"
-pin "$root/tests/pinned/tiled_counters.json" --suite scaling --configs "bvh=box,sphere traversal=ray path=tiled" "${frame[@]}"
+# The walls up to 10^5 objects: the 10^6 and 2 * 10^6 ones would take minutes of a test run.
+pin "$root/tests/pinned/tiled_counters.json" --suite scaling --configs "bvh=box,sphere traversal=ray path=tiled" --max-objects 100000 "${frame[@]}"

@@ -193,6 +193,8 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--min-frames", o.minFrames, "With --seconds: time at least this many frames per case")
         ->check(CLI::Range(1u, kBenchMaxFrames))->excludes(frames)->capture_default_str();
     bench->add_option("--warmup", o.warmup, "Untimed frames before timing each case")->check(CLI::Range(0u, kBenchMaxWarmup))->capture_default_str();
+    bench->add_option("--max-objects", o.maxObjects, "Only the scenes of at most this many objects (e.g. the scaling suite up to 100000)")
+        ->check(CLI::Range(1u, static_cast<unsigned>(kMaxSceneObjects)));
     bench->add_option("--width", o.width, "Image width for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/); "
@@ -232,7 +234,7 @@ namespace {
 BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resume) {
     const auto make = [&] {
         return makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
-                              .width = settings.width, .height = settings.height});
+                              .width = settings.width, .height = settings.height, .maxObjects = settings.maxObjects});
     };
     if (resume.empty()) return make();
     try {

@@ -26,6 +26,7 @@ struct BenchCommandOptions {
     unsigned warmup = 3;    // untimed frames first: the first pays for the shader JIT
     unsigned width = 0;
     unsigned height = 0;
+    unsigned maxObjects = 0; // only scenes of at most this many objects; 0: every scene
     std::string out = "bench-out";
     std::string device;
     bool validation = false;

@@ -250,14 +250,19 @@ BenchPlan makeSuitePlan(const BenchPlanRequest& request) {
     } else if (plan.suite == "scaling") {
         // Random walls of growing size that fill the view, so every count covers the same part of
         // the screen (about a quarter hit), so that time against count measures scaling alone; 10^5
-        // for the target of 10^5 objects over a quarter of the screen within 100 ms. Brute
-        // force only while it finishes in seconds per frame.
+        // for the target of 10^5 objects over a quarter of the screen within 100 ms, and on to the
+        // format's 2 * 10^6 (split over several bindings where one cannot see them, as on
+        // lavapipe). Brute force only while it finishes in seconds per frame; past 10^5 only ray
+        // culling, the default, whose frame time the per-step queries exceed many times there.
         const auto [w, h] = sized(600, 600);
-        for (std::size_t count : {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u, 100000u}) {
+        for (std::size_t count : {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u, 100000u, 1000000u, 2000000u}) {
+            if (request.maxObjects > 0 && count > request.maxObjects) continue;
             plan.scenes.push_back(randomScene({.count = count, .seed = 1, .layout = RandomSceneOptions::Layout::Wall}));
             const std::vector<std::string> bvhs = count <= 256 ? std::vector<std::string>{"none", "box"} : std::vector<std::string>{"box"};
+            const std::vector<std::string> traversals = count <= 100000 ? std::vector<std::string>{"pruned", "nearest", "ray"}
+                                                                         : std::vector<std::string>{"ray"};
             addCases(plan, plan.scenes.size() - 1, {"main"}, orDefault(request.axes.bounds, {"none"}), orDefault(request.axes.bvh, bvhs),
-                     orDefault(request.axes.traversal, {"pruned", "nearest", "ray"}), w, h);
+                     orDefault(request.axes.traversal, traversals), w, h);
         }
     } else if (plan.suite == "csg") {
         // LipschitzPruning's scenes as import-lp converts them, from its default view at the size
@@ -332,6 +337,10 @@ void expandPruning(BenchPlan& plan, const std::vector<std::string>& prunings) {
 
 BenchPlan makeBenchPlan(const BenchPlanRequest& request) {
     BenchPlan plan = makeSuitePlan(request);
+    if (request.maxObjects > 0) {
+        std::erase_if(plan.cases, [&](const BenchCase& c) { return plan.scenes[c.scene].objects.size() > request.maxObjects; });
+        if (plan.cases.empty()) badRequest("--max-objects " + std::to_string(request.maxObjects) + ": every scene of the plan has more objects");
+    }
     expandVariants(plan, request.axes.relaxation.empty() ? std::vector<float>{0.0f} : request.axes.relaxation,
                    orDefault(request.axes.path, {"fragment"}));
     expandPruning(plan, orDefault(request.axes.csgPruning, plan.suite == "csg" ? std::vector<std::string>{"none", "grid"}

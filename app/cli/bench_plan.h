@@ -81,6 +81,8 @@ struct BenchPlanRequest {
     BenchConfigAxes axes;
     std::uint32_t width = 0;              // 0: the suite's or scene's own
     std::uint32_t height = 0;
+    std::size_t maxObjects = 0;           // only scenes of at most this many objects (the scaling suite's walls
+                                          // above it are not even generated); 0: every scene
 };
 
 // The paper suite: its six shapes x {none, sphere, box} bounds and Low/Medium/High, each with

@@ -1,5 +1,7 @@
 #include "cli/bench_resume.h"
 
+#include "scene/scene.h"
+
 #include <cstdint>
 #include <cstdio>
 #include <stdexcept>
@@ -91,7 +93,8 @@ nlohmann::json benchSettingsJson(const BenchCommandOptions& o) {
     for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
     return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"min_frames", o.minFrames},
             {"frames", o.frames},
-            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"device", o.device}, {"validation", o.validation}};
+            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"max_objects", o.maxObjects}, {"device", o.device},
+            {"validation", o.validation}};
 }
 
 nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOptions& settings, FinishedCases& finished) {
@@ -123,6 +126,8 @@ nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOpti
     settings.warmup = read.count("warmup", kBenchMaxWarmup);
     settings.width = read.count("width", kMaxImageSide);
     settings.height = read.count("height", kMaxImageSide);
+    // A run of a hart from before --max-objects ran every scene.
+    settings.maxObjects = read.has("max_objects") ? read.count("max_objects", static_cast<unsigned>(kMaxSceneObjects)) : 0;
     settings.device = read.text("device");
     settings.validation = read.flag("validation") || o.validation;
     settings.out = dir.string();

@@ -20,6 +20,7 @@
 #include "util/flag_checks.h"
 #include "gpu/gpu_context.h"
 #include "util/image_io.h"
+#include "util/slow_step.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "render/scene_setup.h"
@@ -138,8 +139,21 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u))->capture_default_str();
 }
 
+namespace {
+
+// The scene file, with a progress line if it takes more than about a second (10^6 objects do).
+Scene loadSceneNoticed(const std::string& path, double& loadMs) {
+    const SlowStepNotice notice("hart", "loading " + path);
+    Scene scene = loadScene(path);
+    loadMs = notice.elapsedMs();
+    return scene;
+}
+
+} // namespace
+
 int runRenderCommand(const RenderCommandOptions& o) {
-    const Scene scene = loadScene(o.scenePath);
+    double loadMs = 0.0;
+    const Scene scene = loadSceneNoticed(o.scenePath, loadMs);
     AccelerationOptions acceleration = parseAccelerationFlags(o.acceleration);
     if (o.relaxation) {
         if (acceleration.traversal == Traversal::Ray) {
@@ -171,11 +185,25 @@ int runRenderCommand(const RenderCommandOptions& o) {
     if (const std::string warning = driverWarning(gpu.info); !warning.empty()) std::fprintf(stderr, "hart: %s\n", warning.c_str());
 
     // --bounds auto is calibrated for the first shot's view.
-    const PreparedScene prepared = prepareScene(scene, acceleration, gpu, {.camera = &shots.front().camera, .width = width, .height = height});
+    const std::string objects = std::to_string(scene.objects.size()) + (scene.objects.size() == 1 ? " object" : " objects");
+    const PreparedScene prepared = [&] {
+        const SlowStepNotice notice("hart", "bounding " + objects + (acceleration.bvh != BvhKind::None ? " and building their BVH" : ""));
+        return prepareScene(scene, acceleration, gpu, {.camera = &shots.front().camera, .width = width, .height = height});
+    }();
+    const auto uploadStart = std::chrono::steady_clock::now();
+    std::optional<SlowStepNotice> uploading(std::in_place, "hart", "uploading " + objects);
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning);
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
-    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(shots.front().camera, width, height, timed);
+    uploading.reset();
+    const double uploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - uploadStart).count();
+    if (o.warmup > 0) {
+        // The first frame compiles the pipelines: a minute on lavapipe for a cold cache, and a frame
+        // of 10^6 objects takes a second.
+        const SlowStepNotice notice("hart", "rendering the first frame (its pipelines compile first)");
+        renderer.render(shots.front().camera, width, height, timed);
+    }
+    for (unsigned i = 1; i < o.warmup; ++i) renderer.render(shots.front().camera, width, height, timed);
 
     const bool statsToStdout = o.stats == kStdout;
     FILE* lines = statsToStdout ? stderr : stdout; // a pipe reading --stats - gets JSON alone
@@ -194,6 +222,10 @@ int runRenderCommand(const RenderCommandOptions& o) {
             nlohmann::json stats = frameStatsJson(o, scene, prepared, acceleration, path, gpu.info, shot.camera, counted, frame, width, height);
             stats["csg_pruning"] = optionName(prepared.csgPruning);
             stats["csg_grid"] = csgGridJson(renderer);
+            stats["load_ms"] = loadMs;     // reading and checking the scene file
+            stats["upload_ms"] = uploadMs; // packing the objects, BVH and groups and making the device buffers
+            // Bindings the scene's storage took: above 1 where it exceeds maxStorageBufferRange.
+            stats["storage_chunks"] = {{"objects", renderer.objectChunks().count}, {"bvh_nodes", renderer.bvhNodeChunks().count}};
             if (sequence) {
                 stats["image"] = shot.image.string();
                 sequenceStats["frames"].push_back(std::move(stats));

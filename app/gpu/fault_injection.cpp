@@ -1,5 +1,6 @@
 #include "gpu/fault_injection.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 
@@ -28,5 +29,10 @@ void simulateDeviceLoss() {
 }
 
 bool simulateMissingSubgroupOps() { return countFromEnvironment("HART_FAIL_SUBGROUP_OPS") > 0; }
+
+std::uint64_t simulatedStorageBufferRange(std::uint64_t deviceLimit) {
+    const long simulated = countFromEnvironment("HART_MAX_STORAGE_BUFFER_RANGE");
+    return simulated > 0 ? std::min(deviceLimit, static_cast<std::uint64_t>(simulated)) : deviceLimit;
+}
 
 } // namespace hart

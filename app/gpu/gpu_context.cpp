@@ -132,17 +132,28 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     info.mesaMajor = parseMesaMajor(driver.driverInfo.data());
     info.timestampPeriodNs = base.limits.timestampPeriod;
     info.timestampValidBits = physicalDevice.getQueueFamilyProperties()[queueFamily].timestampValidBits;
-    info.maxStorageBufferRange = base.limits.maxStorageBufferRange;
+    info.maxStorageBufferRange = simulatedStorageBufferRange(base.limits.maxStorageBufferRange);
+    info.minStorageBufferOffsetAlignment = base.limits.minStorageBufferOffsetAlignment;
     info.maxImageDimension2D = base.limits.maxImageDimension2D;
     const vk::PhysicalDeviceVulkan11Properties& vulkan11 = props.get<vk::PhysicalDeviceVulkan11Properties>();
     const vk::SubgroupFeatureFlags needed = vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eVote;
     info.computeSubgroupBallotVote = (vulkan11.subgroupSupportedStages & vk::ShaderStageFlagBits::eCompute) &&
                                      (vulkan11.subgroupSupportedOperations & needed) == needed && !simulateMissingSubgroupOps();
 
+    // The scene's objects and BVH nodes are arrays of descriptors that lanes index apart
+    // (shaders/scene_storage.glsl), so that scenes exceed one binding's maxStorageBufferRange.
+    const auto supported = physicalDevice.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features>();
+    if (!supported.get<vk::PhysicalDeviceVulkan12Features>().shaderStorageBufferArrayNonUniformIndexing) {
+        throw std::runtime_error(info.name + " lacks shaderStorageBufferArrayNonUniformIndexing (Vulkan 1.2 descriptor indexing), "
+                                 "which hart's scene storage uses");
+    }
+
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queueInfo{.queueFamilyIndex = queueFamily, .queueCount = 1, .pQueuePriorities = &priority};
     // maintenance4: glslang targeting Vulkan 1.3 emits LocalSizeId for compute workgroup sizes.
-    vk::PhysicalDeviceVulkan13Features features13{.synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE, .maintenance4 = VK_TRUE};
+    vk::PhysicalDeviceVulkan12Features features12{.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE};
+    vk::PhysicalDeviceVulkan13Features features13{.pNext = &features12, .synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE,
+                                                  .maintenance4 = VK_TRUE};
     const vk::PhysicalDeviceFeatures2 features{.pNext = &features13, .features = {.fragmentStoresAndAtomics = VK_TRUE}};
     std::vector<const char*> deviceExtensions;
     for (const std::string& name : options.deviceExtensions) deviceExtensions.push_back(name.c_str());

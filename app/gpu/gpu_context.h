@@ -31,7 +31,8 @@ struct DeviceInfo {
     int mesaMajor = 0;          // 0 when not Mesa
     float timestampPeriodNs = 0.0f;
     std::uint32_t timestampValidBits = 0;
-    std::uint64_t maxStorageBufferRange = 0;
+    std::uint64_t maxStorageBufferRange = 0; // or HART_MAX_STORAGE_BUFFER_RANGE where lower (fault_injection.h)
+    std::uint64_t minStorageBufferOffsetAlignment = 0;
     std::uint32_t maxImageDimension2D = 0;
     // Subgroup ballot and vote in compute shaders: the compute paths' shader uses them (the tiled
     // path's shared list reads); Vulkan 1.3 guarantees only basic subgroup operations.

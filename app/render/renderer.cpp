@@ -19,7 +19,8 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
     emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 
-    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 12},
+    // Two sets of: objects and BVH nodes (kStorageChunksMax each), costs, CSG programs, CSG grids, tile lists.
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 2 * (2 * gpu::kStorageChunksMax + 4)},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
@@ -38,16 +39,16 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
 }
 
 void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costBuffer) const {
-    const vk::DescriptorBufferInfo objectInfo{.buffer = *buffers.objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+    const auto objectInfos = chunkDescriptors(buffers.objects, buffers.objectChunks);
+    const auto nodeInfos = chunkDescriptors(buffers.bvhNodes, buffers.bvhNodeChunks);
     const vk::DescriptorBufferInfo costInfo{.buffer = *costBuffer.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-    const vk::DescriptorBufferInfo nodeInfo{.buffer = *buffers.bvhNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo cellInfo{.buffer = *buffers.csgCells.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const std::array writes{
-        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingBvhNodes, .descriptorCount = 1,
-                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &nodeInfo},
-        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingObjects, .descriptorCount = 1,
-                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &objectInfo},
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingBvhNodes, .descriptorCount = gpu::kStorageChunksMax,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = nodeInfos.data()},
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingObjects, .descriptorCount = gpu::kStorageChunksMax,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = objectInfos.data()},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingPixelCosts, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &costInfo},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingCsgNodes, .descriptorCount = 1,
@@ -67,7 +68,7 @@ void Renderer::writeTileListDescriptor(const vk::raii::DescriptorSet& set) const
 }
 
 void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
-    if (!*tileListPipeline) tileListPipeline = createTileListPipeline(gpu, layout, buffers.bvh);
+    if (!*tileListPipeline) tileListPipeline = createTileListPipeline(gpu, layout, buffers.bvh, buffers.objectChunks.bits, buffers.bvhNodeChunks.bits);
     const TileBands bands = planTileBands(width, height, tileListBudget);
     if (bands.bufferBytes == tileBands.bufferBytes && bands.rowsPerBand == tileBands.rowsPerBand) {
         tileBands = bands;
@@ -115,6 +116,8 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
     variant.bvh = buffers.bvh;
     variant.primitiveTypes = buffers.primitiveTypes;
     variant.smallObjectCount = buffers.objectCount <= gpu::kSmallSceneObjectsMax ? buffers.objectCount : 0;
+    variant.objectChunkBits = buffers.objectChunks.bits;
+    variant.bvhNodeChunkBits = buffers.bvhNodeChunks.bits;
     auto it = pipelines.find(variant);
     if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
     return it->second;

@@ -41,11 +41,13 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
         b.bvh = bvh->nodeBound;
     }
     b.objectCount = static_cast<std::uint32_t>(packed.size());
-    checkStorageBufferRange(gpu, packed.size() * sizeof(gpu::GpuObject), "the object buffer (" + std::to_string(packed.size()) + " objects)");
+    b.objectChunks = planStorageChunks(packed.size(), sizeof(gpu::GpuObject), gpu.info.maxStorageBufferRange,
+                                       gpu.info.minStorageBufferOffsetAlignment, "the object buffer (" + std::to_string(packed.size()) + " objects)");
     b.objects = createHostBufferWith<gpu::GpuObject>(gpu, packed, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
     const std::vector<gpu::GpuBvhNode> noNodes(1);
     const std::span<const gpu::GpuBvhNode> nodes = b.hasBvh ? std::span<const gpu::GpuBvhNode>(bvh->nodes) : std::span<const gpu::GpuBvhNode>(noNodes);
-    checkStorageBufferRange(gpu, nodes.size_bytes(), "the BVH node buffer (" + std::to_string(nodes.size()) + " nodes)");
+    b.bvhNodeChunks = planStorageChunks(nodes.size(), sizeof(gpu::GpuBvhNode), gpu.info.maxStorageBufferRange,
+                                        gpu.info.minStorageBufferOffsetAlignment, "the BVH node buffer (" + std::to_string(nodes.size()) + " nodes)");
     b.bvhNodes = createHostBufferWith<gpu::GpuBvhNode>(gpu, nodes, vk::BufferUsageFlagBits::eStorageBuffer, "the BVH node buffer");
     if (scenePacked.csgNodes.empty()) scenePacked.csgNodes.resize(1);
     const std::vector<gpu::GpuCsgNode>& csg = scenePacked.csgNodes;

@@ -6,6 +6,7 @@
 
 #include "accel/bvh_builder.h"
 #include "gpu/gpu_buffer.h"
+#include "gpu/storage_chunks.h"
 #include "accel/csg_pruning.h"
 #include "accel/object_bounds.h"
 #include "scene/scene.h"
@@ -15,6 +16,8 @@ namespace hart {
 struct SceneBuffers {
     GpuBuffer objects;
     GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
+    StorageChunks objectChunks; // how kBindingObjects' descriptors split the objects
+    StorageChunks bvhNodeChunks;
     GpuBuffer csgNodes;      // every group's program; one unused record when there is no group
     GpuBuffer csgCells;      // every group's pruning grid (accel/csg_pruning.h); one unused word without any
     CsgPruningStats csgPruning; // the grids' sizes
@@ -25,8 +28,9 @@ struct SceneBuffers {
     std::uint32_t primitiveTypes = 0; // PackedScene::primitiveTypes: the trace pipelines are specialised to these
 };
 
-// Throws std::runtime_error naming the limit when a buffer exceeds maxStorageBufferRange or the
-// BVH is deeper than the traversal stack.
+// Throws std::runtime_error naming the limit when a buffer exceeds what its bindings can see
+// (kStorageChunksMax of maxStorageBufferRange for objects and nodes, one for the rest) or the BVH
+// is deeper than the traversal stack.
 SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                                 CsgPruning csgPruning);
 

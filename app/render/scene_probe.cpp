@@ -1,22 +1,24 @@
 #include "render/scene_probe.h"
 
 #include <array>
+#include <span>
 
 #include "shaders/scene_probe_comp.spv.h"
+#include "shaders/scene_probe_comp_split.spv.h"
 
 namespace hart {
 namespace {
 
 constexpr std::uint32_t kGroupSize = 64; // local_size_x in scene_probe.comp
 
-vk::DescriptorSetLayoutBinding storageBinding(std::uint32_t binding) {
-    return {.binding = binding, .descriptorType = vk::DescriptorType::eStorageBuffer, .descriptorCount = 1,
+vk::DescriptorSetLayoutBinding storageBinding(std::uint32_t binding, std::uint32_t count = 1) {
+    return {.binding = binding, .descriptorType = vk::DescriptorType::eStorageBuffer, .descriptorCount = count,
             .stageFlags = vk::ShaderStageFlagBits::eCompute};
 }
 
-vk::WriteDescriptorSet storageWrite(const vk::raii::DescriptorSet& set, std::uint32_t binding, const vk::DescriptorBufferInfo& info) {
-    return {.dstSet = *set, .dstBinding = binding, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eStorageBuffer,
-            .pBufferInfo = &info};
+vk::WriteDescriptorSet storageWrite(const vk::raii::DescriptorSet& set, std::uint32_t binding, std::span<const vk::DescriptorBufferInfo> infos) {
+    return {.dstSet = *set, .dstBinding = binding, .descriptorCount = static_cast<std::uint32_t>(infos.size()),
+            .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = infos.data()};
 }
 
 } // namespace
@@ -24,7 +26,7 @@ vk::WriteDescriptorSet storageWrite(const vk::raii::DescriptorSet& set, std::uin
 SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepared)
     : gpu(gpuContext), boundThreshold(prepared.scene.march.boundThreshold),
       buffers(createSceneBuffers(gpuContext, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, prepared.csgPruning)) {
-    const std::array bindings{storageBinding(gpu::kBindingObjects), storageBinding(gpu::kBindingBvhNodes),
+    const std::array bindings{storageBinding(gpu::kBindingObjects, gpu::kStorageChunksMax), storageBinding(gpu::kBindingBvhNodes, gpu::kStorageChunksMax),
                               storageBinding(gpu::kBindingCsgNodes), storageBinding(gpu::kBindingCsgCells), storageBinding(gpu::kBindingScenePoints),
                               storageBinding(gpu::kBindingSceneDistances)};
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
@@ -33,7 +35,7 @@ SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepar
     const vk::DescriptorSetLayout layouts[] = {*setLayout};
     pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
         .setLayoutCount = 1, .pSetLayouts = layouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
-    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 6};
+    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 2 * gpu::kStorageChunksMax + 4};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize});
     vk::raii::DescriptorSets sets(gpu.device, vk::DescriptorSetAllocateInfo{
@@ -45,14 +47,21 @@ const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
     auto it = pipelines.find(traversal);
     if (it != pipelines.end()) return it->second;
     // The same query code as the trace pass, specialized the same way.
-    const std::array<std::uint32_t, 2> specData{static_cast<std::uint32_t>(traversal), static_cast<std::uint32_t>(buffers.bvh)};
+    const std::array<std::uint32_t, 4> specData{static_cast<std::uint32_t>(traversal), static_cast<std::uint32_t>(buffers.bvh),
+                                                buffers.objectChunks.bits, buffers.bvhNodeChunks.bits};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = gpu::kSpecTraversal, .offset = 0, .size = sizeof(std::uint32_t)},
-        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhKind, .offset = sizeof(std::uint32_t), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhKind, .offset = 4, .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecObjectChunkBits, .offset = 8, .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhNodeChunkBits, .offset = 12, .size = sizeof(std::uint32_t)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()), .pMapEntries = specEntries.data(),
                                           .dataSize = sizeof(specData), .pData = specData.data()};
-    const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = sizeof(scene_probe_comp_spv), .pCode = scene_probe_comp_spv});
+    // The build that reads the storage as it is split (shaders/scene_storage.glsl).
+    const bool split = buffers.objectChunks.bits != 0 || buffers.bvhNodeChunks.bits != 0;
+    const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{
+        .codeSize = split ? sizeof(scene_probe_comp_split_spv) : sizeof(scene_probe_comp_spv),
+        .pCode = split ? scene_probe_comp_split_spv : scene_probe_comp_spv});
     return pipelines.emplace(traversal, vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
         .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *module, .pName = "main", .pSpecializationInfo = &specInfo},
         .layout = *pipelineLayout})).first->second;
@@ -66,16 +75,16 @@ std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Trave
         capacity = query.size();
         points = createHostBuffer(gpu, capacity * sizeof(glm::vec4), vk::BufferUsageFlagBits::eStorageBuffer, "scene probe points");
         results = createHostBuffer(gpu, capacity * sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer, "scene probe distances");
-        const vk::DescriptorBufferInfo objectInfo{.buffer = *buffers.objects.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-        const vk::DescriptorBufferInfo nodeInfo{.buffer = *buffers.bvhNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+        const auto objectInfos = chunkDescriptors(buffers.objects, buffers.objectChunks);
+        const auto nodeInfos = chunkDescriptors(buffers.bvhNodes, buffers.bvhNodeChunks);
         const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo cellInfo{.buffer = *buffers.csgCells.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo pointInfo{.buffer = *points.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo resultInfo{.buffer = *results.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-        const std::array writes{storageWrite(set, gpu::kBindingObjects, objectInfo), storageWrite(set, gpu::kBindingBvhNodes, nodeInfo),
-                                storageWrite(set, gpu::kBindingCsgNodes, csgInfo), storageWrite(set, gpu::kBindingCsgCells, cellInfo),
-                                storageWrite(set, gpu::kBindingScenePoints, pointInfo),
-                                storageWrite(set, gpu::kBindingSceneDistances, resultInfo)};
+        const std::array writes{storageWrite(set, gpu::kBindingObjects, objectInfos), storageWrite(set, gpu::kBindingBvhNodes, nodeInfos),
+                                storageWrite(set, gpu::kBindingCsgNodes, {&csgInfo, 1}), storageWrite(set, gpu::kBindingCsgCells, {&cellInfo, 1}),
+                                storageWrite(set, gpu::kBindingScenePoints, {&pointInfo, 1}),
+                                storageWrite(set, gpu::kBindingSceneDistances, {&resultInfo, 1})};
         gpu.device.updateDescriptorSets(writes, {});
     }
     auto* mapped = static_cast<glm::vec4*>(points.mapped);

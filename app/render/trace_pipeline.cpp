@@ -6,9 +6,12 @@
 #include <string>
 
 #include "shaders/fullscreen_vert.spv.h"
-#include "shaders/trace_comp.spv.h"
 #include "shaders/tile_lists_comp.spv.h"
+#include "shaders/tile_lists_comp_split.spv.h"
+#include "shaders/trace_comp.spv.h"
+#include "shaders/trace_comp_split.spv.h"
 #include "shaders/trace_frag.spv.h"
+#include "shaders/trace_frag_split.spv.h"
 
 namespace hart {
 namespace {
@@ -17,16 +20,22 @@ vk::raii::ShaderModule shaderModule(const GpuContext& gpu, std::span<const std::
     return vk::raii::ShaderModule(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
 }
 
+// The shader build that reads the scene's storage as it is split (shaders/scene_storage.glsl).
+std::span<const std::uint32_t> storageBuild(std::uint32_t objectChunkBits, std::uint32_t bvhNodeChunkBits, std::span<const std::uint32_t> whole,
+                                            std::span<const std::uint32_t> split) {
+    return objectChunkBits == 0 && bvhNodeChunkBits == 0 ? whole : split;
+}
+
 } // namespace
 
 TraceLayout::TraceLayout(const GpuContext& gpu) {
     const std::array bindings{
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingObjects, .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                       .descriptorCount = 1, .stageFlags = kTraceStages},
+                                       .descriptorCount = gpu::kStorageChunksMax, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingPixelCosts, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingBvhNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                       .descriptorCount = 1, .stageFlags = kTraceStages},
+                                       .descriptorCount = gpu::kStorageChunksMax, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingCsgNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingCsgCells, .descriptorType = vk::DescriptorType::eStorageBuffer,
@@ -55,10 +64,12 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         std::uint32_t trivial;
         std::uint32_t primitiveTypes;
         std::uint32_t smallObjectCount;
+        std::uint32_t objectChunkBits;
+        std::uint32_t bvhNodeChunkBits;
     } const specData{static_cast<std::uint32_t>(variant.shading), variant.recordCost ? VK_TRUE : VK_FALSE,
                      static_cast<std::uint32_t>(variant.traversal), static_cast<std::uint32_t>(variant.bvh),
                      usesTileLists(variant) ? VK_TRUE : VK_FALSE, static_cast<std::uint32_t>(variant.trivial),
-                     variant.primitiveTypes, variant.smallObjectCount};
+                     variant.primitiveTypes, variant.smallObjectCount, variant.objectChunkBits, variant.bvhNodeChunkBits};
     const std::array specEntries{
         vk::SpecializationMapEntry{.constantID = gpu::kSpecShading, .offset = offsetof(SpecData, shading), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = gpu::kSpecRecordCost, .offset = offsetof(SpecData, recordCost), .size = sizeof(vk::Bool32)},
@@ -68,6 +79,8 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         vk::SpecializationMapEntry{.constantID = gpu::kSpecTrivialPass, .offset = offsetof(SpecData, trivial), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = gpu::kSpecPrimitiveTypes, .offset = offsetof(SpecData, primitiveTypes), .size = sizeof(std::uint32_t)},
         vk::SpecializationMapEntry{.constantID = gpu::kSpecSmallObjectCount, .offset = offsetof(SpecData, smallObjectCount), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecObjectChunkBits, .offset = offsetof(SpecData, objectChunkBits), .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhNodeChunkBits, .offset = offsetof(SpecData, bvhNodeChunkBits), .size = sizeof(std::uint32_t)},
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()),
                                           .pMapEntries = specEntries.data(), .dataSize = sizeof(specData), .pData = &specData};
@@ -76,13 +89,15 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
             throw std::runtime_error("--path " + std::string(optionName(variant.path)) + ": " + gpu.info.name +
                                      " lacks subgroup ballot and vote in compute shaders, which the compute paths use; use --path fragment");
         }
-        const vk::raii::ShaderModule compute = shaderModule(gpu, trace_comp_spv);
+        const vk::raii::ShaderModule compute =
+            shaderModule(gpu, storageBuild(variant.objectChunkBits, variant.bvhNodeChunkBits, trace_comp_spv, trace_comp_split_spv));
         return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
             .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
             .layout = *layout.pipelineLayout});
     }
     const vk::raii::ShaderModule vertex = shaderModule(gpu, fullscreen_vert_spv);
-    const vk::raii::ShaderModule fragment = shaderModule(gpu, trace_frag_spv);
+    const vk::raii::ShaderModule fragment =
+        shaderModule(gpu, storageBuild(variant.objectChunkBits, variant.bvhNodeChunkBits, trace_frag_spv, trace_frag_split_spv));
     const std::array stages{
         vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vertex, .pName = "main"},
         vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fragment, .pName = "main",
@@ -118,11 +133,18 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
         .layout = *layout.pipelineLayout});
 }
 
-vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh) {
-    const auto bvhValue = static_cast<std::uint32_t>(bvh);
-    const vk::SpecializationMapEntry entry{.constantID = gpu::kSpecBvhKind, .offset = 0, .size = sizeof(std::uint32_t)};
-    const vk::SpecializationInfo specInfo{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(bvhValue), .pData = &bvhValue};
-    const vk::raii::ShaderModule compute = shaderModule(gpu, tile_lists_comp_spv);
+vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh, std::uint32_t objectChunkBits,
+                                          std::uint32_t bvhNodeChunkBits) {
+    const std::array<std::uint32_t, 3> specData{static_cast<std::uint32_t>(bvh), objectChunkBits, bvhNodeChunkBits};
+    const std::array specEntries{
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhKind, .offset = 0, .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecObjectChunkBits, .offset = 4, .size = sizeof(std::uint32_t)},
+        vk::SpecializationMapEntry{.constantID = gpu::kSpecBvhNodeChunkBits, .offset = 8, .size = sizeof(std::uint32_t)},
+    };
+    const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()), .pMapEntries = specEntries.data(),
+                                          .dataSize = sizeof(specData), .pData = specData.data()};
+    const vk::raii::ShaderModule compute =
+        shaderModule(gpu, storageBuild(objectChunkBits, bvhNodeChunkBits, tile_lists_comp_spv, tile_lists_comp_split_spv));
     return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
         .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
         .layout = *layout.pipelineLayout});

@@ -1,8 +1,8 @@
 # hart_util: files, messages and images, with no renderer in them: every executable links it,
 # hart-imgdiff included.
-add_library(hart_util STATIC atomic_file.cpp bitmap_font.cpp build_info.cpp command_line.cpp file_name.cpp image_codec.cpp image_io.cpp message_text.cpp suggest.cpp text_file.cpp usage_error.cpp)
+add_library(hart_util STATIC atomic_file.cpp bitmap_font.cpp build_info.cpp command_line.cpp file_name.cpp image_codec.cpp image_io.cpp message_text.cpp slow_step.cpp suggest.cpp text_file.cpp usage_error.cpp)
 target_include_directories(hart_util PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hart_util PUBLIC hart_common nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS} PRIVATE hart_warnings)
+target_link_libraries(hart_util PUBLIC hart_common nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS} PRIVATE hart_warnings Threads::Threads)
 
 # libhart_image_codec.so: image files over OpenImageIO, in a module hart_util loads on the first
 # image read or written (image_codec.h says why), so no executable links OpenImageIO itself. It is

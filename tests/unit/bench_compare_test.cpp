@@ -363,6 +363,29 @@ TEST(BenchPlan, CsgSuiteRunsLipschitzPruningsScenesAtItsSize) {
                                              "molecule-default-scene-ray-unpruned-640x360", "molecule-default-scene-ray-640x360"}));
 }
 
+// The scaling suite runs the walls up to the format's 2 * 10^6 objects; --max-objects stops it
+// short without generating the larger walls, and a limit that leaves no case is refused.
+TEST(BenchPlan, ScalingSuiteGoesToTwoMillionAndMaxObjectsStopsIt) {
+    BenchPlanRequest request;
+    request.suite = "scaling";
+    request.maxObjects = 1024;
+    const BenchPlan small = makeBenchPlan(request);
+    std::set<std::size_t> counts;
+    for (const BenchCase& c : small.cases) counts.insert(small.scenes[c.scene].objects.size());
+    EXPECT_EQ(counts, (std::set<std::size_t>{16, 64, 256, 1024}));
+    EXPECT_EQ(small.scenes.size(), 4u) << "the larger walls are not generated";
+
+    BenchPlanRequest minimal;
+    minimal.sceneFiles = {std::string(HART_TEST_DATA_DIR) + "/scenes/good/every_primitive.json"};
+    minimal.maxObjects = 2;
+    try {
+        makeBenchPlan(minimal);
+        FAIL() << "expected a refusal";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(std::string(e.what()), "--max-objects 2: every scene of the plan has more objects");
+    }
+}
+
 TEST(BenchPlan, TwoScenesOfOneNameAreRefused) {
     const std::string minimal = std::string(HART_TEST_DATA_DIR) + "/scenes/good/minimal.json";
     const std::string sameName = std::string(HART_TEST_DATA_DIR) + "/bench/bench_same_name.json"; // also named "minimal"

@@ -1,0 +1,33 @@
+// A buffer of fixed-size records seen through several storage-buffer descriptors, so that it may
+// exceed what one binding can see (maxStorageBufferRange): the scene's objects and BVH nodes
+// (shaders/scene_storage.glsl reads them). Chunks hold a power of two of records each, so a shader
+// finds record i's chunk with a shift.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "gpu/gpu_buffer.h"
+#include "shaders/gpu_types.h"
+
+namespace hart {
+
+struct StorageChunks {
+    std::uint32_t bits = 0;   // log2 of the records per chunk; 0: one descriptor sees the whole buffer
+    std::uint32_t count = 1;  // chunks in use
+    std::uint64_t chunkBytes = 0; // bytes per chunk (the whole buffer when bits is 0)
+};
+
+// How to split `records` records of `recordBytes` bytes: one chunk where they fit maxRange, else
+// the largest power of two of records per chunk that fits maxRange and starts every chunk at a
+// multiple of offsetAlignment (minStorageBufferOffsetAlignment). Throws std::runtime_error naming
+// `what`, its size and the limit when kStorageChunksMax chunks cannot hold them.
+StorageChunks planStorageChunks(std::uint64_t records, std::uint64_t recordBytes, std::uint64_t maxRange, std::uint64_t offsetAlignment,
+                                const std::string& what);
+
+// The kStorageChunksMax descriptors of the buffer split as `chunks` (the unused ones repeat the
+// first, since every descriptor of the binding must be valid).
+std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> chunkDescriptors(const GpuBuffer& buffer, const StorageChunks& chunks);
+
+} // namespace hart
