@@ -19,9 +19,10 @@ layout(constant_id = kSpecBvhNodeChunkBits) const uint kBvhNodeChunkBits = 0u;
 layout(std430, set = 0, binding = kBindingObjects) readonly buffer ObjectBuffer { GpuObject records[]; } objectChunks[kStorageChunksMax];
 layout(std430, set = 0, binding = kBindingBvhNodes) readonly buffer BvhBuffer { GpuBvhNode records[]; } bvhNodeChunks[kStorageChunksMax];
 
-// Which descriptor holds record i, and where in it, for chunks of 2^bits records.
-uint storageChunk(uint i, uint bits) { return i >> bits; }
-uint storageChunkIndex(uint i, uint bits) { return i & ((1u << bits) - 1u); }
+// Which descriptor holds record i, and where in it, for chunks of 2^bits records; bits 0: the
+// buffer fits one descriptor (in this build the other buffer does not), which holds every record.
+uint storageChunk(uint i, uint bits) { return bits == 0u ? 0u : i >> bits; }
+uint storageChunkIndex(uint i, uint bits) { return bits == 0u ? i : i & ((1u << bits) - 1u); }
 
 // Lanes of one SIMD group may read different chunks: nonuniformEXT says so (the entry points
 // enable GL_EXT_nonuniform_qualifier in this build, as extensions come before any declaration).

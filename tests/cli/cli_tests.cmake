@@ -126,19 +126,23 @@ hart_add_determinism_test(fragment_pruned_bvh ${every_primitive} "--width|96|--h
 hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--height|96|--bounds|box|--bvh|sphere|--bvh-traversal|ray|--path|compute")
 
 # A scene larger than one storage binding renders as it does in one: objects and BVH nodes split
-# over several descriptors (shaders/scene_storage.glsl), here by a simulated 256 KiB
-# maxStorageBufferRange, give the same image bytes and counters on every path that reads them.
-function(hart_add_storage_split_test name extra_args)
+# over several descriptors (shaders/scene_storage.glsl) by a simulated maxStorageBufferRange give
+# the same image bytes and counters on every path that reads them. A 5000-object wall: its 800 KB
+# of objects and 418 KB of nodes both split at 256 KiB, the objects alone at 512 KiB (10^6
+# objects on lavapipe: objects in 2 bindings, nodes in 1).
+function(hart_add_storage_split_test name range split extra_args)
   add_test(NAME cli.storage_split.${name}
     COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENEGEN=$<TARGET_FILE:hart-scenegen>
             "-DSCENEGEN_ARGS=random|--count|5000|--seed|3|--layout|wall" "-DEXTRA_ARGS=--width|64|--height|64|${extra_args}"
-            -DENV_A=HART_MAX_STORAGE_BUFFER_RANGE=0 -DENV_B=HART_MAX_STORAGE_BUFFER_RANGE=262144 -DSPLIT_IN_B=ON
+            -DENV_A=HART_MAX_STORAGE_BUFFER_RANGE=0 -DENV_B=HART_MAX_STORAGE_BUFFER_RANGE=${range} "-DSPLIT_IN_B=${split}"
             -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_out/storage_split/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/identical_renders.cmake)
   set_tests_properties(cli.storage_split.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
 endfunction()
-hart_add_storage_split_test(default "--accel|auto")
-hart_add_storage_split_test(fragment_pruned "--bvh|box|--bvh-traversal|pruned|--path|fragment")
-hart_add_storage_split_test(compute_nearest_sphere_bvh "--bvh|sphere|--bvh-traversal|nearest|--path|compute")
+hart_add_storage_split_test(default 262144 "objects|bvh_nodes" "--accel|auto")
+hart_add_storage_split_test(default_objects_only 524288 "objects" "--accel|auto")
+hart_add_storage_split_test(fragment_pruned 262144 "objects|bvh_nodes" "--bvh|box|--bvh-traversal|pruned|--path|fragment")
+hart_add_storage_split_test(fragment_ray_objects_only 524288 "objects" "--bvh|box|--bvh-traversal|ray|--path|fragment")
+hart_add_storage_split_test(compute_nearest_sphere_bvh 262144 "objects|bvh_nodes" "--bvh|sphere|--bvh-traversal|nearest|--path|compute")
 
 # --version names the commit the tree is at (taken at build time, cmake/write_git_commit.cmake).
 foreach(exe hart hart-demo hart-scenegen hart-imgdiff)

@@ -2,10 +2,10 @@
 # identical statistics apart from the timings: for determinism (lavapipe on 1 thread and on 4) and
 # for the scene storage split over several bindings (a simulated maxStorageBufferRange).
 #   cmake -DHART=<exe> (-DSCENE=<scene.json> | -DSCENEGEN=<exe> -DSCENEGEN_ARGS=a|b|c) -DOUT_DIR=<dir>
-#         -DENV_A=K=V|K=V -DENV_B=K=V [-DEXTRA_ARGS=a|b|c] [-DSPLIT_IN_B=ON] -P identical_renders.cmake
-# SPLIT_IN_B: B's statistics must say the objects and the BVH nodes took more than one binding each
-# and A's one (storage_chunks, which is then left out of the comparison), so the check cannot pass
-# without the split it is about.
+#         -DENV_A=K=V|K=V -DENV_B=K=V [-DEXTRA_ARGS=a|b|c] [-DSPLIT_IN_B=objects|bvh_nodes] -P identical_renders.cmake
+# SPLIT_IN_B: the storage that B's statistics must say took more than one binding (storage_chunks),
+# the rest of B's and all of A's one each (storage_chunks is then left out of the comparison), so
+# the check cannot pass without the split it is about.
 include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
 hart_require_defines(NON_EMPTY HART OUT_DIR ENV_A ENV_B)
 string(REPLACE "|" ";" extra_args "${EXTRA_ARGS}")
@@ -33,12 +33,16 @@ foreach(run A B)
   endif()
   file(READ "${OUT_DIR}/${run}.json" stats)
   if(SPLIT_IN_B)
+    string(REPLACE "|" ";" split_in_b "${SPLIT_IN_B}")
     foreach(storage objects bvh_nodes)
       string(JSON chunks GET "${stats}" storage_chunks ${storage})
-      if(run STREQUAL "A" AND NOT chunks EQUAL 1)
-        message(FATAL_ERROR "with ${ENV_A} the ${storage} took ${chunks} bindings, expected 1: ${OUT_DIR}/A.json")
-      elseif(run STREQUAL "B" AND NOT chunks GREATER 1)
-        message(FATAL_ERROR "with ${ENV_B} the ${storage} took ${chunks} binding, expected several: ${OUT_DIR}/B.json")
+      list(FIND split_in_b ${storage} listed)
+      if(run STREQUAL "B" AND listed GREATER -1)
+        if(NOT chunks GREATER 1)
+          message(FATAL_ERROR "with ${ENV_B} the ${storage} took ${chunks} binding, expected several: ${OUT_DIR}/B.json")
+        endif()
+      elseif(NOT chunks EQUAL 1)
+        message(FATAL_ERROR "with ${ENV_${run}} the ${storage} took ${chunks} bindings, expected 1: ${OUT_DIR}/${run}.json")
       endif()
       message(STATUS "${run}: ${storage} in ${chunks} binding(s)")
     endforeach()
