@@ -140,18 +140,16 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     info.computeSubgroupBallotVote = (vulkan11.subgroupSupportedStages & vk::ShaderStageFlagBits::eCompute) &&
                                      (vulkan11.subgroupSupportedOperations & needed) == needed && !simulateMissingSubgroupOps();
 
-    // The scene's objects and BVH nodes are arrays of descriptors that lanes index apart
-    // (shaders/scene_storage.glsl), so that scenes exceed one binding's maxStorageBufferRange.
+    // A scene beyond one binding's maxStorageBufferRange is read through arrays of descriptors
+    // that lanes index apart (shaders/scene_storage.glsl, the split build).
     const auto supported = physicalDevice.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features>();
-    if (!supported.get<vk::PhysicalDeviceVulkan12Features>().shaderStorageBufferArrayNonUniformIndexing) {
-        throw std::runtime_error(info.name + " lacks shaderStorageBufferArrayNonUniformIndexing (Vulkan 1.2 descriptor indexing), "
-                                 "which hart's scene storage uses");
-    }
+    info.storageBufferArrayNonUniformIndexing = supported.get<vk::PhysicalDeviceVulkan12Features>().shaderStorageBufferArrayNonUniformIndexing;
 
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queueInfo{.queueFamilyIndex = queueFamily, .queueCount = 1, .pQueuePriorities = &priority};
     // maintenance4: glslang targeting Vulkan 1.3 emits LocalSizeId for compute workgroup sizes.
-    vk::PhysicalDeviceVulkan12Features features12{.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE};
+    vk::PhysicalDeviceVulkan12Features features12{
+        .shaderStorageBufferArrayNonUniformIndexing = info.storageBufferArrayNonUniformIndexing ? VK_TRUE : VK_FALSE};
     vk::PhysicalDeviceVulkan13Features features13{.pNext = &features12, .synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE,
                                                   .maintenance4 = VK_TRUE};
     const vk::PhysicalDeviceFeatures2 features{.pNext = &features13, .features = {.fragmentStoresAndAtomics = VK_TRUE}};

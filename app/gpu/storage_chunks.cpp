@@ -6,12 +6,16 @@
 namespace hart {
 
 StorageChunks planStorageChunks(std::uint64_t records, std::uint64_t recordBytes, std::uint64_t maxRange, std::uint64_t offsetAlignment,
-                                const std::string& what) {
+                                const std::string& what, bool canSplit) {
     const std::uint64_t bytes = records * recordBytes;
     if (bytes <= maxRange) return StorageChunks{.bits = 0, .count = 1, .chunkBytes = bytes};
     const auto tooLarge = [&](const std::string& why) {
         return std::runtime_error(what + " needs " + std::to_string(bytes >> 20) + " MiB, more than " + why);
     };
+    if (!canSplit) {
+        throw tooLarge("one binding of this device holds (maxStorageBufferRange " + std::to_string(maxRange >> 20) +
+                       " MiB), and it lacks shaderStorageBufferArrayNonUniformIndexing to read several");
+    }
     std::uint32_t bits = 0;
     while (bits < 31 && (std::uint64_t{2} << bits) * recordBytes <= maxRange) ++bits;
     const std::uint64_t alignment = std::max<std::uint64_t>(offsetAlignment, 1);

@@ -22,9 +22,10 @@ struct StorageChunks {
 // How to split `records` records of `recordBytes` bytes: one chunk where they fit maxRange, else
 // the largest power of two of records per chunk that fits maxRange and starts every chunk at a
 // multiple of offsetAlignment (minStorageBufferOffsetAlignment). Throws std::runtime_error naming
-// `what`, its size and the limit when kStorageChunksMax chunks cannot hold them.
+// `what`, its size and the limit when kStorageChunksMax chunks cannot hold them, or when they need
+// several and the device cannot index descriptor arrays per lane (canSplit false).
 StorageChunks planStorageChunks(std::uint64_t records, std::uint64_t recordBytes, std::uint64_t maxRange, std::uint64_t offsetAlignment,
-                                const std::string& what);
+                                const std::string& what, bool canSplit = true);
 
 // The kStorageChunksMax descriptors of the buffer split as `chunks` (the unused ones repeat the
 // first, since every descriptor of the binding must be valid).

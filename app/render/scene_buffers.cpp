@@ -42,12 +42,14 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     }
     b.objectCount = static_cast<std::uint32_t>(packed.size());
     b.objectChunks = planStorageChunks(packed.size(), sizeof(gpu::GpuObject), gpu.info.maxStorageBufferRange,
-                                       gpu.info.minStorageBufferOffsetAlignment, "the object buffer (" + std::to_string(packed.size()) + " objects)");
+                                       gpu.info.minStorageBufferOffsetAlignment, "the object buffer (" + std::to_string(packed.size()) + " objects)",
+                                       gpu.info.storageBufferArrayNonUniformIndexing);
     b.objects = createHostBufferWith<gpu::GpuObject>(gpu, packed, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
     const std::vector<gpu::GpuBvhNode> noNodes(1);
     const std::span<const gpu::GpuBvhNode> nodes = b.hasBvh ? std::span<const gpu::GpuBvhNode>(bvh->nodes) : std::span<const gpu::GpuBvhNode>(noNodes);
     b.bvhNodeChunks = planStorageChunks(nodes.size(), sizeof(gpu::GpuBvhNode), gpu.info.maxStorageBufferRange,
-                                        gpu.info.minStorageBufferOffsetAlignment, "the BVH node buffer (" + std::to_string(nodes.size()) + " nodes)");
+                                        gpu.info.minStorageBufferOffsetAlignment, "the BVH node buffer (" + std::to_string(nodes.size()) + " nodes)",
+                                        gpu.info.storageBufferArrayNonUniformIndexing);
     b.bvhNodes = createHostBufferWith<gpu::GpuBvhNode>(gpu, nodes, vk::BufferUsageFlagBits::eStorageBuffer, "the BVH node buffer");
     if (scenePacked.csgNodes.empty()) scenePacked.csgNodes.resize(1);
     const std::vector<gpu::GpuCsgNode>& csg = scenePacked.csgNodes;

@@ -50,6 +50,15 @@ TEST(StorageChunksTest, MoreThanTheBindingsHoldIsRefusedNamingTheLimit) {
     }
     // A range smaller than one record cannot hold a chunk at all.
     EXPECT_THROW(planStorageChunks(10, 160, 100, 16, "objects"), std::runtime_error);
+    // A device that cannot index descriptor arrays per lane gets one binding, or the refusal.
+    EXPECT_EQ(planStorageChunks(100, 160, 16000, 16, "objects", false).count, 1u);
+    try {
+        planStorageChunks(1'000'000, sizeof(gpu::GpuObject), kLavapipeRange, 16, "the object buffer (1000000 objects)", false);
+        FAIL() << "expected a refusal";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), "the object buffer (1000000 objects) needs 152 MiB, more than one binding of this device holds "
+                                         "(maxStorageBufferRange 128 MiB), and it lacks shaderStorageBufferArrayNonUniformIndexing to read several");
+    }
 }
 
 TEST(StorageChunksTest, DescriptorsCoverTheBufferAndRepeatTheFirstChunk) {
