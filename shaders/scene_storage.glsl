@@ -2,7 +2,7 @@
 // bvhNode(n, field). Each is one buffer, seen through one descriptor where it fits one binding
 // (maxStorageBufferRange: 128 MiB on lavapipe, 840 000 objects), and through up to
 // kStorageChunksMax where it does not: chunk c covers records [c << bits, (c + 1) << bits), bits
-// from the specialization constants below (app/gpu/storage_chunks.h chooses them).
+// from the specialization constants below (app/render/storage_chunks.h chooses them).
 // The two are two builds of each shader (shaders/CMakeLists.txt; HART_SPLIT_STORAGE defined: the
 // split one), not one with a specialization constant, because lavapipe loads per lane from a
 // descriptor array indexed nonuniformEXT even where the index folds to a constant, and a branch on

@@ -34,7 +34,7 @@ struct DeviceInfo {
     std::uint64_t maxStorageBufferRange = 0; // or HART_MAX_STORAGE_BUFFER_RANGE where lower (fault_injection.h)
     std::uint64_t minStorageBufferOffsetAlignment = 0;
     // shaderStorageBufferArrayNonUniformIndexing: what a scene beyond one storage binding needs
-    // (gpu/storage_chunks.h); lavapipe and desktop GPUs have it, Vulkan 1.3 does not promise it.
+    // (render/storage_chunks.h); lavapipe and desktop GPUs have it, Vulkan 1.3 does not promise it.
     bool storageBufferArrayNonUniformIndexing = false;
     std::uint32_t maxImageDimension2D = 0;
     // Subgroup ballot and vote in compute shaders: the compute paths' shader uses them (the tiled

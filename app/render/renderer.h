@@ -54,7 +54,7 @@ public:
     // The scene's CSG pruning grids as uploaded, and the host time they took.
     const CsgPruningStats& csgPruningStats() const { return buffers.csgPruning; }
     double csgPruningMs() const { return buffers.csgPruningMs; }
-    // How many descriptors the objects and the BVH nodes are split over (gpu/storage_chunks.h).
+    // How many descriptors the objects and the BVH nodes are split over (render/storage_chunks.h).
     const StorageChunks& objectChunks() const { return buffers.objectChunks; }
     const StorageChunks& bvhNodeChunks() const { return buffers.bvhNodeChunks; }
 

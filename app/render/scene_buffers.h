@@ -6,7 +6,7 @@
 
 #include "accel/bvh_builder.h"
 #include "gpu/gpu_buffer.h"
-#include "gpu/storage_chunks.h"
+#include "render/storage_chunks.h"
 #include "accel/csg_pruning.h"
 #include "accel/object_bounds.h"
 #include "scene/scene.h"

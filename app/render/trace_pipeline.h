@@ -26,7 +26,7 @@ struct TraceVariant {
     TrivialPass trivial = TrivialPass::None; // a trivial pass records no costs; on the tiled path it runs as on the compute path
     std::uint32_t primitiveTypes = gpu::kAllPrimitiveTypes; // the scene's (the renderer decides): the SDFs compiled in
     std::uint32_t smallObjectCount = 0; // the scene's object count if at most kSmallSceneObjectsMax, else 0 (the renderer decides)
-    std::uint32_t objectChunkBits = 0;  // how the scene's storage is split (gpu/storage_chunks.h; the renderer decides)
+    std::uint32_t objectChunkBits = 0;  // how the scene's storage is split (render/storage_chunks.h; the renderer decides)
     std::uint32_t bvhNodeChunkBits = 0;
 
     auto operator<=>(const TraceVariant&) const = default;
@@ -55,7 +55,7 @@ vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout&
                                        const TraceVariant& variant);
 
 // The tiled path's list pass (tile_lists.comp) for BVH nodes of kind bvh (None: no BVH), its
-// objects and nodes split as the chunk bits say (gpu/storage_chunks.h).
+// objects and nodes split as the chunk bits say (render/storage_chunks.h).
 vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh, std::uint32_t objectChunkBits,
                                           std::uint32_t bvhNodeChunkBits);
 

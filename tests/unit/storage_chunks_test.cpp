@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "gpu/storage_chunks.h"
+#include "render/storage_chunks.h"
 
 namespace hart {
 namespace {

@@ -1,4 +1,4 @@
-#include "gpu/storage_chunks.h"
+#include "render/storage_chunks.h"
 
 #include <algorithm>
 #include <stdexcept>
