@@ -62,22 +62,20 @@ std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator 
             bounds.push_back(groupBound(object));
             continue;
         }
+        const bool numerical = estimator == BoundEstimator::Numerical ||
+                               (estimator == BoundEstimator::Auto && !hasAnalyticBound(object.type));
+        if (!numerical) { // closed form, cheaper than a lookup: a million distinct shapes took 1.8 s in a map
+            bounds.push_back(analyticBound(object.type, object.params));
+            continue;
+        }
         ShapeKey key{object.type, object.params};
         auto it = byShape.find(key);
         if (it == byShape.end()) {
-            ObjectBound bound;
-            const bool numerical = estimator == BoundEstimator::Numerical ||
-                                   (estimator == BoundEstimator::Auto && !hasAnalyticBound(object.type));
-            if (numerical) {
-                if (!probe) probe = std::make_unique<DistanceProbe>(gpu);
-                // Start well outside the shape (the paper starts at its scene boundary, 10).
-                NumericalBoundOptions options;
-                options.initialRadius = std::max(options.initialRadius, 2.0f * primitiveBoundingRadius(object.type, object.params));
-                bound = estimateBound(*probe, object.type, object.params, options);
-            } else {
-                bound = analyticBound(object.type, object.params);
-            }
-            it = byShape.emplace(std::move(key), bound).first;
+            if (!probe) probe = std::make_unique<DistanceProbe>(gpu);
+            // Start well outside the shape (the paper starts at its scene boundary, 10).
+            NumericalBoundOptions options;
+            options.initialRadius = std::max(options.initialRadius, 2.0f * primitiveBoundingRadius(object.type, object.params));
+            it = byShape.emplace(std::move(key), estimateBound(*probe, object.type, object.params, options)).first;
         }
         bounds.push_back(it->second);
     }

@@ -35,7 +35,7 @@ ObjectBound groupBound(const SceneObject& group);
 
 // One bound per scene object (in scene order). With allObjects false, objects whose bound is None
 // get an empty bound (nothing to estimate); a BVH needs every object's, so it passes true.
-// Identical shapes (type and parameters) are estimated once. Numerical estimation runs the
+// Identical shapes (type and parameters) are estimated numerically once. Numerical estimation runs the
 // real distance functions on gpu.
 std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
                                              bool allObjects = false);
