@@ -4,10 +4,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "scene/object_transform.h"
 
@@ -108,37 +111,67 @@ void validate(std::span<const BvhInput> inputs, const BvhBuildOptions& options) 
     }
 }
 
+// Nodes of a subtree, indexed from its root (0); leaves name objects by their place in objectOrder.
+struct Subtree {
+    std::vector<gpu::GpuBvhNode> nodes;
+    std::uint32_t depth = 0; // deepest level, counted from the whole tree's root (1)
+    std::uint32_t leafCount = 0;
+};
+
 // split(begin, end, levelsLeft, node) reorders objects [begin, end), fills the node's bound and returns the
 // split point, or end for a leaf. Nodes come out depth-first: a node's left child is built right after
 // it, its right child after that subtree.
 template <typename SplitFn>
-void buildDepthFirst(FlatBvh& bvh, std::uint32_t count, std::uint32_t maxDepth, SplitFn split) {
+Subtree buildDepthFirst(std::uint32_t begin, std::uint32_t end, std::uint32_t firstDepth, std::uint32_t maxDepth, SplitFn split) {
     constexpr std::uint32_t kNoParent = std::numeric_limits<std::uint32_t>::max();
     struct Task {
         std::uint32_t begin, end, depth, parent; // parent: the node whose right child this is
     };
-    std::vector<Task> stack{{0, count, 1, kNoParent}};
-    bvh.nodes.reserve(2 * std::size_t{count} - 1);
+    Subtree tree;
+    std::vector<Task> stack{{begin, end, firstDepth, kNoParent}};
+    tree.nodes.reserve(2 * std::size_t{end - begin} - 1);
     while (!stack.empty()) {
         const Task task = stack.back();
         stack.pop_back();
-        const auto index = static_cast<std::uint32_t>(bvh.nodes.size());
-        if (task.parent != kNoParent) bvh.nodes[task.parent].link.x = index;
-        bvh.nodes.push_back({});
-        bvh.depth = std::max(bvh.depth, task.depth);
-        const std::uint32_t mid = split(task.begin, task.end, maxDepth - task.depth, bvh.nodes.back());
+        const auto index = static_cast<std::uint32_t>(tree.nodes.size());
+        if (task.parent != kNoParent) tree.nodes[task.parent].link.x = index;
+        tree.nodes.push_back({});
+        tree.depth = std::max(tree.depth, task.depth);
+        const std::uint32_t mid = split(task.begin, task.end, maxDepth - task.depth, tree.nodes.back());
         if (mid == task.end) {
-            bvh.nodes[index].link = {task.begin, task.end - task.begin, 0u, 0u};
-            ++bvh.leafCount;
+            tree.nodes[index].link = {task.begin, task.end - task.begin, 0u, 0u};
+            ++tree.leafCount;
         } else {
             stack.push_back({mid, task.end, task.depth + 1, index});
             stack.push_back({task.begin, mid, task.depth + 1, kNoParent});
         }
     }
-    // Children follow their parent, so one backward pass sees them first.
-    for (std::size_t i = bvh.nodes.size(); i-- > 0;) {
-        gpu::GpuBvhNode& node = bvh.nodes[i];
-        node.link.z = isLeaf(node) ? static_cast<std::uint32_t>(i + 1) : bvh.nodes[node.link.x].link.z;
+    return tree;
+}
+
+// A node, then its left subtree, then its right: the depth-first order buildDepthFirst makes.
+Subtree joinSubtrees(const gpu::GpuBvhNode& parent, Subtree left, Subtree right) {
+    Subtree tree;
+    tree.nodes.reserve(1 + left.nodes.size() + right.nodes.size());
+    tree.nodes.push_back(parent);
+    tree.nodes.back().link.x = static_cast<std::uint32_t>(1 + left.nodes.size());
+    for (const Subtree* side : {&left, &right}) {
+        const auto offset = static_cast<std::uint32_t>(tree.nodes.size());
+        for (gpu::GpuBvhNode node : side->nodes) {
+            if (!isLeaf(node)) node.link.x += offset; // a leaf's link.x is its first object, not a node
+            tree.nodes.push_back(node);
+        }
+    }
+    tree.depth = std::max(left.depth, right.depth);
+    tree.leafCount = left.leafCount + right.leafCount;
+    return tree;
+}
+
+// link.z, where each subtree ends: children follow their parent, so one backward pass sees them first.
+void linkSkips(std::vector<gpu::GpuBvhNode>& nodes) {
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+        gpu::GpuBvhNode& node = nodes[i];
+        node.link.z = isLeaf(node) ? static_cast<std::uint32_t>(i + 1) : nodes[node.link.x].link.z;
     }
 }
 
@@ -287,26 +320,22 @@ private:
 class BinnedBuilder {
 public:
     BinnedBuilder(std::span<const BvhInput> inputs, const BvhBuildOptions& options, std::vector<std::uint32_t>& order)
-        : inputs_(inputs), options_(options), order_(order), bins_(3 * std::size_t{options.bins}), rightArea_(options.bins) {
-        items_.reserve(inputs.size());
-        for (std::size_t i = 0; i < inputs.size(); ++i) items_.push_back({inputs[i].box, static_cast<std::uint32_t>(i)});
+        : inputs_(inputs), options_(options), order_(order), items_(std::make_shared<std::vector<Item>>()), bins_(3 * std::size_t{options.bins}),
+          rightArea_(options.bins) {
+        items_->reserve(inputs.size());
+        for (std::size_t i = 0; i < inputs.size(); ++i) items_->push_back({inputs[i].box, static_cast<std::uint32_t>(i)});
     }
 
     std::uint32_t split(std::uint32_t begin, std::uint32_t end, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
         const std::uint32_t mid = chooseSplit(begin, end, levelsLeft, node);
         if (mid == end) {
-            for (std::uint32_t k = begin; k < end; ++k) order_[k] = items_[k].index;
+            for (std::uint32_t k = begin; k < end; ++k) order_[k] = (*items_)[k].index;
             if (options_.nodeBound == BvhKind::Sphere) node.boundA = sphereBound(leafSphere(begin, end));
         }
         return mid;
     }
 
-    // Interior spheres enclose their two children, so each node holds its children's bounds.
-    void encloseChildren(std::vector<gpu::GpuBvhNode>& nodes) const {
-        for (std::size_t i = nodes.size(); i-- > 0;) {
-            if (!isLeaf(nodes[i])) nodes[i].boundA = sphereBound(enclosing(nodeSphere(nodes[i + 1]), nodeSphere(nodes[nodes[i].link.x])));
-        }
-    }
+    std::uint32_t maxDepth() const { return options_.maxDepth; }
 
 private:
     struct Item {
@@ -329,8 +358,8 @@ private:
     std::uint32_t chooseSplit(std::uint32_t begin, std::uint32_t end, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
         Aabb box = emptyBox(), centroids = emptyBox();
         for (std::uint32_t k = begin; k < end; ++k) {
-            grow(box, items_[k].box);
-            const glm::vec3 c = centroid(items_[k]);
+            grow(box, (*items_)[k].box);
+            const glm::vec3 c = centroid((*items_)[k]);
             grow(centroids, {c, c});
         }
         if (options_.nodeBound == BvhKind::Box) {
@@ -350,11 +379,11 @@ private:
         }
         std::fill(bins_.begin(), bins_.end(), Bin{emptyBox(), 0});
         for (std::uint32_t k = begin; k < end; ++k) {
-            const glm::vec3 c = centroid(items_[k]);
+            const glm::vec3 c = centroid((*items_)[k]);
             for (int axis = 0; axis < 3; ++axis) {
                 if (!usable[static_cast<std::size_t>(axis)]) continue;
                 Bin& bin = bins_[static_cast<std::size_t>(axis) * binCount + binOf(c[axis], axis)];
-                grow(bin.box, items_[k].box);
+                grow(bin.box, (*items_)[k].box);
                 ++bin.count;
             }
         }
@@ -394,7 +423,7 @@ private:
         const float leafCost = options_.objectCost * static_cast<float>(n) * nodeArea;
         if (n <= options_.maxLeafSize && (bestAxis < 0 || leafCost <= bestCost)) return end;
         if (bestAxis < 0) return begin + n / 2; // all centroids coincide: any split is as good
-        const auto first = items_.begin() + begin, last = items_.begin() + end;
+        const auto first = items_->begin() + begin, last = items_->begin() + end;
         // The binning's own binOf, so the sides get exactly the counts the cost was computed for (both non-empty).
         const auto middle = std::partition(first, last, [&](const Item& item) { return binOf(centroid(item)[bestAxis], bestAxis) <= bestBin; });
         const std::uint32_t mid = begin + static_cast<std::uint32_t>(middle - first);
@@ -406,8 +435,8 @@ private:
     std::uint32_t medianSplit(std::uint32_t begin, std::uint32_t end, const Aabb& centroids) {
         const glm::vec3 extent = centroids.max - centroids.min;
         const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-        const auto first = items_.begin() + begin, nth = first + (end - begin) / 2;
-        std::nth_element(first, nth, items_.begin() + end, [axis](const Item& a, const Item& b) {
+        const auto first = items_->begin() + begin, nth = first + (end - begin) / 2;
+        std::nth_element(first, nth, items_->begin() + end, [axis](const Item& a, const Item& b) {
             const float ca = centroid(a)[axis], cb = centroid(b)[axis];
             return ca < cb || (ca == cb && a.index < b.index);
         });
@@ -435,12 +464,53 @@ private:
     std::span<const BvhInput> inputs_;
     const BvhBuildOptions& options_;
     std::vector<std::uint32_t>& order_;
-    std::vector<Item> items_; // partitioned in place alongside the tree; order_ is written at the leaves
+    // Partitioned in place alongside the tree; order_ is written at the leaves. Shared by copies of
+    // the builder, which build disjoint ranges of it on other threads with scratch of their own.
+    std::shared_ptr<std::vector<Item>> items_;
     std::vector<Bin> bins_;   // 3 axes x bins
     std::vector<float> rightArea_;
     glm::vec3 binMin_{0.0f};
     glm::vec3 binScale_{0.0f};
 };
+
+// Interior spheres enclose their two children, so each node holds its children's bounds.
+void encloseChildSpheres(std::vector<gpu::GpuBvhNode>& nodes) {
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+        if (!isLeaf(nodes[i])) nodes[i].boundA = sphereBound(enclosing(nodeSphere(nodes[i + 1]), nodeSphere(nodes[nodes[i].link.x])));
+    }
+}
+
+// Subtrees of at least this many objects are built on two threads, one per child: below it a
+// thread costs about what it saves.
+constexpr std::uint32_t kParallelBuildMinObjects = 1u << 14;
+
+// How many levels of the tree fork a thread each: log2 of the threads to use, at most 8.
+std::uint32_t forkLevels(std::uint32_t threads) {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    std::uint32_t levels = 0;
+    while (levels < 3 && (2u << levels) <= threads) ++levels;
+    return levels;
+}
+
+// The binned tree of objects [begin, end): the same nodes, bit for bit, as one thread builds,
+// since every split depends on its own range only; forks levels split their children apart.
+Subtree buildBinned(BinnedBuilder builder, std::uint32_t begin, std::uint32_t end, std::uint32_t depth, std::uint32_t forks) {
+    const std::uint32_t maxDepth = builder.maxDepth();
+    if (forks == 0 || end - begin < kParallelBuildMinObjects) {
+        return buildDepthFirst(begin, end, depth, maxDepth, [&](std::uint32_t b, std::uint32_t e, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
+            return builder.split(b, e, levelsLeft, node);
+        });
+    }
+    gpu::GpuBvhNode root{};
+    const std::uint32_t mid = builder.split(begin, end, maxDepth - depth, root);
+    if (mid == end) {
+        root.link = {begin, end - begin, 0u, 0u};
+        return Subtree{.nodes = {root}, .depth = depth, .leafCount = 1};
+    }
+    std::future<Subtree> right = std::async(std::launch::async, buildBinned, builder, mid, end, depth + 1, forks - 1);
+    Subtree left = buildBinned(builder, begin, mid, depth + 1, forks - 1);
+    return joinSubtrees(root, std::move(left), right.get());
+}
 
 } // namespace
 
@@ -453,18 +523,21 @@ FlatBvh buildBvh(std::span<const BvhInput> inputs, const BvhBuildOptions& option
     bvh.objectOrder.resize(count);
     std::iota(bvh.objectOrder.begin(), bvh.objectOrder.end(), 0u);
     if (count > 0) {
+        Subtree tree;
         if (options.method == BvhBuildMethod::Paper) {
             PaperBuilder builder(inputs, options, bvh.objectOrder);
-            buildDepthFirst(bvh, count, options.maxDepth, [&](std::uint32_t b, std::uint32_t e, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
+            tree = buildDepthFirst(0, count, 1, options.maxDepth, [&](std::uint32_t b, std::uint32_t e, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
                 return builder.split(b, e, levelsLeft, node);
             });
         } else {
-            BinnedBuilder builder(inputs, options, bvh.objectOrder);
-            buildDepthFirst(bvh, count, options.maxDepth, [&](std::uint32_t b, std::uint32_t e, std::uint32_t levelsLeft, gpu::GpuBvhNode& node) {
-                return builder.split(b, e, levelsLeft, node);
-            });
-            if (options.nodeBound == BvhKind::Sphere) builder.encloseChildren(bvh.nodes);
+            const BinnedBuilder builder(inputs, options, bvh.objectOrder);
+            tree = buildBinned(builder, 0, count, 1, forkLevels(options.threads));
         }
+        bvh.nodes = std::move(tree.nodes);
+        bvh.depth = tree.depth;
+        bvh.leafCount = tree.leafCount;
+        linkSkips(bvh.nodes);
+        if (options.method != BvhBuildMethod::Paper && options.nodeBound == BvhKind::Sphere) encloseChildSpheres(bvh.nodes);
     }
     bvh.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return bvh;

@@ -32,6 +32,8 @@ struct BvhBuildOptions {
     // Most levels (root = 1): a split that would leave a side unable to reach leaves by halving in the
     // levels left is made at the median instead. The GPU's stack of kBvhMaxDepth holds this deep a tree.
     std::uint32_t maxDepth = gpu::kBvhMaxDepth;
+    // Threads for the BinnedSah build (0: the machine's, at most 8); any count builds the same tree.
+    std::uint32_t threads = 0;
 };
 
 struct FlatBvh {

@@ -229,6 +229,28 @@ TEST(BvhBuilder, SameInputGivesSameBytes) {
     }
 }
 
+// Subtrees of 2^14 objects and more are built on threads of their own: any count of threads
+// gives the bytes one thread gives, for box and sphere nodes and for skewed inputs.
+TEST(BvhBuilder, ThreadsBuildTheSameBytesAsOne) {
+    std::vector<BvhInput> skewed = randomInputs(60'000, 11);
+    for (std::size_t i = 0; i < skewed.size(); i += 3) skewed[i] = sphereInput({0.001f * static_cast<float>(i % 7), 0.0f, 0.0f}, 0.01f);
+    for (const std::vector<BvhInput>& inputs : {randomInputs(100'000, 5), skewed}) {
+        for (const Config& config : kConfigs) {
+            if (config.method != BvhBuildMethod::BinnedSah) continue;
+            BvhBuildOptions serial = options(config);
+            serial.threads = 1;
+            const FlatBvh one = buildBvh(inputs, serial);
+            for (std::uint32_t threads : {2u, 3u, 8u}) {
+                BvhBuildOptions parallel = options(config);
+                parallel.threads = threads;
+                const FlatBvh many = buildBvh(inputs, parallel);
+                EXPECT_TRUE(sameBytes(one, many)) << name(config) << ", " << threads << " threads";
+                EXPECT_EQ(one.leafCount, many.leafCount) << name(config) << ", " << threads << " threads";
+            }
+        }
+    }
+}
+
 TEST(BvhBuilder, EmptyInputGivesEmptyTree) {
     const FlatBvh bvh = buildBvh({}, {});
     EXPECT_TRUE(bvh.nodes.empty());
