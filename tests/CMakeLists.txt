@@ -21,6 +21,7 @@ add_executable(hart_tests
   unit/distance_probe_test.cpp
   unit/frame_statistics_test.cpp
   unit/image_diff_test.cpp
+  unit/json_document_test.cpp
   unit/object_bounds_test.cpp
   unit/option_table_test.cpp
   unit/ray_cull_test.cpp

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "scene/json_fast_sax.h"
 #include "scene/scene_json.h"
 #include "util/message_text.h"
 
@@ -29,7 +30,7 @@ public:
     using binary_t = Json::binary_t;
     using Members = Json::object_t::Container; // an object's keys and values, as a vector, in file order
 
-    explicit DocumentBuilder(const std::string& sourceName) : source_(sourceName) {}
+    DocumentBuilder(const std::string& sourceName, StreamedArray* streamed) : source_(sourceName), streamed_(streamed) {}
 
     Json& document() { return document_; }
 
@@ -40,12 +41,31 @@ public:
     bool number_float(number_float_t value, const string_t&) { return place(value); }
     bool string(string_t& value) { return place(std::move(value)); }
     bool binary(binary_t& value) { return place(Json::binary(std::move(value))); } // not in JSON text
-    bool start_object(std::size_t) { return open(Json::object()); }
-    bool start_array(std::size_t) { return open(Json::array()); }
-    bool end_array() { return close(); }
+    bool start_object(std::size_t) {
+        Json object = Json::object();
+        static_cast<Members&>(object.get_ref<Json::object_t&>()).reserve(kReservedMembers);
+        return open(std::move(object));
+    }
+    bool start_array(std::size_t) {
+        const bool streams = streamed_ != nullptr && open_.size() == 1 && slotIsStreamedKey_;
+        Json array = Json::array();
+        array.get_ref<Json::array_t&>().reserve(kReservedElements);
+        open(std::move(array));
+        if (streams) {
+            streaming_ = open_.back();
+            handed_ = 0;
+            streamed_->begin();
+        }
+        return true;
+    }
+    bool end_array() {
+        if (open_.back() == streaming_) streaming_ = nullptr;
+        return close();
+    }
 
     bool key(string_t& name) {
         Json::object_t& object = open_.back()->get_ref<Json::object_t&>();
+        slotIsStreamedKey_ = streamed_ != nullptr && open_.size() == 1 && name == streamed_->key();
         static_cast<Members&>(object).emplace_back(std::move(name), nullptr); // no search: see above
         slot_ = &object.back().second;
         return true;
@@ -66,13 +86,22 @@ public:
     bool parse_error(std::size_t, const std::string&, const Json::exception& error) { throw error; }
 
 private:
+    // Room made in each new object and array up front: a scene object has up to 9 keys, its
+    // vectors 3 or 4 numbers, and growing them one at a time from empty cost more than the lexing.
+    static constexpr std::size_t kReservedMembers = 9;
+    static constexpr std::size_t kReservedElements = 4;
+
     // Objects at most this big are checked pairwise: scene objects have a few keys, millions of times.
     static constexpr std::size_t kPairwiseKeyCheckLimit = 16;
 
     std::string source_;
+    StreamedArray* streamed_;
     Json document_;
-    std::vector<Json*> open_; // the arrays and objects being filled, outermost first
-    Json* slot_ = nullptr;    // the value of the innermost object's latest key
+    std::vector<Json*> open_;        // the arrays and objects being filled, outermost first
+    Json* slot_ = nullptr;           // the value of the innermost object's latest key
+    bool slotIsStreamedKey_ = false; // slot_ is the top-level object's value for streamed_->key()
+    Json* streaming_ = nullptr;      // the open array whose elements go to streamed_
+    std::size_t handed_ = 0;         // elements of it handed over so far
 
     // Stores value where the parser is: the document, the next array element, or the latest key's
     // value. Pointers on open_ stay valid: only the innermost container grows.
@@ -92,6 +121,7 @@ private:
 
     bool place(Json&& value) {
         put(std::move(value));
+        handOverCompleteElement();
         return true;
     }
 
@@ -102,7 +132,17 @@ private:
 
     bool close() {
         open_.pop_back();
+        handOverCompleteElement();
         return true;
+    }
+
+    // After a value completes: where it is an element of the streamed array, it goes to streamed_.
+    void handOverCompleteElement() {
+        if (open_.empty() || open_.back() != streaming_) return;
+        Json::array_t& elements = streaming_->get_ref<Json::array_t&>();
+        streamed_->element(std::move(elements.back()));
+        elements.pop_back();
+        ++handed_;
     }
 
     // Index of the first key (in file order) that repeats an earlier key of the object.
@@ -136,7 +176,8 @@ private:
         for (std::size_t depth = 0; depth + 1 < open_.size(); ++depth) {
             const Json& container = *open_[depth];
             if (container.is_array()) {
-                path += "[" + std::to_string(container.size() - 1) + "]";
+                const std::size_t before = &container == streaming_ ? handed_ : 0; // elements no longer held
+                path += "[" + std::to_string(before + container.size() - 1) + "]";
             } else {
                 const std::string& name = container.get_ref<const Json::object_t&>().back().first;
                 path += (path.empty() ? "" : ".") + truncated(name, kMaxEchoedJsonChars);
@@ -166,9 +207,14 @@ std::string parserMessage(const nlohmann::json::exception& error) {
 
 } // namespace
 
-Json parseJsonDocument(std::string_view jsonText, const std::string& sourceName) {
+Json parseJsonDocument(std::string_view jsonText, const std::string& sourceName, StreamedArray* streamed) {
     refuseNulBytes(jsonText, sourceName);
-    DocumentBuilder builder(sourceName);
+    {
+        DocumentBuilder builder(sourceName, streamed);
+        if (fastJsonSax(jsonText, builder)) return std::move(builder.document());
+    } // declined: nlohmann's parser reads the text again (the streamed array begins again), and
+      // words any refusal its own way
+    DocumentBuilder builder(sourceName, streamed);
     try {
         Json::sax_parse(jsonText, &builder);
     } catch (const nlohmann::json::exception& error) { // parse_error, and out_of_range for 1e400

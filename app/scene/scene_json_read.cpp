@@ -157,12 +157,16 @@ std::string paramsHint(const PrimitiveInfo& info) {
     return " (" + std::string(info.name) + " takes " + (names.empty() ? "no parameters" : names) + ")";
 }
 
-// Reads one document into a Scene; every failure names the source and the JSON path.
-class SceneReader {
+// Reads one document into a Scene; every failure names the source and the JSON path. The objects
+// are read as the parse completes each (StreamedArray), and a refusal among them is kept until
+// the fields before them have been read, so that the refusal reported is the one a reader of the
+// whole document would report: the JSON's validity first, then the fields in the order below.
+class SceneReader : public StreamedArray {
 public:
-    explicit SceneReader(const std::string& sourceName) : source_(oneLine(sourceName)) {}
+    explicit SceneReader(const std::string& sourceName) : StreamedArray("objects"), sourceName_(sourceName), source_(oneLine(sourceName)) {}
 
-    Scene read(const Json& document, const std::string& defaultName) const {
+    Scene read(std::string_view jsonText, const std::string& defaultName) {
+        const Json document = parseJsonDocument(jsonText, sourceName_, this);
         const JsonPath root;
         expectObject(document, root);
         rejectUnknownFields(document, root, kSceneFields);
@@ -179,9 +183,31 @@ public:
         return scene;
     }
 
+    void begin() override {
+        objects_.clear();
+        objectsSeen_ = 0;
+        objectsRefusal_.reset();
+        primitives_ = 0;
+    }
+
+    void element(Json&& value) override {
+        if (++objectsSeen_ > kMaxSceneObjects || objectsRefusal_) return; // refused already
+        const JsonPath root;
+        try {
+            objects_.push_back(readObject(value, root.field("objects").element(objectsSeen_ - 1), 0));
+        } catch (const SceneError& refusal) {
+            objectsRefusal_ = refusal;
+            objects_ = {};
+        }
+    }
+
 private:
+    std::string sourceName_;
     std::string source_;
     mutable std::size_t primitives_ = 0; // read so far, at every depth of every group
+    std::vector<SceneObject> objects_;   // the top-level objects, read as the parse reached each
+    std::size_t objectsSeen_ = 0;        // elements of the objects array, read or not
+    std::optional<SceneError> objectsRefusal_;
 
     [[noreturn]] void fail(const JsonPath& path, const std::string& problem) const {
         const std::string where = path.text();
@@ -365,17 +391,16 @@ private:
         return camera;
     }
 
-    std::vector<SceneObject> readObjects(const Json& value, const JsonPath& path) const {
+    // An array here was streamed: the document holds it empty, its objects are in objects_.
+    std::vector<SceneObject> readObjects(const Json& value, const JsonPath& path) {
         if (!value.is_array()) fail(path, "expected an array of objects, got " + describe(value));
-        if (value.empty()) fail(path, "expected at least one object");
-        // Refused before reserving: the claimed count must not decide how much we allocate.
-        if (value.size() > kMaxSceneObjects) {
-            fail(path, "expected at most " + std::to_string(kMaxSceneObjects) + " objects, got " + std::to_string(value.size()));
+        if (objectsSeen_ == 0) fail(path, "expected at least one object");
+        // Past the limit, elements were counted and dropped: the count must not decide how much we hold.
+        if (objectsSeen_ > kMaxSceneObjects) {
+            fail(path, "expected at most " + std::to_string(kMaxSceneObjects) + " objects, got " + std::to_string(objectsSeen_));
         }
-        std::vector<SceneObject> objects;
-        objects.reserve(value.size());
-        for (std::size_t i = 0; i < value.size(); ++i) objects.push_back(readObject(value[i], path.element(i), 0));
-        return objects;
+        if (objectsRefusal_) throw *objectsRefusal_;
+        return std::move(objects_);
     }
 
     // depth: the groups around the object (0: a top-level object).
@@ -518,8 +543,7 @@ private:
 } // namespace
 
 Scene parseScene(std::string_view jsonText, const std::string& sourceName) {
-    const Json document = parseJsonDocument(jsonText, sourceName);
-    return SceneReader(sourceName).read(document, std::filesystem::path(sourceName).stem().string());
+    return SceneReader(sourceName).read(jsonText, std::filesystem::path(sourceName).stem().string());
 }
 
 Scene loadScene(const std::filesystem::path& path) {

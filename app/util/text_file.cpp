@@ -24,8 +24,10 @@ std::string readTextFile(const std::filesystem::path& path, std::uint64_t maxByt
     if (!file) throw cannotRead(errno);
     // A regular file's size is known up front: refuse before allocating anything for it.
     std::error_code sizeError;
-    if (const std::uintmax_t size = std::filesystem::file_size(path, sizeError); !sizeError && size > maxBytes) throw tooLong(size);
+    const std::uintmax_t size = std::filesystem::file_size(path, sizeError);
+    if (!sizeError && size > maxBytes) throw tooLong(size);
     std::string text;
+    if (!sizeError) text.reserve(size); // one allocation, not a doubling copy per power of two (200 MB scenes)
     char buffer[1 << 16];
     std::size_t count = 0;
     while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {

@@ -445,6 +445,23 @@ TEST(SceneText, ObjectCountAboveLimitIsRefusedBeforeElements) {
                                   std::to_string(kMaxSceneObjects + 1));
 }
 
+// Objects are read as the parse reaches them, but a refusal among them waits: the JSON's validity,
+// then the fields read before the objects, decide first, as when the whole document was read.
+TEST(SceneText, RefusalAmongObjectsComesAfterEarlierChecks) {
+    const std::string camera = R"({"name": "c", "position": [0, 0, 3], "forward": [0, 0, -1], "fov_y": 60})";
+    const std::string objects = R"("objects": [{"type": "sphere", "params": [1]}, {"type": "sphre", "params": [1]}])";
+    EXPECT_TRUE(errorForText("{" + objects + R"(, "cameras": [)" + camera + "]}").starts_with("t.json: objects[1].type: unknown primitive type"));
+    EXPECT_EQ(errorForText("{" + objects + R"(, "image": {"width": 0}, "cameras": [)" + camera + "]}"),
+              "t.json: image.width: expected an integer in [1, 16384], got 0");
+    EXPECT_EQ(errorForText("{" + objects + "}"), "t.json: cameras: missing required field");
+    EXPECT_EQ(errorForText("{" + objects + R"(, "colour": 1})"),
+              "t.json: colour: unknown field (expected one of: name, image, march, background, cameras, objects)");
+    EXPECT_TRUE(errorForText("{" + objects + R"(, "cameras": [)" + camera + "]").starts_with("t.json: not valid JSON: ")) << "truncated";
+    // Later objects are read no further, but counted: a count over the limit still decides first.
+    EXPECT_TRUE(errorForText("{" + objects.substr(0, objects.size() - 1) + R"(, {"type": "sphere"}], "cameras": [)" + camera + "]}")
+                    .starts_with("t.json: objects[1].type: unknown primitive type"));
+}
+
 // ---- what a valid scene reads as ----
 
 TEST(SceneDefaults, OptionalFieldsTakeDocumentedDefaults) {
