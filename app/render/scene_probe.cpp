@@ -57,11 +57,9 @@ const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()), .pMapEntries = specEntries.data(),
                                           .dataSize = sizeof(specData), .pData = specData.data()};
-    // The build that reads the storage as it is split (shaders/scene_storage.glsl).
-    const bool split = buffers.objectChunks.bits != 0 || buffers.bvhNodeChunks.bits != 0;
-    const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{
-        .codeSize = split ? sizeof(scene_probe_comp_split_spv) : sizeof(scene_probe_comp_spv),
-        .pCode = split ? scene_probe_comp_split_spv : scene_probe_comp_spv});
+    const std::span<const std::uint32_t> spirv =
+        storageBuild(buffers.objectChunks.bits, buffers.bvhNodeChunks.bits, scene_probe_comp_spv, scene_probe_comp_split_spv);
+    const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
     return pipelines.emplace(traversal, vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
         .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *module, .pName = "main", .pSpecializationInfo = &specInfo},
         .layout = *pipelineLayout})).first->second;

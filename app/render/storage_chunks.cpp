@@ -41,4 +41,9 @@ std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> chunkDescriptors(co
     return infos;
 }
 
+std::span<const std::uint32_t> storageBuild(std::uint32_t objectChunkBits, std::uint32_t bvhNodeChunkBits, std::span<const std::uint32_t> whole,
+                                            std::span<const std::uint32_t> split) {
+    return objectChunkBits == 0 && bvhNodeChunkBits == 0 ? whole : split;
+}
+
 } // namespace hart

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "gpu/gpu_buffer.h"
@@ -30,5 +31,10 @@ StorageChunks planStorageChunks(std::uint64_t records, std::uint64_t recordBytes
 // The kStorageChunksMax descriptors of the buffer split as `chunks` (the unused ones repeat the
 // first, since every descriptor of the binding must be valid).
 std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> chunkDescriptors(const GpuBuffer& buffer, const StorageChunks& chunks);
+
+// The build of a shader that reads the scene's storage as it is split: `whole` where neither
+// buffer is split, else `split` (the HART_SPLIT_STORAGE build, shaders/scene_storage.glsl).
+std::span<const std::uint32_t> storageBuild(std::uint32_t objectChunkBits, std::uint32_t bvhNodeChunkBits, std::span<const std::uint32_t> whole,
+                                            std::span<const std::uint32_t> split);
 
 } // namespace hart

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/storage_chunks.h"
 #include "shaders/fullscreen_vert.spv.h"
 #include "shaders/tile_lists_comp.spv.h"
 #include "shaders/tile_lists_comp_split.spv.h"
@@ -18,12 +19,6 @@ namespace {
 
 vk::raii::ShaderModule shaderModule(const GpuContext& gpu, std::span<const std::uint32_t> spirv) {
     return vk::raii::ShaderModule(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
-}
-
-// The shader build that reads the scene's storage as it is split (shaders/scene_storage.glsl).
-std::span<const std::uint32_t> storageBuild(std::uint32_t objectChunkBits, std::uint32_t bvhNodeChunkBits, std::span<const std::uint32_t> whole,
-                                            std::span<const std::uint32_t> split) {
-    return objectChunkBits == 0 && bvhNodeChunkBits == 0 ? whole : split;
 }
 
 } // namespace
