@@ -47,7 +47,9 @@ public:
         return open(std::move(object));
     }
     bool start_array(std::size_t) {
-        const bool streams = streamed_ != nullptr && open_.size() == 1 && slotIsStreamedKey_;
+        // The value of the top-level object's latest key: is that key the streamed one?
+        const bool streams = streamed_ != nullptr && open_.size() == 1 && open_.back()->is_object() &&
+                             open_.back()->get_ref<const Json::object_t&>().back().first == streamed_->key();
         Json array = Json::array();
         array.get_ref<Json::array_t&>().reserve(kReservedElements);
         open(std::move(array));
@@ -65,7 +67,6 @@ public:
 
     bool key(string_t& name) {
         Json::object_t& object = open_.back()->get_ref<Json::object_t&>();
-        slotIsStreamedKey_ = streamed_ != nullptr && open_.size() == 1 && name == streamed_->key();
         static_cast<Members&>(object).emplace_back(std::move(name), nullptr); // no search: see above
         slot_ = &object.back().second;
         return true;
@@ -99,7 +100,6 @@ private:
     Json document_;
     std::vector<Json*> open_;        // the arrays and objects being filled, outermost first
     Json* slot_ = nullptr;           // the value of the innermost object's latest key
-    bool slotIsStreamedKey_ = false; // slot_ is the top-level object's value for streamed_->key()
     Json* streaming_ = nullptr;      // the open array whose elements go to streamed_
     std::size_t handed_ = 0;         // elements of it handed over so far
 
