@@ -89,8 +89,8 @@ struct CellProgram {
 class Pruner {
 public:
     Pruner(const CsgTree& tree, std::span<const LeafExtent> leaves, std::span<const std::array<std::uint32_t, 2>> operators,
-           std::span<const gpu::GpuCsgNode> nodes, float slack, float emptyAbove)
-        : tree_(tree), leaves_(leaves), operators_(operators), nodes_(nodes), slack_(slack), emptyAbove_(emptyAbove),
+           std::span<const gpu::GpuCsgNode> nodes, float slack, float emptyAbove, float motionReach)
+        : tree_(tree), leaves_(leaves), operators_(operators), nodes_(nodes), slack_(slack), emptyAbove_(emptyAbove), motionReach_(motionReach),
           kept_(tree.nodes.size()), need_(tree.nodes.size(), 1) {}
 
     // The cell's outcome; a cell whose program evaluates more than splitAbove primitives is split
@@ -121,6 +121,7 @@ private:
     std::span<const gpu::GpuCsgNode> nodes_;
     float slack_; // margin for the device's rounding against the host's
     float emptyAbove_;
+    float motionReach_; // a leaf moved this far changes its distance by at most as much
     const std::vector<std::vector<std::uint32_t>>* candidates_ = nullptr; // per group node: the children to try; null: all
     std::vector<std::vector<std::uint32_t>> kept_; // per group node: the children left, in order
     std::vector<std::size_t> need_;                // per node: its pruned program's stack
@@ -138,7 +139,8 @@ private:
         const CsgTreeNode& node = tree_.nodes[index];
         if (node.childCount == 0) {
             need_[index] = 1;
-            return leafInterval(leaves_[index], cell);
+            const Interval still = leafInterval(leaves_[index], cell);
+            return {still.lo - motionReach_, still.hi + motionReach_};
         }
         const CsgOperator op = node.object->csgOperator;
         const float k = node.blend, margin = node.blend + slack_;
@@ -272,8 +274,8 @@ float csgPruningMargin(const SceneObject& group) {
     return std::max(0.1f * std::max({extent.x, extent.y, extent.z}), 1e-6f);
 }
 
-Aabb csgPruningRegion(const SceneObject& group) {
-    const Aabb box = csgGroupAabb(group);
+Aabb csgPruningRegion(const SceneObject& group, float motionReach) {
+    const Aabb box = csgGroupAabb(group, motionReach);
     const float margin = csgPruningMargin(group);
     return {box.min - margin, box.max + margin};
 }
@@ -313,7 +315,7 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
         std::vector<std::jthread> threads;
         for (unsigned t = 0; t < threadCount; ++t) {
             threads.emplace_back([&, t] {
-                Pruner pruner(tree, leaves, operators, nodes, slack, options.emptyAbove);
+                Pruner pruner(tree, leaves, operators, nodes, slack, options.emptyAbove, options.motionReach);
                 for (std::uint32_t z = t; z < dims.z; z += threadCount) {
                     for (std::uint32_t y = 0; y < dims.y; ++y) {
                         for (std::uint32_t x = 0; x < dims.x; ++x) {

@@ -36,6 +36,10 @@ struct CsgPruningOptions {
     // A cell whose program evaluates more primitives than this is split into kCsgSplit^3 finer
     // cells (once: a grid's cells are not split again).
     std::uint32_t splitAbove = 8;
+    // How far each leaf may move from where its record puts it (in the group's units; SceneMotion):
+    // every leaf's interval is widened by this, so each cell's program stays the tree's there for
+    // any leaves moved that far, and a moving scene rewrites its leaves without pruning again.
+    float motionReach = 0.0f;
 };
 
 struct CsgPruningStats {
@@ -58,9 +62,10 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
                                    const CsgPruningOptions& options, std::vector<gpu::GpuCsgNode>& nodes,
                                    std::vector<std::uint32_t>& words, CsgPruningStats* stats = nullptr);
 
-// The box the grid of a group covers: its own box (csgGroupAabb) and a margin of a tenth of its
-// longest side (csgPruningMargin), where marches slow down near the surface.
+// The box the grid of a group covers: its own box (csgGroupAabb, for leaves that may move up to
+// motionReach) and a margin of a tenth of its longest side (csgPruningMargin), where marches slow
+// down near the surface.
 float csgPruningMargin(const SceneObject& group);
-Aabb csgPruningRegion(const SceneObject& group);
+Aabb csgPruningRegion(const SceneObject& group, float motionReach = 0.0f);
 
 } // namespace hart

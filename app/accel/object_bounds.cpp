@@ -41,8 +41,8 @@ ObjectBound analyticBound(PrimitiveType type, std::span<const float> params) {
     return boundFromBox(primitiveObjectAabb(type, params), primitiveBoundingRadius(type, params));
 }
 
-ObjectBound groupBound(const SceneObject& group) {
-    const Aabb box = csgGroupAabb(group);
+ObjectBound groupBound(const SceneObject& group, float motionReach) {
+    const Aabb box = csgGroupAabb(group, motionReach);
     return boundFromBox(box, farthestCornerRadius(box));
 }
 
@@ -59,7 +59,7 @@ std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator 
             continue;
         }
         if (object.isGroup()) { // analytic whatever the estimator: the estimator samples one primitive
-            bounds.push_back(groupBound(object));
+            bounds.push_back(groupBound(object, scene.motion.amplitude / object.scale));
             continue;
         }
         const bool numerical = estimator == BoundEstimator::Numerical ||

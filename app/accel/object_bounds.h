@@ -30,10 +30,13 @@ bool hasAnalyticBound(PrimitiveType type);
 // the tight origin-centred sphere and the sphere around the AABB's centre.
 ObjectBound analyticBound(PrimitiveType type, std::span<const float> params);
 
-// A CSG group's bound in its frame, from the operators' rules (scene/csg.h, csgGroupAabb).
-ObjectBound groupBound(const SceneObject& group);
+// A CSG group's bound in its frame, from the operators' rules (scene/csg.h, csgGroupAabb), for
+// leaves that may each move up to motionReach (in its frame's units) from where the file puts
+// them: that moves the group's distance by at most as much, so the bound holds every point
+// where the still group's distance is at most motionReach.
+ObjectBound groupBound(const SceneObject& group, float motionReach = 0.0f);
 
-// One bound per scene object (in scene order). With allObjects false, objects whose bound is None
+// One bound per scene object (in scene order); groups' for the scene's motion (SceneMotion). With allObjects false, objects whose bound is None
 // get an empty bound (nothing to estimate); a BVH needs every object's, so it passes true.
 // Identical shapes (type and parameters) are estimated numerically once. Numerical estimation runs the
 // real distance functions on gpu.

@@ -50,7 +50,7 @@ void addPruningStats(CsgPruningStats& total, const CsgPruningStats& grid) {
 
 } // namespace
 
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, float hitEpsilon, PackedScene& out) {
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, const Scene& scene, PackedScene& out) {
     // world -> object: p_obj = R^T (p - t) / s
     const glm::mat3 toObject = glm::transpose(objectRotation(object.rotationDegrees)) / object.scale;
     const glm::vec3 offset = -(toObject * object.position);
@@ -63,12 +63,22 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
     if (object.isGroup()) {
         CsgTree tree;
         const CsgProgramRange program = appendCsgProgram(object, out.csgNodes, pruning == CsgPruning::Grid ? &tree : nullptr);
+        const float motionReach = scene.motion.amplitude / object.scale; // in the group's units
+        if (scene.motion.moves()) {
+            for (std::uint32_t record = program.first; record < program.first + program.count; ++record) {
+                const gpu::GpuCsgNode& node = out.csgNodes[record];
+                if (node.info.x != gpu::kCsgLeaf) continue;
+                out.movingLeaves.push_back({.record = record, .leaf = static_cast<std::uint32_t>(out.movingLeaves.size()), .reach = motionReach,
+                                            .rows = {node.toLeaf0, node.toLeaf1, node.toLeaf2}});
+            }
+        }
         float grid = 0.0f; // its first word plus one; 0: none
         if (pruning == CsgPruning::Grid) {
             const auto start = std::chrono::steady_clock::now();
             CsgPruningStats stats;
-            const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object), csgPruningMargin(object),
-                                                            {.emptyAbove = 2.0f * hitEpsilon / object.scale}, out.csgNodes, out.csgCells, &stats);
+            const CsgPruningOptions options{.emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
+            const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object, motionReach), csgPruningMargin(object), options,
+                                                            out.csgNodes, out.csgCells, &stats);
             out.csgPruningMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             addPruningStats(out.csgPruning, stats);
             grid = static_cast<float>(base + 1u);
@@ -96,7 +106,7 @@ PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds,
     if (bounds.size() != scene.objects.size()) throw std::invalid_argument("packObjects: one bound per object expected");
     PackedScene out;
     out.objects.reserve(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], pruning, scene.march.hitEpsilon, out));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], pruning, scene, out));
     // Read back from the records, so the set is what the shaders will switch on.
     for (const gpu::GpuObject& object : out.objects) out.primitiveTypes |= 1u << object.info.x;
     for (const gpu::GpuCsgNode& node : out.csgNodes) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shaders/gpu_types.h"
+#include "accel/csg_motion.h"
 #include "accel/csg_pruning.h"
 #include "accel/object_bounds.h"
 #include "options/option_values.h"
@@ -37,12 +38,14 @@ struct PackedScene {
     CsgPruningStats csgPruning;            // the grids' cells, programs and words summed; leaves over every group's cells
     double csgPruningMs = 0.0;             // building the grids, on the host
     std::uint32_t primitiveTypes = 0;      // bit kPrim* of every type packed, groups' leaves included (the trace shader's kPrimitiveTypes)
+    std::vector<MovingCsgLeaf> movingLeaves; // every group's leaves, in the scene's order, when the scene moves (SceneMotion)
 };
 
 // bound: the object's early-out bound in object space; used when object.bound is not None. A
 // group's program is appended to out.csgNodes, and with pruning its grid to out.csgCells, its
-// empty cells those above twice the hit epsilon (in world units).
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, float hitEpsilon, PackedScene& out);
+// empty cells those above twice the scene's hit epsilon (in world units), pruned for the scene's
+// motion; where the scene moves, its leaves go to out.movingLeaves.
+gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, const Scene& scene, PackedScene& out);
 // bounds: one per object, as computeObjectBounds returns them.
 PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds, CsgPruning pruning);
 

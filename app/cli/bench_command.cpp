@@ -23,6 +23,7 @@
 #include "util/build_info.h"
 #include "measure/cost_heatmap.h"
 #include "util/flag_checks.h"
+#include "options/shared_flags.h"
 #include "gpu/gpu_context.h"
 #include "util/image_io.h"
 #include "accel/object_bounds.h"
@@ -53,13 +54,32 @@ std::string utcNow() {
     return buffer;
 }
 
-// Frames timed as every case is: exactly o.frames, or o.seconds and at least o.minFrames.
+// A moving scene's clock and what moving its leaves took on the host, frame by frame (warm-up
+// frames included in the clock, not in the times).
+struct FrameMotion {
+    std::size_t frame = 0;
+    bool timing = false;
+    std::vector<double> moveMs;
+
+    void next(Renderer& renderer) {
+        if (!renderer.moves()) return;
+        const Clock::time_point start = Clock::now();
+        renderer.moveLeaves(static_cast<double>(frame++) * kBenchMotionFrameSeconds);
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        if (timing) moveMs.push_back(ms);
+    }
+};
+
+// Frames timed as every case is: exactly o.frames, or o.seconds and at least o.minFrames; a
+// moving scene's leaves moved before each (motion, when given).
 template <class OnFrame>
 void timeFrames(Renderer& renderer, const Camera& camera, std::uint32_t width, std::uint32_t height, const TraceVariant& variant,
-                const BenchCommandOptions& o, std::vector<double>& gpuMs, std::vector<double>& wallMs, OnFrame onFrame) {
+                const BenchCommandOptions& o, std::vector<double>& gpuMs, std::vector<double>& wallMs, OnFrame onFrame,
+                FrameMotion* motion = nullptr) {
     const Clock::time_point start = Clock::now();
     while (o.frames ? gpuMs.size() < o.frames : (gpuMs.size() < o.minFrames || secondsSince(start) < o.seconds)) {
         stopIfInterrupted();
+        if (motion) motion->next(renderer);
         const FrameResult f = renderer.render(camera, width, height, variant, false);
         gpuMs.push_back(f.gpuMs);
         wallMs.push_back(f.wallMs);
@@ -117,11 +137,23 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     const TraceVariant timed{.shading = Shading::Paper, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(c.width, c.height, true); // a size it cannot count is refused before timing
     progress.phase("warming up");
-    for (unsigned i = 0; i < o.warmup; ++i) renderer.render(*camera, c.width, c.height, timed, false);
+    FrameMotion motion;
+    for (unsigned i = 0; i < o.warmup; ++i) {
+        motion.next(renderer);
+        renderer.render(*camera, c.width, c.height, timed, false);
+    }
     progress.phase("timing");
-    timeFrames(renderer, *camera, c.width, c.height, timed, o, r.gpuMs, r.wallMs, [&](std::size_t frames) { progress.timedFrame(frames); });
+    motion.timing = true;
+    timeFrames(renderer, *camera, c.width, c.height, timed, o, r.gpuMs, r.wallMs, [&](std::size_t frames) { progress.timedFrame(frames); }, &motion);
     r.gpu = frameStatistics(r.gpuMs);
     r.wall = frameStatistics(r.wallMs);
+    if (renderer.moves()) {
+        // What a frame of a scene that changes every frame adds on the host: its leaves' records
+        // rewritten (nothing is pruned or bounded again: both were built for the motion's reach).
+        r.motion = {{"amplitude", o.motion}, {"period_s", scene.motion.periodSeconds},
+                    {"frame_step_s", kBenchMotionFrameSeconds}, {"moving_leaves", renderer.movingLeafCount()},
+                    {"move", toJson(frameStatistics(motion.moveMs))}, {"move_frame_ms", motion.moveMs}};
+    }
 
     // The counting pass: never timed, so counters cannot perturb the frames above.
     progress.phase("counting");
@@ -197,6 +229,7 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
         ->check(CLI::Range(1u, static_cast<unsigned>(kMaxSceneObjects)));
     bench->add_option("--width", o.width, "Image width for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
+    addMotionFlag(*bench, o.motion);
     bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/); "
                                       "one with files in it only with --force")
         ->check(nonEmptyFlag("a folder name"))->capture_default_str();
@@ -233,8 +266,10 @@ namespace {
 // its results.json, so their errors name that file instead.
 BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resume) {
     const auto make = [&] {
-        return makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
-                              .width = settings.width, .height = settings.height, .maxObjects = settings.maxObjects});
+        BenchPlan plan = makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
+                                        .width = settings.width, .height = settings.height, .maxObjects = settings.maxObjects});
+        for (Scene& scene : plan.scenes) setSceneMotion(scene, settings.motion, "scene " + scene.name);
+        return plan;
     };
     if (resume.empty()) return make();
     try {
@@ -356,6 +391,7 @@ int runBenchCommand(const BenchCommandOptions& o, const std::string& commandLine
                              {"min_frames_per_case", settings.frames ? 0u : settings.minFrames},
                              {"frames_per_case", settings.frames},
                              {"warmup_frames", settings.warmup},
+                             {"motion", settings.motion},
                              {"settings", benchSettingsJson(settings)}};
     if (!resumedRun.is_null()) {
         run = resumedRun; // the first run's record stands; each resumption is added to it

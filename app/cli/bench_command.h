@@ -27,6 +27,7 @@ struct BenchCommandOptions {
     unsigned width = 0;
     unsigned height = 0;
     unsigned maxObjects = 0; // only scenes of at most this many objects; 0: every scene
+    double motion = 0.0;     // --motion: every scene's CSG leaves move this far (SceneMotion); 0: still
     std::string out = "bench-out";
     std::string device;
     bool validation = false;
@@ -39,6 +40,10 @@ struct BenchCommandOptions {
     bool noPlots = false;          // skip tools/bench_report.py's plots (report.md is written all the same)
     bool force = false;            // replace what an earlier run left in `out` (else a folder with files is refused)
 };
+
+// The clock of a moving scene's frames in hart bench: frame i (warm-up frames first) shows the
+// motion at i times this, as at 60 frames a second, whatever the frames take.
+inline constexpr double kBenchMotionFrameSeconds = 1.0 / 60.0;
 
 // Exit status of a run stopped by SIGINT or SIGTERM (its finished cases are on disk).
 inline constexpr int kBenchInterruptedStatus = 130;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/bench_compare.h"
+#include "util/flag_checks.h"
 #include "scene/scene.h"
 
 namespace hart {
@@ -93,7 +94,7 @@ nlohmann::json benchSettingsJson(const BenchCommandOptions& o) {
     for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
     return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"min_frames", o.minFrames},
             {"frames", o.frames},
-            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"max_objects", o.maxObjects}, {"device", o.device},
+            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"max_objects", o.maxObjects}, {"motion", o.motion}, {"device", o.device},
             {"validation", o.validation}};
 }
 
@@ -128,6 +129,8 @@ nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOpti
     settings.height = read.count("height", kMaxImageSide);
     // A run of a hart from before --max-objects ran every scene.
     settings.maxObjects = read.has("max_objects") ? read.count("max_objects", static_cast<unsigned>(kMaxSceneObjects)) : 0;
+    // A run of a hart from before --motion stood still.
+    settings.motion = read.has("motion") ? read.number("motion", 0.0, kMaxFlagFloat) : 0.0;
     settings.device = read.text("device");
     settings.validation = read.flag("validation") || o.validation;
     settings.out = dir.string();

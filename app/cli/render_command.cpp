@@ -135,6 +135,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
     render->add_option("--relaxation", o.relaxation,
                        "Over-relaxed sphere tracing: steps of (1 + W) d, in [0, 1) (default: the scene's, 0); not with --bvh-traversal ray")
         ->check(floatFlag(0.0, 1.0, false, true, "a number in [0, 1)"));
+    addMotionFlag(*render, o.motion);
+    render->add_option("--time", o.time, "With --motion: the seconds into the motion the image shows (default 0)")
+        ->check(floatFlag(-kMaxFlagFloat, kMaxFlagFloat, false, false, "a number of seconds"));
     addDeviceFlags(*render, o.device, o.validation);
     render->add_option("--warmup", o.warmup, "Untimed frames before the timed one")->check(CLI::Range(0u, 1000u))->capture_default_str();
 }
@@ -153,7 +156,9 @@ Scene loadSceneNoticed(const std::string& path, double& loadMs) {
 
 int runRenderCommand(const RenderCommandOptions& o) {
     double loadMs = 0.0;
-    const Scene scene = loadSceneNoticed(o.scenePath, loadMs);
+    Scene scene = loadSceneNoticed(o.scenePath, loadMs);
+    setSceneMotion(scene, o.motion, o.scenePath);
+    if (o.time && !scene.motion.moves()) throw UsageError("--time: only a moving scene has a time; add --motion A");
     AccelerationOptions acceleration = parseAccelerationFlags(o.acceleration);
     if (o.relaxation) {
         if (acceleration.traversal == Traversal::Ray) {
@@ -195,6 +200,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     Renderer renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning);
     const TraceVariant timed{.shading = shading, .recordCost = false, .traversal = prepared.traversal, .path = path};
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
+    renderer.moveLeaves(o.time.value_or(0.0));
     uploading.reset();
     const double uploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - uploadStart).count();
     if (o.warmup > 0) {
@@ -226,6 +232,9 @@ int runRenderCommand(const RenderCommandOptions& o) {
             stats["upload_ms"] = uploadMs; // packing the objects, BVH and groups and making the device buffers
             // Bindings the scene's storage took: above 1 where it exceeds maxStorageBufferRange.
             stats["storage_chunks"] = {{"objects", renderer.objectChunks().count}, {"bvh_nodes", renderer.bvhNodeChunks().count}};
+            if (scene.motion.moves()) {
+                stats["motion"] = {{"amplitude", o.motion}, {"period_s", scene.motion.periodSeconds}, {"time_s", o.time.value_or(0.0)}};
+            }
             if (sequence) {
                 stats["image"] = shot.image.string();
                 sequenceStats["frames"].push_back(std::move(stats));

@@ -26,6 +26,8 @@ struct RenderCommandOptions {
     bool legend = false;    // --legend: the steps colour bar below the image
     AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*, --path
     std::optional<float> relaxation;
+    double motion = 0.0;               // --motion: the CSG leaves' amplitude; 0: still
+    std::optional<double> time;        // --time: seconds into the motion (default 0)
     std::string device;
     bool validation = false;
     unsigned warmup = 1;    // untimed frames first: the first draw pays for the shader JIT

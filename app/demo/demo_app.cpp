@@ -271,6 +271,7 @@ int Demo::run() {
     std::optional<Rgba8Image> lastImage; // for --screenshot
     unsigned frames = 0;
     std::optional<Clock::time_point> firstFrameEnd;
+    const Clock::time_point started = Clock::now();
     Clock::time_point previousFrameEnd = Clock::now();
     vk::Extent2D shownExtent = window.framebufferSize();
 
@@ -320,6 +321,7 @@ int Demo::run() {
         const bool hasBvh = live->prepared.bvh.has_value();
         const TracePath path = settings.path.value_or(chooseTracePath(gpu.info, settings.acceleration.traversal, live->prepared.scene.objects.size()));
         const TraceVariant variant = traceVariant(settings.shading, settings.acceleration.traversal, hasBvh, path);
+        live->renderer.moveLeaves(std::chrono::duration<double>(Clock::now() - started).count()); // a moving scene's, on the wall clock
         FrameResult frame = live->renderer.render(controller.camera(), width, height, variant, wantImage && !heatmapShading);
         BlitSource source;
         if (heatmapShading) {
@@ -376,6 +378,7 @@ int Demo::run() {
 int runDemo(const DemoOptions& options) {
     // Everything the flags and the file can get wrong fails here, before a window opens.
     Scene scene = loadScene(options.scenePath);
+    setSceneMotion(scene, options.motion, options.scenePath);
     demoSettings(options);
     windowSize(options, scene);
     startCameraIndex(options, scene);

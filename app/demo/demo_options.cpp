@@ -36,6 +36,7 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
         ->capture_default_str();
     app.add_option("--shading", o.shading, offeredHelp<DemoShading>())->check(oneOfFlag(offeredNames<DemoShading>()))->capture_default_str();
     addAccelerationFlags(app, o.acceleration);
+    addMotionFlag(app, o.motion);
     addDeviceFlags(app, o.device, o.validation);
     CLI::Option* frames = app.add_option("--frames", o.frames, "Exit (status 0) after this many frames (default: when the window closes)")
                               ->check(CLI::Range(1u, 100'000'000u));

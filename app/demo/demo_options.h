@@ -22,6 +22,7 @@ struct DemoOptions {
     float scale = 1.0f;           // resolution scale
     std::string shading = "paper";
     AccelerationFlags acceleration;   // --bounds, --bound-estimator, --bound-threshold, --bvh*, --path
+    double motion = 0.0;          // --motion: the CSG leaves' amplitude, on the wall clock; 0: still
     std::string device;
     bool validation = false;
     unsigned frames = 0;          // 0: until the window closes

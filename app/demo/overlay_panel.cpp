@@ -40,6 +40,10 @@ void sceneSection(const PanelFacts& facts) {
     } else {
         ImGui::Text("BVH: none (brute force)");
     }
+    if (prepared.scene.motion.moves()) {
+        ImGui::Text("moving: CSG leaves up to %.3g, every %.3g s (bounds and grids built for that reach)", prepared.scene.motion.amplitude,
+                    prepared.scene.motion.periodSeconds);
+    }
     if (facts.rebuilding) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "preparing the scene...");
     else if (facts.lastPrepareMs > 0.0) ImGui::Text("last reload or rebuild: %.0f ms", facts.lastPrepareMs);
     if (!facts.sceneError.empty()) {

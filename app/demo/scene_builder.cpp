@@ -77,7 +77,9 @@ SceneUpdate SceneBuilder::work(bool reloadFile, std::optional<AccelerationOption
     bool sourceChanged = false;
     if (reloadFile) {
         try {
-            source = loadScene(path);
+            Scene fresh = loadScene(path);
+            setSceneMotion(fresh, source.motion.amplitude, path.string()); // the edited file keeps moving
+            source = std::move(fresh);
             sourceChanged = true;
             result.reloaded = true;
         } catch (const std::exception& e) {

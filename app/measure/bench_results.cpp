@@ -52,6 +52,7 @@ nlohmann::json toJson(const BenchRecord& r) {
             {"image", r.image},
             {"heatmap", r.heatmap}};
     if (!r.csgGrid.is_null()) j["csg_grid"] = r.csgGrid; // results.json only: a case of a scene with pruned CSG groups
+    if (!r.motion.is_null()) j["motion"] = r.motion;     // results.json only: a case of a moving scene
     return j;
 }
 
@@ -66,7 +67,7 @@ constexpr std::string_view kLeadingColumns[] = {
     "sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel", "step_limit_pixels", "non_finite_pixels"};
 
 // Fields of a case that hold more than one value: in results.json only.
-constexpr std::string_view kJsonOnlyFields[] = {"gpu_frame_ms", "wall_frame_ms", "auto_bounds", "csg_grid"};
+constexpr std::string_view kJsonOnlyFields[] = {"gpu_frame_ms", "wall_frame_ms", "auto_bounds", "csg_grid", "motion"};
 
 // Objects of a case whose fields are columns, and what their names are prefixed with.
 struct CsvSection {

@@ -24,6 +24,7 @@ struct BenchRecord {
     float relaxation = 0.0f;
     std::string csgPruning = "grid"; // none or grid; grid too for scenes without a CSG group
     nlohmann::json csgGrid;          // the pruning grids' sizes and build time (cli/csg_pruning_json.h); null without any
+    nlohmann::json motion;           // a moving scene's (--motion): amplitude, clock, moving leaves, host time to move them; null when still
     std::uint32_t bvhNodes = 0;
     double bvhBuildMs = 0.0;
     std::uint32_t width = 0;

@@ -82,6 +82,14 @@ void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help) 
     app.add_option("--camera", camera, help)->check(nonEmptyFlag("a camera name"));
 }
 
+void addMotionFlag(CLI::App& app, double& amplitude) {
+    app.add_option("--motion", amplitude,
+                   "Move every primitive inside a CSG group, each along its own direction, up to A world units from where the file puts it, "
+                   "once every 2 s (a scene that changes every frame); 0: still")
+        ->check(floatFlag(0.0, kMaxFlagFloat, false, false, "a distance >= 0 in world units"))
+        ->capture_default_str();
+}
+
 void addDeviceFlags(CLI::App& app, std::string& device, bool& validation) {
     app.add_option("--device", device, "Vulkan device: index or part of its name")->check(nonEmptyFlag("a device index or name"));
     app.add_flag("--validation", validation, "Enable the Khronos validation layer; any message fails the run");

@@ -39,6 +39,10 @@ std::string accelerationChoice(const AccelerationFlags& flags);
 // --camera NAME (empty refused: it would silently mean the first camera); `help` says what it does.
 void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help);
 
+// --motion A: the scene's CSG leaves move, each up to A world units from where the file puts
+// them (SceneMotion); 0, the default, keeps it still.
+void addMotionFlag(CLI::App& app, double& amplitude);
+
 // --device (an index or part of its name; empty refused: it would silently mean the default
 // device) and --validation.
 void addDeviceFlags(CLI::App& app, std::string& device, bool& validation);

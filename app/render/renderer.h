@@ -51,6 +51,12 @@ public:
     // object buffer, keeping the pipelines: `--bounds auto` renders each candidate this way.
     void updateObjects(std::span<const ObjectBound> bounds, const FlatBvh* bvh) { updateObjectBuffer(buffers, scene, bounds, bvh, csgPruning); }
 
+    // A moving scene's CSG leaves to where they are `seconds` into its motion (SceneMotion), for
+    // the frames after; nothing for a still scene. Rewrites the leaves' records in place.
+    void moveLeaves(double seconds) { moveSceneLeaves(buffers, seconds); }
+    bool moves() const { return !buffers.movingLeaves.empty(); }
+    std::size_t movingLeafCount() const { return buffers.movingLeaves.size(); }
+
     // The scene's CSG pruning grids as uploaded, and the host time they took.
     const CsgPruningStats& csgPruningStats() const { return buffers.csgPruning; }
     double csgPruningMs() const { return buffers.csgPruningMs; }

@@ -62,7 +62,14 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     b.csgPruning = scenePacked.csgPruning;
     b.csgPruningMs = scenePacked.csgPruningMs;
     b.primitiveTypes = scenePacked.primitiveTypes;
+    b.motion = scene.motion;
+    b.movingLeaves = std::move(scenePacked.movingLeaves);
     return b;
+}
+
+void moveSceneLeaves(SceneBuffers& buffers, double seconds) {
+    if (buffers.movingLeaves.empty()) return;
+    moveCsgLeaves(buffers.movingLeaves, buffers.motion, seconds, static_cast<gpu::GpuCsgNode*>(buffers.csgNodes.mapped));
 }
 
 void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "accel/bvh_builder.h"
+#include "accel/csg_motion.h"
 #include "gpu/gpu_buffer.h"
 #include "render/storage_chunks.h"
 #include "accel/csg_pruning.h"
@@ -26,6 +27,8 @@ struct SceneBuffers {
     BvhKind bvh = BvhKind::None; // the BVH's node bounds; None without one
     std::uint32_t objectCount = 0;
     std::uint32_t primitiveTypes = 0; // PackedScene::primitiveTypes: the trace pipelines are specialised to these
+    SceneMotion motion;               // the scene's, which its bounds and grids were built for
+    std::vector<MovingCsgLeaf> movingLeaves; // empty unless the scene moves
 };
 
 // Throws std::runtime_error naming the limit when a buffer exceeds what its bindings can see
@@ -38,5 +41,9 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
 // for `--bounds auto`, which tries bound kinds without rebuilding anything. No frame may be in flight.
 void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                         CsgPruning csgPruning);
+
+// Moves a moving scene's CSG leaves to where they are `seconds` into its motion (accel/csg_motion.h);
+// nothing for a still scene. No frame may be in flight.
+void moveSceneLeaves(SceneBuffers& buffers, double seconds);
 
 } // namespace hart

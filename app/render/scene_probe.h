@@ -18,6 +18,9 @@ class SceneProbe {
 public:
     SceneProbe(const GpuContext& gpu, const PreparedScene& prepared);
 
+    // A moving scene's leaves to where they are `seconds` into its motion, for the queries after.
+    void moveLeaves(double seconds) { moveSceneLeaves(buffers, seconds); }
+
     // Traversal::Paper and Pruned need the prepared scene to have a BVH.
     std::vector<float> distances(std::span<const glm::vec3> points, Traversal traversal);
 

@@ -1,8 +1,18 @@
 #include "render/scene_setup.h"
 
+#include <algorithm>
 #include <chrono>
 
+#include "util/usage_error.h"
+
 namespace hart {
+
+void setSceneMotion(Scene& scene, double amplitude, const std::string& sceneFile) {
+    if (amplitude > 0.0 && std::none_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) { return o.isGroup(); })) {
+        throw UsageError("--motion: moves the primitives inside CSG groups, and " + sceneFile + " has none (its objects stay where they are)");
+    }
+    scene.motion.amplitude = static_cast<float>(amplitude);
+}
 
 PreparedScene prepareScene(const Scene& source, const AccelerationOptions& options, const GpuContext& gpu, const CalibrationView& view) {
     PreparedScene prepared;

@@ -28,6 +28,10 @@ struct PreparedScene {
     double autoBoundsMs = 0.0;        // its counting renders
 };
 
+// --motion's amplitude on the scene (read from sceneFile). Throws UsageError where it would move
+// nothing: a moving scene needs a CSG group, whose leaves are what moves.
+void setSceneMotion(Scene& scene, double amplitude, const std::string& sceneFile);
+
 // `view` is what --bounds auto chooses for; it is needed only then.
 // The BVH that ran: options.bvh, or none where prepareScene left --accel auto's out.
 PreparedScene prepareScene(const Scene& scene, const AccelerationOptions& options, const GpuContext& gpu,

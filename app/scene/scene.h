@@ -71,6 +71,17 @@ struct MarchSettings {
     float relaxation = 0.0f;                // over-relaxation w in [0, 1): steps of (1 + w) d (Keinert et al. 2014)
 };
 
+// A built-in motion of the primitives inside CSG groups, for scenes that change every frame: each
+// leaf swings along its own direction, sin(2 pi t / period + its phase) times amplitude (world
+// units), so none ever lies farther than amplitude from where the file puts it (scene/leaf_motion.h).
+// Everything hart bounds or prunes is built once for that reach; a frame rewrites the leaves alone.
+struct SceneMotion {
+    float amplitude = 0.0f;                 // 0: the scene stands still
+    float periodSeconds = 2.0f;
+
+    bool moves() const { return amplitude > 0.0f; }
+};
+
 struct Scene {
     std::string name;                       // file stem by default
     std::uint32_t width = 600;
@@ -79,6 +90,7 @@ struct Scene {
     glm::vec3 background{1.0f};
     std::vector<Camera> cameras;            // at least one
     std::vector<SceneObject> objects;       // at least one
+    SceneMotion motion;                     // set by --motion, not by the file
 
     const Camera* findCamera(const std::string& cameraName) const;
     // The index of the camera a --camera flag names (0, the first, for ""); a name this scene

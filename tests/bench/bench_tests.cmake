@@ -58,6 +58,17 @@ add_test(NAME bench.quick.both_paths.results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-quick-paths
                  --frames 1 --suite quick --paths fragment,compute)
 set_tests_properties(bench.quick.both_paths.results PROPERTIES FIXTURES_REQUIRED bench_quick_paths)
+# A scene that changes every frame (--motion): each case moves its CSG leaves before every frame
+# and records how long that took on the host, beside the frame's GPU time.
+hart_add_bench_test(csg.motion CLEAN_DIR ${bench_out}/bench-motion
+  ARGS "bench|--scenes|${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/trees.json|--configs|bvh=none,box traversal=ray|--motion|0.05|--width|96|--height|54|--frames|3|--warmup|1|--no-plots|--out|${bench_out}/bench-motion"
+  TIMEOUT 180)
+set_tests_properties(bench.csg.motion PROPERTIES FIXTURES_SETUP bench_motion)
+add_test(NAME bench.csg.motion.results
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-motion
+                 --frames 3 --motion 0.05)
+set_tests_properties(bench.csg.motion.results PROPERTIES FIXTURES_REQUIRED bench_motion)
+
 # --seconds far too short for many frames: every case is timed on until it has --min-frames (by
 # default 10, here more than 0.01 s of 64x64 frames holds), and the run records it for --resume.
 foreach(min_frames IN ITEMS default 40)

@@ -95,6 +95,30 @@ def check_case(case, index, frames, at_least, out_dir, problems):
                             "(its colour-bar strip)")
 
 
+def check_motion(case, index, amplitude, problems):
+    """A moving run's case records its motion and what moving the leaves took each timed frame; a still one none."""
+    where = f"cases[{index}] ({case.get('id')})"
+    motion = case.get("motion")
+    if amplitude == 0.0:
+        if motion is not None:
+            problems.append(f"{where}: motion {motion!r} in a still run")
+        return
+    if not isinstance(motion, dict):
+        problems.append(f"{where}: motion missing in a run of --motion {amplitude}")
+        return
+    if not math.isclose(motion.get("amplitude", -1), amplitude, rel_tol=1e-6) or not math.isclose(motion.get("frame_step_s", 0), 1 / 60):
+        problems.append(f"{where}: motion amplitude {motion.get('amplitude')!r} and frame_step_s {motion.get('frame_step_s')!r}, "
+                        f"expected {amplitude} and 1/60")
+    if not isinstance(motion.get("moving_leaves"), int) or motion["moving_leaves"] <= 0:
+        problems.append(f"{where}: motion.moving_leaves is {motion.get('moving_leaves')!r}, expected a count > 0")
+    frames = case.get("gpu", {}).get("frames")
+    moves = motion.get("move_frame_ms")
+    if not isinstance(moves, list) or len(moves) != frames or not all(is_number(m) and math.isfinite(m) and m >= 0 for m in moves):
+        problems.append(f"{where}: motion.move_frame_ms should hold {frames} times >= 0, got {moves!r}")
+    if motion.get("move", {}).get("frames") != frames:
+        problems.append(f"{where}: motion.move.frames is {motion.get('move', {}).get('frames')!r}, expected {frames}")
+
+
 def check_csv(path, cases, problems):
     with path.open(newline="") as f:
         rows = list(csv.DictReader(f))
@@ -164,6 +188,8 @@ def main():
     count.add_argument("--frames", type=int, help="timed frames per case the run was asked for (--frames)")
     count.add_argument("--min-frames", type=int, help="timed frames per case at least (a run of --seconds and --min-frames)")
     parser.add_argument("--suite", help="the suite the run should record")
+    parser.add_argument("--motion", type=float, default=0.0,
+                        help="the --motion amplitude of the run: every case must record its moving leaves and the host time to move them")
     parser.add_argument("--paths", default="fragment",
                         help="comma-separated trace paths every configuration must have run on, each once")
     args = parser.parse_args()
@@ -192,6 +218,10 @@ def main():
         problems.append(f"case ids are not unique: {ids}")
     for index, case in enumerate(cases):
         check_case(case, index, frames, at_least, args.out_dir, problems)
+        check_motion(case, index, args.motion, problems)
+    if not all(is_number(v) and math.isclose(v, args.motion) for v in (run.get("motion"), run.get("settings", {}).get("motion"))):
+        problems.append(f"run.motion and run.settings.motion should be {args.motion}, got {run.get('motion')!r} and "
+                        f"{run.get('settings', {}).get('motion')!r}")
     paths = args.paths.split(",")
     configurations = {}
     for case in cases:

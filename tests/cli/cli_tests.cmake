@@ -191,6 +191,18 @@ hart_add_usage_test(scenegen_unknown_command hart-scenegen hart-scenegen "randm|
 hart_add_usage_test(scenegen_mistyped_layout hart-scenegen hart-scenegen "random|--count|2|--layout|wal|--out|x.json" "--layout: expected grid, uniform, clustered or wall, got wal (did you mean wall?)")
 hart_add_usage_test(imgdiff_mistyped_flag hart-imgdiff hart-imgdiff "a.png|b.png|--metrc|rmse" "unknown flag --metrc (did you mean --metric?)")
 
+# --motion moves CSG leaves: refused where it would move nothing or is not a distance, and --time
+# needs it.
+set(csg_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/csg.json)
+hart_add_usage_test(motion_negative hart hart "render|${csg_scene}|--motion|-1" "--motion: expected a distance >= 0 in world units, got -1")
+hart_add_usage_test(motion_without_groups hart hart "render|${good_scene}|--motion|0.1"
+  "--motion: moves the primitives inside CSG groups, and ${good_scene} has none (its objects stay where they are)")
+hart_add_usage_test(time_without_motion hart hart "render|${csg_scene}|--time|1" "--time: only a moving scene has a time; add --motion A")
+hart_add_usage_test(bench_motion_without_groups hart hart
+  "bench|--scenes|${good_scene}|--motion|0.1|--frames|1|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/bench_motion_without_groups"
+  "--motion: moves the primitives inside CSG groups, and scene minimal has none (its objects stay where they are)"
+  ABSENT ${CMAKE_CURRENT_BINARY_DIR}/cli_out/bench_motion_without_groups)
+
 # Help shows each fixed default and, for --configs, its keys and values.
 add_test(NAME cli.help.render_shows_defaults COMMAND hart render --help)
 set_tests_properties(cli.help.render_shows_defaults PROPERTIES

@@ -79,3 +79,47 @@ foreach(stem test trees molecule)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_lp_check.cmake)
   set_tests_properties(csg.import_lp.${stem} PROPERTIES TIMEOUT 60)
 endforeach()
+
+# Scenes that change every frame (--motion): every leaf moved to where it is 0.7 s into the
+# motion. Brute force (the whole tree at every step, no bound, no grid, the same moved leaves)
+# is the reference; the default acceleration and the tiled BVH path, whose bounds and grids were
+# built once for the motion's reach and not again, must match it as the still scenes match their
+# goldens. And the motion must move something: the moved brute force differs from the still golden.
+set(HART_MOTION_CASES
+  "lp_trees" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/trees.json" "default"
+  "csg" "${CMAKE_CURRENT_SOURCE_DIR}/scenes/good/csg.json" "front")
+set(HART_MOTION_FLAGS "--motion|0.1|--time|0.7|--shading|lit|--warmup|0")
+while(HART_MOTION_CASES)
+  list(POP_FRONT HART_MOTION_CASES stem scene camera)
+  set(out_root ${CMAKE_BINARY_DIR}/test-output/csg_motion)
+  get_filename_component(file_stem ${scene} NAME_WE)
+  set(brute_dir ${out_root}/brute/${stem})
+  string(REPLACE "|" ";" motion_flags "${HART_MOTION_FLAGS}")
+  file(MAKE_DIRECTORY ${brute_dir})
+  add_test(NAME csg.motion.${stem}.${camera}.brute
+    COMMAND hart render ${scene} --camera ${camera} --width ${HART_CSG_GOLDEN_SIZE} --height ${HART_CSG_GOLDEN_SIZE}
+            --accel paper --bounds none --csg-pruning none ${motion_flags}
+            --out ${brute_dir}/${file_stem}_${camera}.png --stats ${brute_dir}/${file_stem}_${camera}.json)
+  set_tests_properties(csg.motion.${stem}.${camera}.brute PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" COST 40
+                       FIXTURES_SETUP csg_motion_brute_${stem}_${camera})
+  set(configs
+    "default" "${HART_MOTION_FLAGS}"
+    "box" "--accel|paper|--bounds|box|${HART_MOTION_FLAGS}"
+    "bvh_box_ray_tiled" "--bvh|box|--bvh-traversal|ray|--path|tiled|${HART_MOTION_FLAGS}")
+  while(configs)
+    list(POP_FRONT configs config flags)
+    set(name csg.motion.${stem}.${camera}.${config})
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND}
+               -DHART=$<TARGET_FILE:hart> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
+               -DSCENE=${scene} -DCAMERA=${camera} -DSIZE=${HART_CSG_GOLDEN_SIZE}
+               -DEXTRA_ARGS=${flags} -DREFERENCE_STATS=${brute_dir}/${file_stem}_${camera}.json -DMAX_HIT_DELTA=${HART_MAX_HIT_DELTA}
+               -DGOLDEN=${brute_dir}/${file_stem}_${camera}.png -DOUT_DIR=${out_root}/${config}/${stem}
+               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_and_compare.cmake)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" COST 40 FIXTURES_REQUIRED csg_motion_brute_${stem}_${camera})
+  endwhile()
+  add_test(NAME csg.motion.${stem}.${camera}.moves
+           COMMAND hart-imgdiff ${brute_dir}/${file_stem}_${camera}.png ${CMAKE_CURRENT_SOURCE_DIR}/golden/csg/${stem}_${camera}.png)
+  set_tests_properties(csg.motion.${stem}.${camera}.moves PROPERTIES FIXTURES_REQUIRED csg_motion_brute_${stem}_${camera}
+                       PASS_REGULAR_EXPRESSION "-> FAIL \\(bad_pixels")
+endwhile()

@@ -28,6 +28,9 @@ hart_add_demo_error_test(screenshot_needs_a_limit "${demo_scene}|--screenshot|ou
 hart_add_demo_error_test(screenshot_not_png "${demo_scene}|--frames|1|--screenshot|out.jpg" "--screenshot out.jpg: expected a .png" 2)
 hart_add_demo_error_test(record_not_png "${demo_scene}|--record|take.mp4" "--record take.mp4: expected a .png file name" 2)
 hart_add_demo_error_test(orbit_with_frames "${demo_scene}|--orbit|4|--frames|2" "--frames excludes --orbit" 2)
+hart_add_demo_error_test(motion_without_groups "${demo_scene}|--motion|0.1"
+  "--motion: moves the primitives inside CSG groups, and ${demo_scene} has none (its objects stay where they are)" 2)
+hart_add_demo_error_test(motion_negative "${demo_scene}|--motion|-0.1" "--motion: expected a distance >= 0 in world units, got -0.1" 2)
 hart_add_demo_error_test(hidden_needs_a_limit "${demo_scene}|--hidden" "--hidden: needs --frames, --seconds or --orbit" 2)
 # No display: one line saying what to do, not a crash.
 hart_add_demo_error_test(no_display "${demo_scene}|--frames|1" "cannot open a window" 1)
@@ -90,3 +93,14 @@ add_test(NAME demo.camera_line_key
           ${paper_scene_dir}/link.json close ${CMAKE_BINARY_DIR}/test-output/demo/camera_line)
 set_tests_properties(demo.camera_line_key PROPERTIES ENVIRONMENT "${HART_TEST_ENV}"
   FIXTURES_REQUIRED paper_scenes RESOURCE_LOCK xvfb TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# --motion in the window: the leaves move on the wall clock, so a few frames in, the trace no
+# longer matches the still scene's brute-force golden (which a still demo's would).
+set(demo_motion_shot ${CMAKE_BINARY_DIR}/test-output/demo/motion/trees.png)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output/demo/motion)
+add_test(NAME demo.motion.runs
+  COMMAND ${HART_XVFB} $<TARGET_FILE:hart-demo> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/trees.json --motion 0.1 --size 200x200
+          --shading lit --frames 4 --hidden --screenshot ${demo_motion_shot})
+set_tests_properties(demo.motion.runs PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" RESOURCE_LOCK xvfb TIMEOUT 300 FIXTURES_SETUP demo_motion)
+add_test(NAME demo.motion.moves COMMAND hart-imgdiff ${demo_motion_shot} ${CMAKE_CURRENT_SOURCE_DIR}/golden/csg/lp_trees_default.png)
+set_tests_properties(demo.motion.moves PROPERTIES FIXTURES_REQUIRED demo_motion PASS_REGULAR_EXPRESSION "-> FAIL \\(bad_pixels")

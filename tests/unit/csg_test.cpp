@@ -20,6 +20,7 @@
 #include "render/scene_probe.h"
 #include "render/scene_setup.h"
 #include "scene/csg.h"
+#include "scene/leaf_motion.h"
 #include "scene/object_transform.h"
 #include "scene/primitive_extent.h"
 #include "scene/scene_json.h"
@@ -83,20 +84,23 @@ class CsgDeviceTest : public ::testing::Test {
 protected:
     void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u); }
 
-    // The scene's distance at every point, brute force: by default the whole tree (no pruning grid).
-    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points, CsgPruning pruning = CsgPruning::None) {
+    // The scene's distance at every point, brute force: by default the whole tree (no pruning grid);
+    // a moving scene's with its leaves where they are `seconds` into its motion.
+    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points, CsgPruning pruning = CsgPruning::None,
+                                 double seconds = 0.0) {
         AccelerationOptions options;
         options.csgPruning = pruning;
         const PreparedScene prepared = prepareScene(scene, options, gpu);
         SceneProbe probe(gpu, prepared);
+        probe.moveLeaves(seconds);
         return probe.distances(points, Traversal::Linear);
     }
 
     // Appends up to `count` points within rounding of the scene's surface: 20 bisections (of the
     // whole tree, through the probe) of segments between consecutive points on either side of it.
     // Returns how many: none where the tree has no surface.
-    std::size_t addSurfacePoints(const Scene& scene, std::vector<glm::vec3>& points, std::size_t count) {
-        const std::vector<float> d = distances(scene, points);
+    std::size_t addSurfacePoints(const Scene& scene, std::vector<glm::vec3>& points, std::size_t count, double seconds = 0.0) {
+        const std::vector<float> d = distances(scene, points, CsgPruning::None, seconds);
         std::vector<glm::vec3> inside, outside;
         for (std::size_t i = 0; i + 1 < points.size() && inside.size() < count; ++i) {
             if ((d[i] <= 0.0f) == (d[i + 1] <= 0.0f)) continue;
@@ -106,7 +110,7 @@ protected:
         for (int step = 0; step < 20; ++step) {
             std::vector<glm::vec3> middle(inside.size());
             for (std::size_t i = 0; i < middle.size(); ++i) middle[i] = 0.5f * (inside[i] + outside[i]);
-            const std::vector<float> m = distances(scene, middle);
+            const std::vector<float> m = distances(scene, middle, CsgPruning::None, seconds);
             for (std::size_t i = 0; i < middle.size(); ++i) (m[i] <= 0.0f ? inside[i] : outside[i]) = middle[i];
         }
         points.insert(points.end(), outside.begin(), outside.end());
@@ -313,6 +317,83 @@ TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
             EXPECT_EQ(reached, 0u) << "of " << inBalls.size() << " points within an empty cell's distance, some are inside the tree";
         }
     }
+}
+
+// A moving scene (SceneMotion): its group's bound and pruning grid are built once, for the
+// motion's reach, and a frame only rewrites the leaves. At several times, with every leaf moved
+// (on the device, as a frame moves them), the grid still equals the whole tree moved the same way
+// where a march can stop, and no point inside the moved tree lies outside the bound.
+TEST_F(CsgDeviceTest, BoundAndPruningGridHoldWhileTheLeavesMove) {
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (const char* file : {"good/csg.json", "lp/trees.json"}) scenes.emplace_back(file, loadScene(kScenesDir / file));
+    std::mt19937 rng(23);
+    for (int i = 0; i < 2; ++i) {
+        Scene random = sceneOf({});
+        random.objects.push_back(randomTree(rng, 2));
+        scenes.emplace_back("random tree " + std::to_string(i), random);
+    }
+    for (auto& [name, scene] : scenes) {
+        SCOPED_TRACE(name);
+        for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
+        const float margin = 2.0f * scene.march.hitEpsilon;
+        for (const SceneObject& object : scene.objects) {
+            if (!object.isGroup()) continue;
+            const Aabb still = worldAabb(object);
+            const glm::vec3 size = still.max - still.min;
+            Scene alone = scene;
+            alone.objects = {object};
+            alone.motion.amplitude = 0.08f * std::max({size.x, size.y, size.z});
+            const Aabb moving = transformedAabb(csgGroupAabb(object, alone.motion.amplitude / object.scale), object);
+            for (const double seconds : {0.35, 1.2}) {
+                SCOPED_TRACE(seconds);
+                std::vector<glm::vec3> points = randomPoints(50000, still.min - 0.2f * size, still.max + 0.2f * size, 13);
+                const std::size_t onSurface = addSurfacePoints(alone, points, 3000, seconds);
+                const std::vector<float> whole = distances(alone, points, CsgPruning::None, seconds);
+                const std::vector<float> pruned = distances(alone, points, CsgPruning::Grid, seconds);
+                std::size_t near = 0, differing = 0, inside = 0, escaped = 0;
+                const float slack = 1e-4f * glm::length(size);
+                for (std::size_t i = 0; i < points.size(); ++i) {
+                    if (std::abs(whole[i]) < margin) {
+                        ++near;
+                        if (std::abs(pruned[i] - whole[i]) > 1e-5f * std::max(1.0f, std::abs(whole[i]))) ++differing;
+                    }
+                    if (whole[i] <= 0.0f) {
+                        ++inside;
+                        const glm::vec3& p = points[i];
+                        if (!glm::all(glm::greaterThanEqual(p, moving.min - slack)) || !glm::all(glm::lessThanEqual(p, moving.max + slack))) ++escaped;
+                    }
+                }
+                EXPECT_GT(onSurface, 0u);
+                EXPECT_GE(near, onSurface);
+                EXPECT_EQ(differing, 0u) << "pruned programs that differ from the moved tree near its surface";
+                EXPECT_GT(inside, 0u);
+                EXPECT_EQ(escaped, 0u) << "points inside the moved group but outside its bound";
+            }
+        }
+    }
+}
+
+// The motion moves each leaf its own way, never farther than its reach, and comes back after a
+// period; a still scene, or a leaf of no reach, stays put.
+TEST(LeafMotion, EachLeafSwingsItsOwnWayWithinItsReach) {
+    const SceneMotion motion{.amplitude = 0.3f, .periodSeconds = 2.0f};
+    float longest = 0.0f;
+    std::vector<glm::vec3> atOneTime;
+    for (std::uint32_t leaf = 0; leaf < 1000; ++leaf) {
+        for (double t = 0.0; t < 4.0; t += 0.13) {
+            const glm::vec3 d = leafMotionOffset(motion, 0.3f, leaf, t);
+            EXPECT_LE(glm::length(d), 0.3f);
+            longest = std::max(longest, glm::length(d));
+            const glm::vec3 later = leafMotionOffset(motion, 0.3f, leaf, t + 2.0);
+            EXPECT_NEAR(glm::length(later - d), 0.0f, 1e-5f);
+        }
+        atOneTime.push_back(leafMotionOffset(motion, 0.3f, leaf, 0.5));
+    }
+    EXPECT_GT(longest, 0.29f);
+    std::sort(atOneTime.begin(), atOneTime.end(), [](const glm::vec3& a, const glm::vec3& b) { return a.x < b.x; });
+    EXPECT_EQ(std::adjacent_find(atOneTime.begin(), atOneTime.end()), atOneTime.end()) << "two leaves moved alike";
+    EXPECT_EQ(leafMotionOffset(SceneMotion{}, 0.3f, 7, 0.5), glm::vec3(0.0f));
+    EXPECT_EQ(leafMotionOffset(motion, 0.0f, 7, 0.5), glm::vec3(0.0f));
 }
 
 // The grid prunes: on LipschitzPruning's scenes its programs evaluate a small part of the tree,
