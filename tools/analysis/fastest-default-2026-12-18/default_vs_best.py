@@ -6,8 +6,13 @@ case of the run, by median and by minimum frame. Given several runs of the same 
 case counts with its lowest median and lowest frame over the runs: made at different times, a
 burst of load on a shared machine slows one of them, not all.
 
-    default_vs_best.py RESULTS.json [RESULTS.json ...] > table.md
+With --median-of-runs, each case counts with the median of its medians over the runs instead
+(and the lowest frame): for runs repeated in rounds on a machine whose speed wanders, where the
+lowest median favours whichever case happened to run in a quiet moment.
+
+    default_vs_best.py [--median-of-runs] RESULTS.json [RESULTS.json ...] > table.md
 """
+import statistics
 import json
 import sys
 
@@ -29,15 +34,19 @@ def describe(c):
     return f"bvh {c['bvh']}, {c['traversal']}, {c['path']}" + (f", bounds {c['bounds']}" if c["traversal"] != "ray" else "")
 
 
-def merged_cases(paths):
-    """Every case id once, with its lowest median and lowest frame over the runs."""
-    merged = {}
+def merged_cases(paths, median_of_runs=False):
+    """Every case id once, with its lowest median (or the median of its medians) and lowest frame over the runs."""
+    merged, medians = {}, {}
     for path in paths:
         for c in json.load(open(path))["cases"]:
             kept = merged.setdefault(c["id"], c)
+            medians.setdefault(c["id"], []).append(c["gpu"]["median_ms"])
             if kept is not c:
                 kept["gpu"]["median_ms"] = min(kept["gpu"]["median_ms"], c["gpu"]["median_ms"])
                 kept["gpu"]["min_ms"] = min(kept["gpu"]["min_ms"], c["gpu"]["min_ms"])
+    if median_of_runs:
+        for case_id, c in merged.items():
+            c["gpu"]["median_ms"] = statistics.median(medians[case_id])
     return merged.values()
 
 
@@ -46,14 +55,16 @@ def work(c):
     return sum(c["counters"][k] for k in ("sdf_evals_per_pixel", "bound_evals_per_pixel", "bvh_nodes_per_pixel"))
 
 
-def main(paths):
+def main(args):
+    median_of_runs = "--median-of-runs" in args
+    paths = [a for a in args if a != "--median-of-runs"]
     if not paths:
         print(__doc__.strip().splitlines()[-1].strip(), file=sys.stderr)
         return 1
     print("| view | objects | default median ms | fastest median ms (configuration) | default / fastest | by min frame | work / fastest's |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     views = {}
-    for c in merged_cases(paths):
+    for c in merged_cases(paths, median_of_runs):
         views.setdefault((c["scene"], c["camera"]), []).append(c)
     worst = 0.0
     within = 0
