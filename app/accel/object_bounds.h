@@ -36,8 +36,9 @@ ObjectBound analyticBound(PrimitiveType type, std::span<const float> params);
 // where the still group's distance is at most motionReach.
 ObjectBound groupBound(const SceneObject& group, float motionReach = 0.0f);
 
-// One bound per scene object (in scene order); groups' for the scene's motion (SceneMotion). With allObjects false, objects whose bound is None
-// get an empty bound (nothing to estimate); a BVH needs every object's, so it passes true.
+// One bound per scene object (in scene order), a group's for the scene's motion (SceneMotion).
+// With allObjects false, objects whose bound is None get an empty bound (nothing to estimate); a
+// BVH needs every object's, so it passes true.
 // Identical shapes (type and parameters) are estimated numerically once. Numerical estimation runs the
 // real distance functions on gpu.
 std::vector<ObjectBound> computeObjectBounds(const Scene& scene, BoundEstimator estimator, const GpuContext& gpu,
