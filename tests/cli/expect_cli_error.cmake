@@ -1,5 +1,6 @@
 # Runs `hart render SCENE --out ... --stats ...` and checks that it refuses the scene the way the
-# CLI contract says: exit status 1, exactly one line on stderr, "hart: " then a message holding
+# CLI contract says: exit status 1, exactly one line on stderr (after any progress lines of slow
+# steps), "hart: " then a message holding
 # EXPECTED, and no file left in OUT_DIR (neither output, nor a temporary from an atomic write).
 #   cmake -DHART=<exe> -DSCENE=<scene.json> -DEXPECTED=<fragment> -DOUT_DIR=<dir> -P expect_cli_error.cmake
 # Optional: -DEXTRA_ARGS=a|b|c (more arguments for hart render, '|'-separated) and
@@ -23,14 +24,24 @@ execute_process(
   OUTPUT_VARIABLE stdout
   ERROR_VARIABLE stderr)
 
+# A step that takes over a second (the first frame's pipeline compiles, on a loaded machine or
+# under the sanitizers) announces itself on stderr first (app/util/slow_step.h): "hart: STEP ..."
+# and "hart: STEP: done in T s". Those lines come before the refusal and are not part of it.
+set(refusal "${stderr}")
+while(refusal MATCHES "^hart: [^\n]*( \\.\\.\\.|: done in [0-9.]+ s)\n")
+  string(FIND "${refusal}" "\n" lineEnd) # REGEX REPLACE would apply ^ again after each match
+  math(EXPR lineEnd "${lineEnd} + 1")
+  string(SUBSTRING "${refusal}" ${lineEnd} -1 refusal)
+endwhile()
+
 set(failures "")
 if(NOT status STREQUAL "${EXPECTED_STATUS}")
   string(APPEND failures "\n  exit status is '${status}', expected ${EXPECTED_STATUS}")
 endif()
 # One line: text, then a single newline at the very end.
-string(REGEX REPLACE "\n$" "" firstLine "${stderr}")
+string(REGEX REPLACE "\n$" "" firstLine "${refusal}")
 string(FIND "${firstLine}" "\n" newlineAt)
-if(firstLine STREQUAL "" OR NOT newlineAt EQUAL -1 OR firstLine STREQUAL stderr)
+if(firstLine STREQUAL "" OR NOT newlineAt EQUAL -1 OR firstLine STREQUAL refusal)
   string(APPEND failures "\n  stderr is not exactly one newline-terminated line")
 endif()
 if(NOT firstLine MATCHES "^hart: ")
