@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <random>
 #include <sstream>
 #include <string>
@@ -268,6 +269,23 @@ SceneObject randomTree(std::mt19937& rng, int depth) {
     return group(op, blend, std::move(children), position() * 0.3f, rotation(), uniform(0.8f, 1.3f));
 }
 
+// The scene files named, then `randomTrees` scenes of one random tree each (from seed), every
+// early out off: the probes evaluate each group's tree itself.
+std::vector<std::pair<std::string, Scene>> pruningTestScenes(std::initializer_list<const char*> files, std::uint32_t seed, int randomTrees) {
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (const char* file : files) scenes.emplace_back(file, loadScene(kScenesDir / file));
+    std::mt19937 rng(seed);
+    for (int i = 0; i < randomTrees; ++i) {
+        Scene random = sceneOf({});
+        random.objects.push_back(randomTree(rng, 2));
+        scenes.emplace_back("random tree " + std::to_string(i), random);
+    }
+    for (auto& [name, scene] : scenes) {
+        for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
+    }
+    return scenes;
+}
+
 // The pruning grid's programs equal the whole tree where a march can stop (|d| within twice the
 // hit epsilon, where no cell is empty), and elsewhere give a distance no surface lies within:
 // where the grid's is above the tree's (an empty cell's bound plus the way to its wall), points
@@ -275,17 +293,8 @@ SceneObject randomTree(std::mt19937& rng, int depth) {
 // LipschitzPruning's scenes, the hand-written one and random trees, through the probes (the
 // shaders' own lookup and evaluator), without early outs.
 TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
-    std::vector<std::pair<std::string, Scene>> scenes;
-    for (const char* file : {"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}) scenes.emplace_back(file, loadScene(kScenesDir / file));
-    std::mt19937 rng(11);
-    for (int i = 0; i < 4; ++i) {
-        Scene random = sceneOf({});
-        random.objects.push_back(randomTree(rng, 2));
-        scenes.emplace_back("random tree " + std::to_string(i), random);
-    }
-    for (auto& [name, scene] : scenes) {
+    for (const auto& [name, scene] : pruningTestScenes({"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}, 11, 4)) {
         SCOPED_TRACE(name);
-        for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
         const float margin = 2.0f * scene.march.hitEpsilon;
         for (const SceneObject& object : scene.objects) {
             if (!object.isGroup()) continue;
@@ -324,17 +333,8 @@ TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
 // (on the device, as a frame moves them), the grid still equals the whole tree moved the same way
 // where a march can stop, and no point inside the moved tree lies outside the bound.
 TEST_F(CsgDeviceTest, BoundAndPruningGridHoldWhileTheLeavesMove) {
-    std::vector<std::pair<std::string, Scene>> scenes;
-    for (const char* file : {"good/csg.json", "lp/trees.json"}) scenes.emplace_back(file, loadScene(kScenesDir / file));
-    std::mt19937 rng(23);
-    for (int i = 0; i < 2; ++i) {
-        Scene random = sceneOf({});
-        random.objects.push_back(randomTree(rng, 2));
-        scenes.emplace_back("random tree " + std::to_string(i), random);
-    }
-    for (auto& [name, scene] : scenes) {
+    for (const auto& [name, scene] : pruningTestScenes({"good/csg.json", "lp/trees.json"}, 23, 2)) {
         SCOPED_TRACE(name);
-        for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
         const float margin = 2.0f * scene.march.hitEpsilon;
         for (const SceneObject& object : scene.objects) {
             if (!object.isGroup()) continue;
