@@ -4,9 +4,9 @@ find_package(glfw3 CONFIG REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # The demo's parts that need no window: hart_tests links them too.
-add_library(hart_demo_headless STATIC camera_controller.cpp demo_settings.cpp file_watch.cpp)
+add_library(hart_demo_headless STATIC camera_controller.cpp demo_settings.cpp file_watch.cpp scene_builder.cpp)
 
-target_link_libraries(hart_demo_headless PUBLIC hart_render hart_measure PRIVATE hart_warnings)
+target_link_libraries(hart_demo_headless PUBLIC hart_render hart_measure Threads::Threads PRIVATE hart_warnings)
 
 add_executable(hart-demo
   demo_app.cpp
@@ -16,7 +16,6 @@ add_executable(hart-demo
   frame_presenter.cpp
   overlay.cpp
   overlay_panel.cpp
-  scene_builder.cpp
   swapchain.cpp
   uploaded_image.cpp
   window.cpp

@@ -161,6 +161,7 @@ void Demo::takeSceneUpdate() {
         const Traversal traversal = settings.acceleration.traversal;
         settings.acceleration = update->acceleration;
         settings.acceleration.traversal = traversal;
+        settings.motion = live->prepared.scene.motion.amplitude;
     }
     if (update->reloaded) sceneError.clear();
     if (update->prepared) {
@@ -295,6 +296,7 @@ int Demo::run() {
         if (requests.camera >= 0) goToCamera(static_cast<std::size_t>(requests.camera));
         if (requests.printCamera) printCamera();
         if (needsPrepare(before, settings.acceleration)) builder.prepare(settings.acceleration);
+        if (requests.motion) builder.setMotion(settings.motion);
         applyCameraInput(controller, static_cast<float>(std::max(shownExtent.height, 1u)));
 
         const std::optional<vk::Extent2D> extent = presenter.beginFrame();

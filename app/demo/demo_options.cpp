@@ -54,7 +54,8 @@ void addDemoOptions(CLI::App& app, DemoOptions& o) {
     app.footer(keyHelpText() +
                "\nThe overlay shows the scene (objects, BVH nodes, build times), the GPU time of each trace\n"
                "(timestamp queries) as a scrolling graph, and the controls: camera, shading, bounds, BVH,\n"
-               "traversal, resolution scale, hit epsilon, max steps. When the scene file changes it is\n"
+               "traversal, resolution scale, hit epsilon, max steps, and a CSG scene's motion amplitude.\n"
+               "When the scene file changes it is "
                "reloaded; a bad edit is shown in the overlay and the last good scene stays.");
 }
 
@@ -64,6 +65,7 @@ DemoSettings demoSettings(const DemoOptions& o) {
     s.shading = parseOption<DemoShading>(o.shading, "--shading");
     if (o.acceleration.path != "auto") s.path = parseOption<TracePath>(o.acceleration.path, "--path");
     s.resolutionScale = o.scale;
+    s.motion = static_cast<float>(o.motion);
     return s;
 }
 

@@ -33,10 +33,13 @@ struct DemoSettings {
     float resolutionScale = 1.0f;          // trace size = window size x this
     std::optional<float> hitEpsilon;       // override the scene's march settings, read every frame
     std::optional<std::uint32_t> maxSteps;
+    float motion = 0.0f;                   // the CSG leaves' amplitude (--motion); bounds and grids are built for it
 };
 
 inline constexpr float kMinResolutionScale = 0.05f;
 inline constexpr float kMaxResolutionScale = 2.0f;
+// The motion slider's top: a reach of 0.03 already doubles the trees' evaluations per pixel.
+inline constexpr float kMaxDemoMotion = 0.25f;
 
 // True when a and b give different bounds or BVH (everything but the traversal and the threshold,
 // which the renderer reads every frame), or when one culls rays and the other does not (culling

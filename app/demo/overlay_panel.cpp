@@ -113,6 +113,12 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     if (ImGui::SliderInt("max steps", &steps, 1, 1'000'000, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
         s.maxSteps = static_cast<std::uint32_t>(steps);
     }
+    // Only where something can move; the scene is prepared again when the slider is let go, not
+    // at every value it passes, since bounds and pruning grids are built for the amplitude.
+    if (std::any_of(prepared.scene.objects.begin(), prepared.scene.objects.end(), [](const SceneObject& o) { return o.isGroup(); })) {
+        ImGui::SliderFloat("motion", &s.motion, 0.0f, kMaxDemoMotion, "%.4f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+        if (ImGui::IsItemDeactivatedAfterEdit()) requests.motion = true;
+    }
     if (ImGui::Button("screenshot (P)")) requests.screenshot = true;
     if (!facts.status.empty()) {
         ImGui::SameLine();

@@ -52,6 +52,7 @@ struct PanelRequests {
     int camera = -1;               // index of a named camera to go to
     bool screenshot = false;
     bool printCamera = false;      // as the V key
+    bool motion = false;           // the motion slider was let go: prepare the scene for settings.motion
 };
 
 PanelRequests drawPanel(const PanelFacts& facts, DemoSettings& settings);

@@ -40,6 +40,14 @@ void SceneBuilder::prepare(const AccelerationOptions& options) {
     wake.notify_one();
 }
 
+void SceneBuilder::setMotion(double amplitude) {
+    {
+        const std::lock_guard lock(mutex);
+        pendingMotion = amplitude;
+    }
+    wake.notify_one();
+}
+
 std::optional<SceneUpdate> SceneBuilder::takeUpdate() {
     const std::lock_guard lock(mutex);
     return std::exchange(update, std::nullopt);
@@ -47,19 +55,20 @@ std::optional<SceneUpdate> SceneBuilder::takeUpdate() {
 
 bool SceneBuilder::busy() const {
     const std::lock_guard lock(mutex);
-    return working || pendingReload || pendingOptions;
+    return working || pendingReload || pendingOptions || pendingMotion;
 }
 
 void SceneBuilder::run() {
     std::unique_lock lock(mutex);
     while (true) {
-        wake.wait(lock, [this] { return stopping || pendingReload || pendingOptions; });
+        wake.wait(lock, [this] { return stopping || pendingReload || pendingOptions || pendingMotion; });
         if (stopping) return;
         const bool reloadFile = std::exchange(pendingReload, false);
         const std::optional<AccelerationOptions> options = std::exchange(pendingOptions, std::nullopt);
+        const std::optional<double> motion = std::exchange(pendingMotion, std::nullopt);
         working = true;
         lock.unlock();
-        SceneUpdate result = work(reloadFile, options);
+        SceneUpdate result = work(reloadFile, options, motion);
         lock.lock();
         working = false;
         if (update) { // not taken yet: merge, the newer outcome winning
@@ -71,7 +80,7 @@ void SceneBuilder::run() {
     }
 }
 
-SceneUpdate SceneBuilder::work(bool reloadFile, std::optional<AccelerationOptions> options) {
+SceneUpdate SceneBuilder::work(bool reloadFile, std::optional<AccelerationOptions> options, std::optional<double> motion) {
     const auto start = std::chrono::steady_clock::now();
     SceneUpdate result;
     bool sourceChanged = false;
@@ -82,6 +91,14 @@ SceneUpdate SceneBuilder::work(bool reloadFile, std::optional<AccelerationOption
             source = std::move(fresh);
             sourceChanged = true;
             result.reloaded = true;
+        } catch (const std::exception& e) {
+            result.error = e.what();
+        }
+    }
+    if (motion && static_cast<float>(*motion) != source.motion.amplitude) {
+        try {
+            setSceneMotion(source, *motion, path.string());
+            sourceChanged = true;
         } catch (const std::exception& e) {
             result.error = e.what();
         }

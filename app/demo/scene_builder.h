@@ -2,6 +2,7 @@
 // and building a BVH can take seconds. One worker thread with a Vulkan device of its own
 // (numerical bounds ask a device, and the frame's queue and command pool are not shared across
 // threads). Requests made while it works are merged: the newest settings win, a reload is kept.
+// A new motion amplitude is a preparation too: bounds and pruning grids are built for the reach.
 #pragma once
 
 #include <atomic>
@@ -50,6 +51,9 @@ public:
 
     void reload();                                    // read the file again and prepare it
     void prepare(const AccelerationOptions& options); // prepare the last good scene with these options
+    // Prepare the last good scene with its CSG leaves moving up to amplitude (0: still), as
+    // --motion does; a scene without groups is refused with --motion's line.
+    void setMotion(double amplitude);
 
     std::optional<SceneUpdate> takeUpdate();          // the newest finished job's outcome, once
     bool busy() const;
@@ -57,7 +61,7 @@ public:
 
 private:
     void run();
-    SceneUpdate work(bool reloadFile, std::optional<AccelerationOptions> options);
+    SceneUpdate work(bool reloadFile, std::optional<AccelerationOptions> options, std::optional<double> motion);
 
     const std::filesystem::path path;
     const GpuContextOptions gpuOptions;
@@ -71,6 +75,7 @@ private:
     std::condition_variable wake;
     bool pendingReload = false;
     std::optional<AccelerationOptions> pendingOptions;
+    std::optional<double> pendingMotion;
     bool working = false;
     bool stopping = false;
     std::optional<SceneUpdate> update;

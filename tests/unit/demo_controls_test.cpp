@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "demo/camera_controller.h"
 #include "demo/demo_settings.h"
 #include "demo/file_watch.h"
+#include "demo/scene_builder.h"
 #include "scene/scene_json.h"
 
 namespace hart {
@@ -223,6 +225,68 @@ TEST(DemoSettings, HeatmapIsTheCountingVariantAndBruteForceIgnoresTheTraversal) 
     EXPECT_EQ(traceVariant(DemoShading::Lit, Traversal::Ray, false, TracePath::Compute).path, TracePath::Compute);
     for (const DemoShading s : offeredValues<DemoShading>()) EXPECT_EQ(parseOption<DemoShading>(optionName(s), "--shading"), s);
     EXPECT_THROW(parseOption<DemoShading>("blob", "--shading"), std::runtime_error);
+}
+
+// The builder's worker prepares off the caller's thread; its outcome, within a minute.
+SceneUpdate waitForUpdate(SceneBuilder& builder) {
+    for (int i = 0; i < 600; ++i) {
+        if (std::optional<SceneUpdate> update = builder.takeUpdate()) return std::move(*update);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ADD_FAILURE() << "the scene builder did not finish within a minute";
+    return {};
+}
+
+SceneBuilder builderFor(const std::filesystem::path& file, const Scene& scene) {
+    return SceneBuilder(file, scene, AccelerationOptions{}, GpuContextOptions{}, CalibrationShot{scene.cameras.front(), 64, 64});
+}
+
+// The overlay's motion slider: a new amplitude prepares the scene again with each group's bound
+// grown by it, and 0 gives the still scene's bounds back.
+TEST(DemoSceneBuilder, ANewMotionAmplitudePreparesTheGroupsForItsReach) {
+    const std::filesystem::path file = std::filesystem::path(HART_TEST_DATA_DIR) / "scenes/good/csg.json";
+    const Scene scene = loadScene(file);
+    const auto group = std::find_if(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) { return o.isGroup(); });
+    ASSERT_NE(group, scene.objects.end());
+    const std::size_t g = static_cast<std::size_t>(group - scene.objects.begin());
+    SceneBuilder builder = builderFor(file, scene);
+
+    builder.setMotion(0.05);
+    SceneUpdate moving = waitForUpdate(builder);
+    ASSERT_TRUE(moving.error.empty()) << moving.error;
+    ASSERT_TRUE(moving.prepared);
+    EXPECT_EQ(moving.prepared->scene.motion.amplitude, 0.05f);
+    EXPECT_FALSE(moving.reloaded);
+
+    builder.setMotion(0.0);
+    SceneUpdate still = waitForUpdate(builder);
+    ASSERT_TRUE(still.error.empty()) << still.error;
+    ASSERT_TRUE(still.prepared);
+    EXPECT_FALSE(still.prepared->scene.motion.moves());
+    const ObjectBound& grown = moving.prepared->bounds[g];
+    const ObjectBound& tight = still.prepared->bounds[g];
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_LT(grown.boxMin[axis], tight.boxMin[axis]) << "axis " << axis;
+        EXPECT_GT(grown.boxMax[axis], tight.boxMax[axis]) << "axis " << axis;
+    }
+    EXPECT_GT(grown.sphereRadius, tight.sphereRadius);
+
+    builder.setMotion(0.0); // the amplitude it has: nothing to prepare
+    const SceneUpdate same = waitForUpdate(builder);
+    EXPECT_TRUE(same.error.empty()) << same.error;
+    EXPECT_FALSE(same.prepared);
+}
+
+// A scene without groups has nothing to move: --motion's one line, and nothing new is shown.
+TEST(DemoSceneBuilder, MotionOfASceneWithoutGroupsIsRefused) {
+    const std::filesystem::path file = std::filesystem::path(HART_TEST_DATA_DIR) / "scenes/good/minimal.json";
+    const Scene scene = loadScene(file);
+    SceneBuilder builder = builderFor(file, scene);
+    builder.setMotion(0.05);
+    const SceneUpdate update = waitForUpdate(builder);
+    EXPECT_FALSE(update.prepared);
+    EXPECT_NE(update.error.find("--motion"), std::string::npos) << update.error;
+    EXPECT_NE(update.error.find("minimal.json has none"), std::string::npos) << update.error;
 }
 
 } // namespace
