@@ -54,6 +54,10 @@ vec2 boundsInterval(ObjectBounds b, vec3 origin, vec3 direction, float pad) {
     vec3 d = vec3(dot(b.worldToObject0.xyz, direction), dot(b.worldToObject1.xyz, direction), dot(b.worldToObject2.xyz, direction));
     float objectPad = pad / b.scale;
     vec2 s = raySphereInterval(o, d, b.sphere.xyz, b.sphere.w + objectPad);
+    // A ray that misses the sphere misses the interval whatever the box says, and every caller
+    // only tests an interval for emptiness: the box's slabs and three divisions are skipped
+    // where a whole SIMD group misses the sphere (most of the screen, around a small object).
+    if (s.x > s.y) return s;
     vec3 centre = b.boxCentre.xyz, halfExtent = b.boxHalf.xyz + objectPad;
     vec2 box = rayBoxInterval(o, safeInverse(d), centre - halfExtent, centre + halfExtent);
     return vec2(max(s.x, box.x), min(s.y, box.y));
