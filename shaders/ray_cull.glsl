@@ -48,11 +48,25 @@ ObjectBounds loadObjectBounds(uint i) {
 
 // The object's interval along the ray, both of its bounds intersected, each grown by pad (world
 // units) so that a ray passing within the hit epsilon of the surface still reaches it.
+// direction: unit (camera rays are normalized).
 vec2 boundsInterval(ObjectBounds b, vec3 origin, vec3 direction, float pad) {
     g_boundEvals += 1u;
     vec3 o = boundsToObjectSpace(b, origin);
-    vec3 d = vec3(dot(b.worldToObject0.xyz, direction), dot(b.worldToObject1.xyz, direction), dot(b.worldToObject2.xyz, direction));
     float objectPad = pad / b.scale;
+    // The sphere's miss test before the ray is taken into the object's frame: the rows are
+    // R^T / scale, so the object-space direction d = W direction has |d|^2 = 1 / scale^2, and
+    // dot(oc, d) = dot(W^T oc, direction), where W^T oc is the same for every ray from this
+    // origin. That leaves one dot product per ray. Its rounding differs from the test below by a
+    // few ulps of |oc|^2 / scale^2, so it rejects only a discriminant below -1e-4 of that: the
+    // test below would reject it too, and every interval stays as it was.
+    vec3 oc = o - b.sphere.xyz;
+    float radius = b.sphere.w + objectPad;
+    float invScale2 = 1.0 / (b.scale * b.scale);
+    vec3 ocWorld = oc.x * b.worldToObject0.xyz + oc.y * b.worldToObject1.xyz + oc.z * b.worldToObject2.xyz;
+    float along = dot(ocWorld, direction);
+    float ocLength2 = dot(oc, oc);
+    if (along * along - invScale2 * (ocLength2 - radius * radius) < -1e-4 * invScale2 * ocLength2) return kEmptyInterval;
+    vec3 d = vec3(dot(b.worldToObject0.xyz, direction), dot(b.worldToObject1.xyz, direction), dot(b.worldToObject2.xyz, direction));
     vec2 s = raySphereInterval(o, d, b.sphere.xyz, b.sphere.w + objectPad);
     // A ray that misses the sphere misses the interval whatever the box says, and every caller
     // only tests an interval for emptiness: the box's slabs and three divisions are skipped
