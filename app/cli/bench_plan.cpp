@@ -320,8 +320,7 @@ void expandVariants(BenchPlan& plan, const std::vector<float>& relaxations, cons
 void expandPruning(BenchPlan& plan, const std::vector<std::string>& prunings) {
     std::vector<BenchCase> cases;
     for (const BenchCase& c : plan.cases) {
-        const auto& objects = plan.scenes[c.scene].objects;
-        if (std::none_of(objects.begin(), objects.end(), [](const SceneObject& o) { return o.isGroup(); })) {
+        if (!plan.scenes[c.scene].hasGroups()) {
             cases.push_back(c);
             continue;
         }

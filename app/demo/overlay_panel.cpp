@@ -115,7 +115,7 @@ void controlsSection(const PanelFacts& facts, DemoSettings& s, PanelRequests& re
     }
     // Only where something can move; the scene is prepared again when the slider is let go, not
     // at every value it passes, since bounds and pruning grids are built for the amplitude.
-    if (std::any_of(prepared.scene.objects.begin(), prepared.scene.objects.end(), [](const SceneObject& o) { return o.isGroup(); })) {
+    if (prepared.scene.hasGroups()) {
         ImGui::SliderFloat("motion", &s.motion, 0.0f, kMaxDemoMotion, "%.4f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
         if (ImGui::IsItemDeactivatedAfterEdit()) requests.motion = true;
     }

@@ -1,6 +1,5 @@
 #include "render/scene_setup.h"
 
-#include <algorithm>
 #include <chrono>
 
 #include "util/usage_error.h"
@@ -8,7 +7,7 @@
 namespace hart {
 
 void setSceneMotion(Scene& scene, double amplitude, const std::string& sceneFile) {
-    if (amplitude > 0.0 && std::none_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) { return o.isGroup(); })) {
+    if (amplitude > 0.0 && !scene.hasGroups()) {
         throw UsageError("--motion: moves the primitives inside CSG groups, and " + sceneFile + " has none (its objects stay where they are)");
     }
     scene.motion.amplitude = static_cast<float>(amplitude);

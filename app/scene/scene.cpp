@@ -1,10 +1,16 @@
 #include "scene/scene.h"
 
+#include <algorithm>
+
 #include "util/usage_error.h"
 #include "util/message_text.h"
 #include "util/suggest.h"
 
 namespace hart {
+
+bool Scene::hasGroups() const {
+    return std::any_of(objects.begin(), objects.end(), [](const SceneObject& o) { return o.isGroup(); });
+}
 
 const Camera* Scene::findCamera(const std::string& cameraName) const {
     for (const Camera& camera : cameras) {

@@ -96,6 +96,7 @@ struct Scene {
     // The index of the camera a --camera flag names (0, the first, for ""); a name this scene
     // (read from sceneFile) lacks is a UsageError that suggests the closest and lists them all.
     std::size_t cameraIndex(const std::string& cameraName, const std::string& sceneFile) const;
+    bool hasGroups() const; // a CSG group among the objects: something to prune, something --motion moves
 };
 
 } // namespace hart
