@@ -67,7 +67,7 @@ vec2 boundsInterval(ObjectBounds b, vec3 origin, vec3 direction, float pad) {
     float ocLength2 = dot(oc, oc);
     if (along * along - invScale2 * (ocLength2 - radius * radius) < -1e-4 * invScale2 * ocLength2) return kEmptyInterval;
     vec3 d = vec3(dot(b.worldToObject0.xyz, direction), dot(b.worldToObject1.xyz, direction), dot(b.worldToObject2.xyz, direction));
-    vec2 s = raySphereInterval(o, d, b.sphere.xyz, b.sphere.w + objectPad);
+    vec2 s = raySphereInterval(o, d, b.sphere.xyz, radius);
     // A ray that misses the sphere misses the interval whatever the box says, and every caller
     // only tests an interval for emptiness: the box's slabs and three divisions are skipped
     // where a whole SIMD group misses the sphere (most of the screen, around a small object).
