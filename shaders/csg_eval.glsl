@@ -104,6 +104,11 @@ float csgRightWeight(uint op, float a, float b, float k) {
 }
 
 float csgLeafDistance(uint n, vec3 p) {
+    if (!scenePrimitiveType(kCsgFramedLeaves)) {
+        // Every leaf only translated (gpu_types.h, kCsgFramedLeaves): identity rows, scale 1.
+        vec3 q = p + vec3(csgNodes[n].toLeaf0.w, csgNodes[n].toLeaf1.w, csgNodes[n].toLeaf2.w);
+        return primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1);
+    }
     vec3 q = affineRows(csgNodes[n].toLeaf0, csgNodes[n].toLeaf1, csgNodes[n].toLeaf2, p);
     return primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1) * csgNodes[n].color.w;
 }

@@ -39,6 +39,12 @@ HART_CONST(uint, kPrimCount, 14u);
 // grid's first word plus one, or 0 (csg_eval.glsl).
 HART_CONST(uint, kPrimCsg, 15u);
 
+// Not a type: a bit of kPrimitiveTypes (sdf_primitives.glsl) beside the types', set where a CSG
+// leaf's frame is more than a translation (GpuCsgNode.toLeaf* not the identity, or a scale other
+// than 1). Without it a leaf's point is the group's plus the translation column, the same floats
+// the rows give there, in a quarter of the loads; kAllPrimitiveTypes has it, so any scene may come.
+HART_CONST(uint, kCsgFramedLeaves, 16u);
+
 // The power-8 Mandelbulb set lies within this radius, 2^(1/7) (proof in app/primitive_extent.cpp).
 HART_CONST(float, kMandelbulbSetRadius, 1.1040895f);
 

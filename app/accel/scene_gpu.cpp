@@ -102,6 +102,21 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
     return g;
 }
 
+namespace {
+// The leaf's frame is a translation alone: the rows' 3x3 part is the identity and the scale 1,
+// exactly, so the shader may add the translation column in place of applying the rows
+// (gpu_types.h, kCsgFramedLeaves).
+bool isTranslationOnly(const gpu::GpuCsgNode& leaf) {
+    const std::array<glm::vec4, 3> rows{leaf.toLeaf0, leaf.toLeaf1, leaf.toLeaf2};
+    for (std::size_t r = 0; r < 3; ++r) {
+        for (glm::length_t c = 0; c < 3; ++c) {
+            if (rows[r][c] != (static_cast<glm::length_t>(r) == c ? 1.0f : 0.0f)) return false;
+        }
+    }
+    return leaf.color.w == 1.0f;
+}
+} // namespace
+
 PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds, CsgPruning pruning) {
     if (bounds.size() != scene.objects.size()) throw std::invalid_argument("packObjects: one bound per object expected");
     PackedScene out;
@@ -110,7 +125,9 @@ PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds,
     // Read back from the records, so the set is what the shaders will switch on.
     for (const gpu::GpuObject& object : out.objects) out.primitiveTypes |= 1u << object.info.x;
     for (const gpu::GpuCsgNode& node : out.csgNodes) {
-        if (node.info.x == gpu::kCsgLeaf) out.primitiveTypes |= 1u << node.info.y;
+        if (node.info.x != gpu::kCsgLeaf) continue;
+        out.primitiveTypes |= 1u << node.info.y;
+        if (!isTranslationOnly(node)) out.primitiveTypes |= 1u << gpu::kCsgFramedLeaves;
     }
     constexpr std::size_t kExactFloatIndices = std::size_t(1) << 24;
     if (out.csgNodes.size() >= kExactFloatIndices || out.csgCells.size() >= kExactFloatIndices) {

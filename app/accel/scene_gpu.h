@@ -37,7 +37,7 @@ struct PackedScene {
     std::vector<std::uint32_t> csgCells;   // the grids' words (kBindingCsgCells); empty without any
     CsgPruningStats csgPruning;            // the grids' cells, programs and words summed; leaves over every group's cells
     double csgPruningMs = 0.0;             // building the grids, on the host
-    std::uint32_t primitiveTypes = 0;      // bit kPrim* of every type packed, groups' leaves included (the trace shader's kPrimitiveTypes)
+    std::uint32_t primitiveTypes = 0;      // bit kPrim* of every type packed, groups' leaves included, and kCsgFramedLeaves (the trace shader's kPrimitiveTypes)
     std::vector<MovingCsgLeaf> movingLeaves; // every group's leaves, in the scene's order, when the scene moves (SceneMotion)
 };
 

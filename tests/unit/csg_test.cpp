@@ -438,6 +438,32 @@ TEST(CsgPacking, PrimitiveTypesAreTheObjectsAndEveryGroupsLeaves) {
     EXPECT_EQ(packObjects(spheres, std::vector<ObjectBound>(2), CsgPruning::None).primitiveTypes, bit(PrimitiveType::Sphere));
 }
 
+// kCsgFramedLeaves tells the trace shader whether a leaf may be rotated or scaled: a group whose
+// leaves, nested groups included, are only translated leaves it out; one rotation, one scale (of
+// a leaf or of a nested group, which its leaves' frames take) or a rotated top-level group's
+// leaves, which stay in the group's frame, do not (or do) set it.
+TEST(CsgPacking, FramedLeavesAreThoseRotatedOrScaledInTheirGroup) {
+    const auto framed = [](const Scene& scene) {
+        const std::vector<ObjectBound> bounds(scene.objects.size());
+        return (packObjects(scene, bounds, CsgPruning::None).primitiveTypes >> gpu::kCsgFramedLeaves) & 1u;
+    };
+    const SceneObject sphere = primitive(PrimitiveType::Sphere, {0.5f}, {1, 2, 3});
+    SceneObject nested = group(CsgOperator::Union, 0.1f, {sphere, primitive(PrimitiveType::Box, {0.5f, 0.5f, 0.5f}, {-1, 0, 0})});
+    EXPECT_EQ(framed(sceneOf({group(CsgOperator::Union, 0.1f, {sphere, nested})})), 0u);
+    SceneObject rotatedTop = group(CsgOperator::Union, 0.1f, {sphere, nested});
+    rotatedTop.rotationDegrees = glm::vec3(0.0f, 30.0f, 0.0f);
+    rotatedTop.scale = 2.0f;
+    EXPECT_EQ(framed(sceneOf({rotatedTop})), 0u);
+    SceneObject rotatedLeaf = sphere;
+    rotatedLeaf.rotationDegrees = glm::vec3(10.0f, 0.0f, 0.0f);
+    EXPECT_EQ(framed(sceneOf({group(CsgOperator::Union, 0.1f, {rotatedLeaf, nested})})), 1u);
+    SceneObject scaledNested = nested;
+    scaledNested.scale = 0.5f;
+    EXPECT_EQ(framed(sceneOf({group(CsgOperator::Union, 0.1f, {sphere, scaledNested})})), 1u);
+    // A rotated primitive outside every group is the object's own frame, not a leaf's.
+    EXPECT_EQ(framed(sceneOf({rotatedLeaf, group(CsgOperator::Union, 0.1f, {sphere, nested})})), 0u);
+}
+
 TEST(CsgStack, LeftDeepChainsNeedTwoAndEachLaterNestingOneMore) {
     const SceneObject leaf = primitive(PrimitiveType::Sphere, {1.0f}, {});
     std::vector<SceneObject> many(1000, leaf);
