@@ -2,9 +2,9 @@
 """Times two hart builds against each other on a noisy machine: runs `hart bench` with the same
 arguments alternately with each binary (A B, then B A, ... so slow drifts of the machine's load
 fall on both), then prints per case the median over rounds of each side's median GPU ms, the
-ratio B / A, and whether the counters agree: `hart bench --compare` of the first two runs with no
-tolerance (counters do not depend on the machine, so a difference means the builds do different
-work).
+ratio B / A, the median of each round's B / A, the ratio of each side's fastest frame, and
+whether the counters agree: `hart bench --compare` of the first two runs with no tolerance
+(counters do not depend on the machine, so a difference means the builds do different work).
 
     interleaved_bench.py --a OLD/hart --b NEW/hart --rounds 3 --out DIR -- --suite quick --frames 5
 
@@ -77,19 +77,30 @@ def compare_counters(binary, out):
 
 
 def summarize(runs_a, runs_b, counter_verdict):
-    lines = [f"{'case':<64} {'A ms':>8} {'B ms':>8} {'B/A':>6}"]
-    ratios = []
+    """Per case three estimates of B / A, since no one of them survives every kind of noise: the
+    ratio of the medians over rounds of each side's median frame; the median over rounds of that
+    round's B / A (A and B ran minutes apart at most, so a slow drift cancels); and the ratio of
+    each side's fastest frame in any round (on a shared machine whose slowdowns come in bursts,
+    the fastest frame is the one least disturbed, and it moved least between repeated runs)."""
+    lines = [f"{'case':<64} {'A ms':>8} {'B ms':>8} {'B/A':>6} {'paired':>6} {'A min':>8} {'B min':>8} {'B/A min':>7}"]
+    ratios, fastest_ratios = [], []
     for case_id in runs_a[0]:
         if not all(case_id in r for r in runs_a + runs_b):
             continue
         a = statistics.median(r[case_id]["gpu"]["median_ms"] for r in runs_a)
         b = statistics.median(r[case_id]["gpu"]["median_ms"] for r in runs_b)
+        paired = statistics.median(rb[case_id]["gpu"]["median_ms"] / ra[case_id]["gpu"]["median_ms"] for ra, rb in zip(runs_a, runs_b))
+        a_min = min(r[case_id]["gpu"]["min_ms"] for r in runs_a)
+        b_min = min(r[case_id]["gpu"]["min_ms"] for r in runs_b)
         ratios.append(b / a)
-        lines.append(f"{case_id:<64} {a:8.2f} {b:8.2f} {b / a:6.3f}")
+        fastest_ratios.append(b_min / a_min)
+        lines.append(f"{case_id:<64} {a:8.2f} {b:8.2f} {b / a:6.3f} {paired:6.3f} {a_min:8.2f} {b_min:8.2f} {b_min / a_min:7.3f}")
     if not ratios:
         fail("the two builds ran no case in common", 1)
     lines.append(f"{len(ratios)} case(s); B/A median {statistics.median(ratios):.3f}, range {min(ratios):.3f}-{max(ratios):.3f}; "
                  f"counters: {counter_verdict}")
+    lines.append(f"fastest frames: B/A median {statistics.median(fastest_ratios):.3f}, "
+                 f"range {min(fastest_ratios):.3f}-{max(fastest_ratios):.3f}")
     return "\n".join(lines) + "\n"
 
 
