@@ -3,7 +3,7 @@
 // post-order program of GpuCsgNode records (app/accel/csg_program.cpp): no recursion here, a
 // stack of kCsgStackSize distances, which the host has checked the program fits. A group with a
 // pruning grid (app/accel/csg_pruning.h) runs, inside the grid, its point's cell's program: a list
-// of record indices that equals the whole program in that cell.
+// of record words (gpu_types.h, kCsgWord*) that equals the whole program in that cell.
 #ifndef HART_CSG_EVAL_GLSL
 #define HART_CSG_EVAL_GLSL
 
@@ -14,7 +14,7 @@ layout(std430, set = 0, binding = kBindingCsgNodes) readonly buffer CsgNodeBuffe
 layout(std430, set = 0, binding = kBindingCsgCells) readonly buffer CsgCellBuffer { uint csgCells[]; };
 
 // The records a group runs at a point: [first, first + count) of csgNodes, or, indexed, the
-// record indices csgCells[first, first + count); its primitive evaluations and their cost.
+// record words csgCells[first, first + count); its primitive evaluations and their cost.
 struct CsgProgram {
     uint first;
     uint count;
@@ -74,7 +74,16 @@ CsgProgram csgColorProgramAt(vec4 a, vec3 q) {
     return program;
 }
 
-uint csgRecord(CsgProgram program, uint i) { return program.indexed ? csgCells[program.first + i] : program.first + i; }
+// The program's i-th word (gpu_types.h, kCsgWord*): a cell's holds it; the whole program's records
+// lie in order, and their word is made from the record.
+uint csgWord(CsgProgram program, uint i) {
+    if (program.indexed) return csgCells[program.first + i];
+    uint n = program.first + i;
+    return n | (csgNodes[n].info.x << kCsgWordRecordBits) | (csgNodes[n].info.w != 0u ? kCsgWordSwapped : 0u);
+}
+uint csgWordRecord(uint word) { return word & kCsgWordRecordMask; }
+uint csgWordOperator(uint word) { return (word >> kCsgWordRecordBits) & kCsgWordOperatorMask; }
+bool csgWordSwapped(uint word) { return (word & kCsgWordSwapped) != 0u; }
 
 // max(k - |a - b|, 0)^2 / (4k): how far the quadratic smooth minimum lies below the hard one (at
 // most k / 4, where a = b); 0 for the hard operator, k = 0.
@@ -119,15 +128,15 @@ float csgDistance(CsgProgram program, vec3 p) {
     float stack[kCsgStackSize];
     uint top = 0u;
     for (uint i = 0u; i < program.count; ++i) {
-        uint n = csgRecord(program, i);
-        uint op = csgNodes[n].info.x;
+        uint word = csgWord(program, i);
+        uint n = csgWordRecord(word), op = csgWordOperator(word);
         if (op == kCsgLeaf) {
             stack[top++] = csgLeafDistance(n, p);
             continue;
         }
         --top;
         float a = stack[top - 1u], b = stack[top];
-        if (csgNodes[n].info.w != 0u) { float swap = a; a = b; b = swap; }
+        if (csgWordSwapped(word)) { float swap = a; a = b; b = swap; }
         stack[top - 1u] = csgCombine(op, a, b, csgNodes[n].params0.x);
     }
     return stack[0];
@@ -140,8 +149,8 @@ vec3 csgColor(CsgProgram program, vec3 p) {
     vec3 colors[kCsgStackSize];
     uint top = 0u;
     for (uint i = 0u; i < program.count; ++i) {
-        uint n = csgRecord(program, i);
-        uint op = csgNodes[n].info.x;
+        uint word = csgWord(program, i);
+        uint n = csgWordRecord(word), op = csgWordOperator(word);
         if (op == kCsgLeaf) {
             stack[top] = csgLeafDistance(n, p);
             colors[top] = csgNodes[n].color.rgb;
@@ -151,7 +160,7 @@ vec3 csgColor(CsgProgram program, vec3 p) {
         --top;
         float a = stack[top - 1u], b = stack[top];
         vec3 ca = colors[top - 1u], cb = colors[top];
-        if (csgNodes[n].info.w != 0u) {
+        if (csgWordSwapped(word)) {
             float swap = a; a = b; b = swap;
             vec3 swapColor = ca; ca = cb; cb = swapColor;
         }

@@ -106,12 +106,20 @@ HART_CONST(uint, kBindingCsgCells, 8u);  // every CSG group's pruning grid, one 
 // (GpuObject.params0.z holds it plus one, as a float; 0: the group has none): the grid's origin
 // and its cells per unit along x, y, z as float bits, its cells along x, y, z, the margin by which
 // it exceeds the group's box on every side (float bits; 0 in a split cell's grid), then
-// kCsgCellWords per cell, x fastest: the first word of the cell's program (GpuCsgNode indices in
-// post-order, as a group's program), its length, the primitive evaluations it makes and their
+// kCsgCellWords per cell, x fastest: the first word of the cell's program (in post-order, as a
+// group's program; words as below), its length, the primitive evaluations it makes and their
 // summed cost (what GpuObject.info.w and .z say of the whole program). A cell of length 0 is
 // empty: its first word is a lower bound of the group's distance in it, as float bits. A cell of
 // length kCsgSplitCell is split: its first word is the first of a grid of kCsgSplit^3 cells over
 // it, laid out the same way (whose cells are not split again).
+// A cell program's word holds a GpuCsgNode index in its low kCsgWordRecordBits bits and, above
+// them, what the program loop needs of the record before the record itself: its kCsg* (info.x)
+// and, for an operator stacked right first (info.w), kCsgWordSwapped (app/accel/csg_program.h,
+// csgProgramWord): a load or two fewer per record at every step.
+HART_CONST(uint, kCsgWordRecordBits, 24u);
+HART_CONST(uint, kCsgWordRecordMask, 0xFFFFFFu);
+HART_CONST(uint, kCsgWordOperatorMask, 3u);      // (word >> kCsgWordRecordBits) & this: kCsg*
+HART_CONST(uint, kCsgWordSwapped, 0x4000000u);   // bit 26
 HART_CONST(uint, kCsgGridHeaderWords, 10u);
 HART_CONST(uint, kCsgCellWords, 4u);
 HART_CONST(uint, kCsgSplit, 4u);

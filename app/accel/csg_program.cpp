@@ -112,4 +112,9 @@ CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuC
     return range;
 }
 
+std::uint32_t csgProgramWord(std::uint32_t index, const gpu::GpuCsgNode& record) {
+    if (index > gpu::kCsgWordRecordMask) throw std::invalid_argument("csgProgramWord: the record index needs more than kCsgWordRecordBits");
+    return index | (record.info.x << gpu::kCsgWordRecordBits) | (record.info.w != 0u ? gpu::kCsgWordSwapped : 0u);
+}
+
 } // namespace hart

@@ -45,4 +45,9 @@ CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuC
 // group's units), the right one first when swap.
 gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap);
 
+// The word a pruning cell's program holds for record `index` of the node array: the index, with
+// the record's operator and stacking in the bits above it (gpu_types.h, kCsgWord*). index must
+// be below 2^kCsgWordRecordBits (packObjects refuses more records).
+std::uint32_t csgProgramWord(std::uint32_t index, const gpu::GpuCsgNode& record);
+
 } // namespace hart

@@ -196,7 +196,7 @@ private:
     void emit(std::uint32_t index, std::vector<std::uint32_t>& program, std::uint32_t& leaves, std::uint32_t& cost) {
         const CsgTreeNode& node = tree_.nodes[index];
         if (node.childCount == 0) {
-            program.push_back(node.record);
+            program.push_back(csgProgramWord(node.record, nodes_[node.record]));
             ++leaves;
             cost += nodes_[node.record].info.z;
             return;
@@ -210,7 +210,8 @@ private:
         emit(node.firstChild + kept[swap ? 1 : 0], program, leaves, cost);
         for (std::size_t j = 1; j < kept.size(); ++j) {
             emit(node.firstChild + kept[j == 1 ? (swap ? 0 : 1) : j], program, leaves, cost);
-            program.push_back(operators_[index][j == 1 && swap ? 1 : 0]);
+            const std::uint32_t record = operators_[index][j == 1 && swap ? 1 : 0];
+            program.push_back(csgProgramWord(record, nodes_[record]));
         }
     }
 };

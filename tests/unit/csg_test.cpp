@@ -464,6 +464,29 @@ TEST(CsgPacking, FramedLeavesAreThoseRotatedOrScaledInTheirGroup) {
     EXPECT_EQ(framed(sceneOf({rotatedLeaf, group(CsgOperator::Union, 0.1f, {sphere, nested})})), 0u);
 }
 
+// A cell program's word carries its record's operator and stacking (gpu_types.h, kCsgWord*), which
+// csg_eval.glsl reads in place of the record's info.x and info.w: both, for every operator and both
+// stackings, and the index in full up to the last one the bits hold.
+TEST(CsgPacking, ProgramWordsCarryTheRecordsOperatorAndStacking) {
+    const auto decode = [](std::uint32_t word) {
+        return std::array{word & gpu::kCsgWordRecordMask, (word >> gpu::kCsgWordRecordBits) & gpu::kCsgWordOperatorMask,
+                          (word & gpu::kCsgWordSwapped) != 0u ? 1u : 0u};
+    };
+    std::vector<gpu::GpuCsgNode> nodes;
+    appendCsgProgram(group(CsgOperator::Union, 0.1f, {primitive(PrimitiveType::Sphere, {0.5f}, {})}), nodes);
+    const gpu::GpuCsgNode leaf = nodes.front();
+    ASSERT_EQ(leaf.info.x, gpu::kCsgLeaf);
+    EXPECT_EQ(decode(csgProgramWord(7, leaf)), (std::array{7u, gpu::kCsgLeaf, 0u}));
+    EXPECT_EQ(decode(csgProgramWord(gpu::kCsgWordRecordMask, leaf)), (std::array{gpu::kCsgWordRecordMask, gpu::kCsgLeaf, 0u}));
+    for (CsgOperator op : {CsgOperator::Union, CsgOperator::Intersection, CsgOperator::Subtraction}) {
+        for (bool swap : {false, true}) {
+            const gpu::GpuCsgNode record = csgOperatorRecord(op, 0.25f, swap);
+            EXPECT_EQ(decode(csgProgramWord(123456, record)), (std::array{123456u, record.info.x, swap ? 1u : 0u}));
+        }
+    }
+    EXPECT_THROW(csgProgramWord(gpu::kCsgWordRecordMask + 1u, leaf), std::invalid_argument);
+}
+
 TEST(CsgStack, LeftDeepChainsNeedTwoAndEachLaterNestingOneMore) {
     const SceneObject leaf = primitive(PrimitiveType::Sphere, {1.0f}, {});
     std::vector<SceneObject> many(1000, leaf);
