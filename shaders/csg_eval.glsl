@@ -122,24 +122,31 @@ float csgLeafDistance(uint n, vec3 p) {
     return primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1) * csgNodes[n].color.w;
 }
 
-// The group's distance at p (in the group's frame).
+// The group's distance at p (in the group's frame). The stack's top two distances are kept in
+// registers and only those below them in the array: a chain of operators each with a leaf for its
+// right operand (an n-ary union's program) never indexes the array, where indexing it by a depth
+// that differs from lane to lane costs every lane a load or a store of its own.
 float csgDistance(CsgProgram program, vec3 p) {
     if (program.indexed && program.count == 0u) return program.emptyDistance;
-    float stack[kCsgStackSize];
-    uint top = 0u;
+    float below[kCsgStackSize];
+    float top = 0.0, second = 0.0;
+    uint depth = 0u;
     for (uint i = 0u; i < program.count; ++i) {
         uint word = csgWord(program, i);
         uint n = csgWordRecord(word), op = csgWordOperator(word);
         if (op == kCsgLeaf) {
-            stack[top++] = csgLeafDistance(n, p);
+            if (depth >= 2u) below[depth - 2u] = second;
+            second = top;
+            top = csgLeafDistance(n, p);
+            ++depth;
             continue;
         }
-        --top;
-        float a = stack[top - 1u], b = stack[top];
-        if (csgWordSwapped(word)) { float swap = a; a = b; b = swap; }
-        stack[top - 1u] = csgCombine(op, a, b, csgNodes[n].params0.x);
+        bool swapped = csgWordSwapped(word);
+        top = csgCombine(op, swapped ? top : second, swapped ? second : top, csgNodes[n].params0.x);
+        --depth;
+        if (depth >= 2u) second = below[depth - 2u];
     }
-    return stack[0];
+    return top;
 }
 
 // The group's colour at p: each leaf's colour, blended at each operator by csgRightWeight. Run
