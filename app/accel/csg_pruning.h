@@ -26,8 +26,10 @@ namespace hart {
 
 struct CsgPruningOptions {
     // Cells of the grid, about, before splitting (the box's longest side gets the most). Measured on
-    // LipschitzPruning's scenes with lavapipe (docs/results.md): 4 096 split where needed
-    // traced as fast as 32 768, and prunes in a sixth of the time.
+    // LipschitzPruning's scenes with lavapipe (docs/results.md): 4 096 split where needed traced
+    // as fast as 32 768 and pruned in a sixth of the time; since the cell programs' steps got
+    // cheaper, 32 768 traces in 0.79-0.91 of the time for 3.5-4x the build, so 4 096 stays
+    // while the first frame's latency matters as much (the demo prunes again at every reload).
     std::uint32_t targetCells = 4096;
     // A cell whose distance is certainly above this everywhere (in the group's units) holds no
     // surface a march can stop at: it gets no program but that lower bound, and a step there goes
