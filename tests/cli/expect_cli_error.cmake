@@ -6,6 +6,7 @@
 # Optional: -DEXTRA_ARGS=a|b|c (more arguments for hart render, '|'-separated) and
 # -DEXPECTED_STATUS=N (default 1; flag errors exit 2).
 include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/strip_progress_lines.cmake)
 hart_require_defines(NON_EMPTY HART SCENE OUT_DIR)
 if("${EXPECTED}" STREQUAL "")
   message(FATAL_ERROR "no expected message for ${SCENE}: add a line to tests/scenes/bad/expected_errors.txt")
@@ -24,15 +25,8 @@ execute_process(
   OUTPUT_VARIABLE stdout
   ERROR_VARIABLE stderr)
 
-# A step that takes over a second (the first frame's pipeline compiles, on a loaded machine or
-# under the sanitizers) announces itself on stderr first (app/util/slow_step.h): "hart: STEP ..."
-# and "hart: STEP: done in T s". Those lines come before the refusal and are not part of it.
-set(refusal "${stderr}")
-while(refusal MATCHES "^hart: [^\n]*( \\.\\.\\.|: done in [0-9.]+ s)\n")
-  string(FIND "${refusal}" "\n" lineEnd) # REGEX REPLACE would apply ^ again after each match
-  math(EXPR lineEnd "${lineEnd} + 1")
-  string(SUBSTRING "${refusal}" ${lineEnd} -1 refusal)
-endwhile()
+# Progress lines of slow steps come before the refusal and are not part of it.
+hart_strip_progress_lines(refusal "${stderr}")
 
 set(failures "")
 if(NOT status STREQUAL "${EXPECTED_STATUS}")

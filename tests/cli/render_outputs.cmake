@@ -3,6 +3,7 @@
 # line on stderr and what is left in the folder.
 #   cmake -DHART=<exe> -DSCENE=<good scene.json> -DOUT_DIR=<dir> -P render_outputs.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/require_defines.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/strip_progress_lines.cmake)
 hart_require_defines(NON_EMPTY HART SCENE OUT_DIR)
 set(failures "")
 
@@ -20,6 +21,7 @@ function(render_case name status expected)
   fresh_out_dir()
   execute_process(COMMAND "${HART}" render ${ARGN} --width 8 --height 8
     WORKING_DIRECTORY "${OUT_DIR}" RESULT_VARIABLE actual ERROR_VARIABLE stderr OUTPUT_QUIET)
+  hart_strip_progress_lines(stderr "${stderr}") # a slow first frame's progress lines come first
   set(problems "")
   if(NOT actual STREQUAL "${status}")
     string(APPEND problems " exit ${actual}, expected ${status};")
