@@ -113,13 +113,12 @@ float csgRightWeight(uint op, float a, float b, float k) {
 }
 
 float csgLeafDistance(uint n, vec3 p) {
-    if (!scenePrimitiveType(kCsgFramedLeaves)) {
-        // Every leaf only translated (gpu_types.h, kCsgFramedLeaves): identity rows, scale 1.
-        vec3 q = p + vec3(csgNodes[n].toLeaf0.w, csgNodes[n].toLeaf1.w, csgNodes[n].toLeaf2.w);
-        return primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1);
-    }
-    vec3 q = affineRows(csgNodes[n].toLeaf0, csgNodes[n].toLeaf1, csgNodes[n].toLeaf2, p);
-    return primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1) * csgNodes[n].color.w;
+    // Without kCsgFramedLeaves (gpu_types.h) every leaf is only translated: identity rows, scale 1.
+    bool framed = scenePrimitiveType(kCsgFramedLeaves);
+    vec3 q = framed ? affineRows(csgNodes[n].toLeaf0, csgNodes[n].toLeaf1, csgNodes[n].toLeaf2, p)
+                    : p + vec3(csgNodes[n].toLeaf0.w, csgNodes[n].toLeaf1.w, csgNodes[n].toLeaf2.w);
+    float d = primitiveDistance(csgNodes[n].info.y, q, csgNodes[n].params0, csgNodes[n].params1);
+    return framed ? d * csgNodes[n].color.w : d;
 }
 
 // The group's distance at p (in the group's frame). The stack's top two distances are kept in

@@ -160,9 +160,10 @@ float sdBevelBox(vec3 p, vec3 b, float e, vec4 c) {
 }
 
 // The primitive types the scene has, bit kPrim* for each (kPrimCsg's: it has a group; a group's
-// leaves set theirs), and kCsgFramedLeaves where a group's leaf is rotated or scaled. A trace pipeline is built per scene with these (app/render/scene_buffers.h),
-// so its distance code holds only the scene's SDFs: the trace shader inlines it at a dozen call
-// sites, and on lavapipe compiling the SDFs no scene uses was most of a pipeline's compile time.
+// leaves set theirs), and kCsgFramedLeaves where a group's leaf is rotated or scaled. A trace
+// pipeline is built per scene with these (app/render/scene_buffers.h), so its distance code holds
+// only the scene's SDFs: the trace shader inlines it at a dozen call sites, and on lavapipe
+// compiling the SDFs no scene uses was most of a pipeline's compile time.
 // With one type the dispatch goes too. kAllPrimitiveTypes: any scene.
 layout(constant_id = kSpecPrimitiveTypes) const uint kPrimitiveTypes = kAllPrimitiveTypes;
 

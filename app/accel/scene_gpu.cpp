@@ -107,13 +107,8 @@ namespace {
 // exactly, so the shader may add the translation column in place of applying the rows
 // (gpu_types.h, kCsgFramedLeaves).
 bool isTranslationOnly(const gpu::GpuCsgNode& leaf) {
-    const std::array<glm::vec4, 3> rows{leaf.toLeaf0, leaf.toLeaf1, leaf.toLeaf2};
-    for (std::size_t r = 0; r < 3; ++r) {
-        for (glm::length_t c = 0; c < 3; ++c) {
-            if (rows[r][c] != (static_cast<glm::length_t>(r) == c ? 1.0f : 0.0f)) return false;
-        }
-    }
-    return leaf.color.w == 1.0f;
+    return glm::vec3(leaf.toLeaf0) == glm::vec3(1, 0, 0) && glm::vec3(leaf.toLeaf1) == glm::vec3(0, 1, 0) &&
+           glm::vec3(leaf.toLeaf2) == glm::vec3(0, 0, 1) && leaf.color.w == 1.0f;
 }
 } // namespace
 
