@@ -7,10 +7,9 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
-#include <string>
 #include <string_view>
 #include <thread>
-#include <unordered_map>
+#include <unordered_set>
 
 #include "accel/object_bounds.h"
 #include "scene/csg.h"
@@ -67,19 +66,26 @@ LeafExtent leafExtent(const CsgTreeNode& leaf) {
     return e;
 }
 
-Interval leafInterval(const LeafExtent& e, const Aabb& cell) {
-    if (!e.bounded) return {};
+// The interval's two ends apart: a union drops most leaves on the lower one alone.
+float leafLower(const LeafExtent& e, const Aabb& cell) {
+    if (!e.bounded) return -kInfinity;
     const float gap = boxGap(cell, e.box);
+    return gap > 0.0f ? gap : -e.depth;
+}
+float leafUpper(const LeafExtent& e, const Aabb& cell) {
+    if (!e.bounded) return kInfinity;
     const float toCentre = pointFarthest(cell, e.centre);
     float hi = std::min(boxFarthest(cell, e.box), toCentre + e.outer);
     if (e.inner >= 0.0f) hi = std::min(hi, std::max(toCentre - e.inner, 0.0f));
-    return {gap > 0.0f ? gap : -e.depth, hi};
+    return hi;
 }
 
 // A cell's outcome: a program (record indices, its leaves and their cost), or empty (no records,
-// the tree's lower bound lo), or split into a finer grid of such cells.
+// the tree's lower bound lo), or split into a finer grid of such cells. The records lie in the
+// words of the thread that pruned the cell (one array a thread: a cell's own would be half a
+// million allocations for a fine grid).
 struct CellProgram {
-    std::vector<std::uint32_t> records;
+    std::uint32_t thread = 0, first = 0, length = 0; // the records: programWords[thread][first, first + length)
     std::uint32_t leaves = 0, cost = 0;
     float lo = 0.0f;
     std::vector<CellProgram> split; // kCsgSplit^3 cells, x fastest, when split
@@ -89,32 +95,93 @@ struct CellProgram {
 class Pruner {
 public:
     Pruner(const CsgTree& tree, std::span<const LeafExtent> leaves, std::span<const std::array<std::uint32_t, 2>> operators,
-           std::span<const gpu::GpuCsgNode> nodes, float slack, float emptyAbove, float motionReach)
+           std::span<const gpu::GpuCsgNode> nodes, float slack, float emptyAbove, float motionReach, bool halve, std::uint32_t thread,
+           std::vector<std::uint32_t>& programWords)
         : tree_(tree), leaves_(leaves), operators_(operators), nodes_(nodes), slack_(slack), emptyAbove_(emptyAbove), motionReach_(motionReach),
-          kept_(tree.nodes.size()), need_(tree.nodes.size(), 1) {}
-
-    // The cell's outcome; a cell whose program evaluates more than splitAbove primitives is split
-    // into kCsgSplit^3 cells, each pruned from its program (which equals the tree all over it).
-    void pruneCell(const Aabb& cell, std::uint32_t splitAbove, CellProgram& out) {
-        candidates_ = nullptr;
-        prunedInto(cell, out);
-        if (out.records.empty() || out.leaves <= splitAbove) return;
-        const std::vector<std::vector<std::uint32_t>> parent = kept_;
-        candidates_ = &parent;
-        const glm::vec3 size = (cell.max - cell.min) / static_cast<float>(gpu::kCsgSplit);
-        out.split.resize(std::size_t(gpu::kCsgSplit) * gpu::kCsgSplit * gpu::kCsgSplit);
-        for (std::uint32_t i = 0; i < out.split.size(); ++i) {
-            const glm::uvec3 c(i % gpu::kCsgSplit, (i / gpu::kCsgSplit) % gpu::kCsgSplit, i / (gpu::kCsgSplit * gpu::kCsgSplit));
-            const glm::vec3 lo = cell.min + size * glm::vec3(c);
-            // The outer walls are the cell's own, so that the finer cells cover it exactly.
-            const glm::vec3 hi = glm::mix(lo + size, cell.max, glm::vec3(glm::equal(c, glm::uvec3(gpu::kCsgSplit - 1))));
-            prunedInto({lo, hi}, out.split[i]);
+          halve_(halve), thread_(thread), programWords_(programWords),
+          kept_(tree.nodes.size()), need_(tree.nodes.size(), 1), groupSlot_(tree.nodes.size(), 0) {
+        for (std::uint32_t i = 0; i < tree.nodes.size(); ++i) {
+            if (tree.nodes[i].childCount == 0) continue;
+            groupSlot_[i] = static_cast<std::uint32_t>(groups_.size());
+            groups_.push_back(i);
         }
-        candidates_ = nullptr;
-        out.records.clear();
+    }
+
+    // What a prune kept, to prune regions inside its own from: the children each group node kept,
+    // in order (those of groups it did not reach are left over from earlier prunes, never read).
+    struct Kept {
+        std::vector<std::uint32_t> first;    // per group (groupSlot_), its children's first entry; one more at the end
+        std::vector<std::uint32_t> children; // child positions
+    };
+
+    // The cells [first, end) of a grid, each one's outcome into out(c), pruned from `from`, what a
+    // prune over a box holding them kept (null: the whole tree). What a region keeps holds in every
+    // region inside it, so the range halves along every axis, each half of more than one cell
+    // prunes its own box from `from` and passes on what it kept: each cell starts from what a box
+    // about twice its size kept rather than from the whole tree. cellBox(c) must grow with c (a
+    // range's box is its first cell's minimum and its last cell's maximum); a cell whose program
+    // evaluates more than splitAbove primitives is split (pruneCell).
+    template <class CellBox, class Out>
+    void pruneCells(const glm::uvec3& first, const glm::uvec3& end, const CellBox& cellBox, const Out& out, std::uint32_t splitAbove,
+                    const Kept* from) {
+        if (!halve_) { // each cell from `from` alone
+            for (std::uint32_t z = first.z; z < end.z; ++z) {
+                for (std::uint32_t y = first.y; y < end.y; ++y) {
+                    for (std::uint32_t x = first.x; x < end.x; ++x) pruneCell(cellBox({x, y, z}), splitAbove, from, out({x, y, z}));
+                }
+            }
+            return;
+        }
+        const glm::uvec3 mid = first + (end - first + 1u) / 2u;
+        for (std::uint32_t part = 0; part < 8; ++part) {
+            const glm::bvec3 upper((part & 1) != 0, (part & 2) != 0, (part & 4) != 0);
+            const glm::uvec3 lo = glm::mix(first, mid, upper), hi = glm::mix(mid, end, upper);
+            if (glm::any(glm::greaterThanEqual(lo, hi))) continue; // the upper half of an axis of one cell
+            if (glm::all(glm::equal(hi - lo, glm::uvec3(1u)))) {
+                pruneCell(cellBox(lo), splitAbove, from, out(lo));
+                continue;
+            }
+            candidates_ = from;
+            prune(0, {cellBox(lo).min, cellBox(hi - 1u).max});
+            const Kept kept = snapshot();
+            pruneCells(lo, hi, cellBox, out, splitAbove, &kept);
+        }
     }
 
 private:
+    // The cell's outcome, pruned from the children kept over a region holding it (null: the whole
+    // tree); a cell whose program evaluates more than splitAbove primitives is split into
+    // kCsgSplit^3 cells, each pruned from its program (which equals the tree all over it).
+    void pruneCell(const Aabb& cell, std::uint32_t splitAbove, const Kept* from, CellProgram& out) {
+        candidates_ = from;
+        prunedInto(cell, out);
+        if (out.length == 0 || out.leaves <= splitAbove) return;
+        programWords_.resize(out.first); // the finer cells' programs serve instead
+        const Kept parent = snapshot();
+        const glm::vec3 size = (cell.max - cell.min) / static_cast<float>(gpu::kCsgSplit);
+        const glm::uvec3 last(gpu::kCsgSplit - 1);
+        out.split.resize(std::size_t(gpu::kCsgSplit) * gpu::kCsgSplit * gpu::kCsgSplit);
+        const auto subCell = [&](const glm::uvec3& c) {
+            const glm::vec3 lo = cell.min + size * glm::vec3(c);
+            // The outer walls are the cell's own, so that the finer cells cover it exactly.
+            return Aabb{lo, glm::mix(lo + size, cell.max, glm::vec3(glm::equal(c, last)))};
+        };
+        const auto subProgram = [&](const glm::uvec3& c) -> CellProgram& { return out.split[c.x + gpu::kCsgSplit * (c.y + gpu::kCsgSplit * c.z)]; };
+        out.length = 0;
+        pruneCells(glm::uvec3(0), glm::uvec3(gpu::kCsgSplit), subCell, subProgram, std::numeric_limits<std::uint32_t>::max(), &parent);
+    }
+
+    Kept snapshot() const {
+        Kept k;
+        k.first.reserve(groups_.size() + 1);
+        for (std::uint32_t node : groups_) {
+            k.first.push_back(static_cast<std::uint32_t>(k.children.size()));
+            k.children.insert(k.children.end(), kept_[node].begin(), kept_[node].end());
+        }
+        k.first.push_back(static_cast<std::uint32_t>(k.children.size()));
+        return k;
+    }
+
     const CsgTree& tree_;
     std::span<const LeafExtent> leaves_;
     std::span<const std::array<std::uint32_t, 2>> operators_; // per group node: its operator record, unswapped and swapped
@@ -122,25 +189,31 @@ private:
     float slack_; // margin for the device's rounding against the host's
     float emptyAbove_;
     float motionReach_; // a leaf moved this far changes its distance by at most as much
-    const std::vector<std::vector<std::uint32_t>>* candidates_ = nullptr; // per group node: the children to try; null: all
+    bool halve_;                                // pruneCells halves its ranges (false: each cell alone)
+    std::uint32_t thread_;                      // which programWords this pruner writes
+    std::vector<std::uint32_t>& programWords_;  // its cells' program records
+    const Kept* candidates_ = nullptr;             // the children to try; null: all
     std::vector<std::vector<std::uint32_t>> kept_; // per group node: the children left, in order
     std::vector<std::size_t> need_;                // per node: its pruned program's stack
     std::vector<std::size_t> needs_;               // scratch
+    std::vector<std::uint32_t> groups_;            // the group nodes, in order
+    std::vector<std::uint32_t> groupSlot_;         // per node: its place in groups_ (a group's)
 
     void prunedInto(const Aabb& cell, CellProgram& out) {
-        out.records.clear();
+        out.thread = thread_;
+        out.first = static_cast<std::uint32_t>(programWords_.size());
         out.leaves = out.cost = 0;
         const Interval tree = prune(0, cell);
         out.lo = tree.lo;
-        if (!(tree.lo > emptyAbove_)) emit(0, out.records, out.leaves, out.cost);
+        if (!(tree.lo > emptyAbove_)) emit(0, programWords_, out.leaves, out.cost);
+        out.length = static_cast<std::uint32_t>(programWords_.size()) - out.first;
     }
 
     Interval prune(std::uint32_t index, const Aabb& cell) {
         const CsgTreeNode& node = tree_.nodes[index];
         if (node.childCount == 0) {
             need_[index] = 1;
-            const Interval still = leafInterval(leaves_[index], cell);
-            return {still.lo - motionReach_, still.hi + motionReach_};
+            return {leafLower(leaves_[index], cell) - motionReach_, leafUpper(leaves_[index], cell) + motionReach_};
         }
         const CsgOperator op = node.object->csgOperator;
         const float k = node.blend, margin = node.blend + slack_;
@@ -150,11 +223,17 @@ private:
         // smallest lo and hi for a union), moved by the most a smooth fold of that many children
         // moves it (csgUnionLowering; the intersection and subtraction mirror the union).
         Interval hard, acc;
-        const std::vector<std::uint32_t>* candidates = candidates_ ? &(*candidates_)[index] : nullptr;
-        const std::size_t count = candidates ? candidates->size() : node.childCount;
+        const std::uint32_t* candidates = candidates_ ? candidates_->children.data() + candidates_->first[groupSlot_[index]] : nullptr;
+        const std::size_t count = candidates ? candidates_->first[groupSlot_[index] + 1] - candidates_->first[groupSlot_[index]] : node.childCount;
         for (std::size_t j = 0; j < count; ++j) {
-            const std::uint32_t i = candidates ? (*candidates)[j] : static_cast<std::uint32_t>(j);
-            Interval c = prune(node.firstChild + i, cell);
+            const std::uint32_t i = candidates ? candidates[j] : static_cast<std::uint32_t>(j);
+            const std::uint32_t child = node.firstChild + i;
+            // A union's leaf whose lower end alone drops it (below) needs no upper end.
+            if (op == CsgOperator::Union && j > 0 && tree_.nodes[child].childCount == 0 &&
+                leafLower(leaves_[child], cell) - motionReach_ >= acc.hi + margin) {
+                continue;
+            }
+            Interval c = prune(child, cell);
             if (op == CsgOperator::Subtraction && i > 0) c = {-c.hi, -c.lo}; // the fold takes the maximum with -c
             if (j == 0) {
                 kept.push_back(i);
@@ -221,7 +300,8 @@ std::uint32_t floatWord(float value) { return std::bit_cast<std::uint32_t>(value
 // Grids and their cells into the word array (layout in shaders/gpu_types.h), equal programs once.
 class GridWriter {
 public:
-    explicit GridWriter(std::vector<std::uint32_t>& words) : words_(words) {}
+    GridWriter(std::vector<std::uint32_t>& words, std::span<const std::vector<std::uint32_t>> programWords)
+        : words_(words), programWords_(programWords) {}
     CsgPruningStats stats;
 
     // Returns the grid's first word.
@@ -241,15 +321,18 @@ public:
                 const glm::vec3 lo = origin + cellSize * glm::vec3(c);
                 entry = {write(lo, cellSize / static_cast<float>(gpu::kCsgSplit), glm::uvec3(gpu::kCsgSplit), p.split), gpu::kCsgSplitCell, 0u, 0u};
                 ++stats.splitCells;
-            } else if (p.records.empty()) { // an empty cell: its distance bound where the program would start
+            } else if (p.length == 0) { // an empty cell: its distance bound where the program would start
                 entry = {floatWord(p.lo), 0u, 0u, 0u};
                 ++stats.cells;
                 ++stats.emptyCells;
             } else {
-                const std::string key(reinterpret_cast<const char*>(p.records.data()), p.records.size() * sizeof(std::uint32_t));
-                auto [it, added] = shared_.try_emplace(key, static_cast<std::uint32_t>(words_.size()));
-                if (added) words_.insert(words_.end(), p.records.begin(), p.records.end());
-                entry = {it->second, static_cast<std::uint32_t>(p.records.size()), p.leaves, p.cost};
+                // Appended, then taken back where an equal program is already there.
+                const ProgramAt at{static_cast<std::uint32_t>(words_.size()), p.length};
+                const std::vector<std::uint32_t>& from = programWords_[p.thread];
+                words_.insert(words_.end(), from.begin() + p.first, from.begin() + p.first + p.length);
+                const auto [it, added] = shared_.insert(at);
+                if (!added) words_.resize(at.first);
+                entry = {it->first, at.length, p.leaves, p.cost};
                 ++stats.cells;
                 stats.programs = static_cast<std::uint32_t>(shared_.size());
                 const double withPrograms = stats.cells - stats.emptyCells;
@@ -263,8 +346,25 @@ public:
     }
 
 private:
+    // A program written in words_, compared and hashed by its words.
+    struct ProgramAt {
+        std::uint32_t first, length;
+    };
+    struct ProgramHash {
+        const std::vector<std::uint32_t>* words;
+        std::size_t operator()(const ProgramAt& p) const {
+            return std::hash<std::string_view>{}(std::string_view(reinterpret_cast<const char*>(words->data() + p.first), p.length * sizeof(std::uint32_t)));
+        }
+    };
+    struct ProgramEqual {
+        const std::vector<std::uint32_t>* words;
+        bool operator()(const ProgramAt& a, const ProgramAt& b) const {
+            return a.length == b.length && std::equal(words->begin() + a.first, words->begin() + a.first + a.length, words->begin() + b.first);
+        }
+    };
     std::vector<std::uint32_t>& words_;
-    std::unordered_map<std::string, std::uint32_t> shared_; // a program's records as bytes -> its first word
+    std::span<const std::vector<std::uint32_t>> programWords_; // per pruning thread: its cells' records
+    std::unordered_set<ProgramAt, ProgramHash, ProgramEqual> shared_{0, ProgramHash{&words_}, ProgramEqual{&words_}}; // the programs written
 };
 
 } // namespace
@@ -309,28 +409,34 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
     }
     const float slack = 1e-4f * glm::length(extent);
 
-    // Every cell's program, the z slices shared among the threads.
+    // Every cell's program, pruned in blocks of buildBlock^3 cells (Pruner::pruneCells), the blocks
+    // shared among the threads.
+    const auto cellBox = [&](const glm::uvec3& c) {
+        const glm::vec3 lo = region.min + cellSize * glm::vec3(c);
+        return Aabb{lo, lo + cellSize};
+    };
     std::vector<CellProgram> programs(cellCount);
-    const unsigned threadCount = std::clamp(std::thread::hardware_concurrency(), 1u, std::min(dims.z, 16u));
+    const auto cellProgram = [&](const glm::uvec3& c) -> CellProgram& { return programs[c.x + dims.x * (c.y + dims.y * c.z)]; };
+    const std::uint32_t block = std::max(options.buildBlock, 1u);
+    const glm::uvec3 blocks = (dims + block - 1u) / block;
+    const std::uint32_t blockCount = blocks.x * blocks.y * blocks.z;
+    const unsigned threadCount = std::clamp(std::thread::hardware_concurrency(), 1u, std::min(blockCount, 16u));
+    std::vector<std::vector<std::uint32_t>> programWords(threadCount);
     {
         std::vector<std::jthread> threads;
         for (unsigned t = 0; t < threadCount; ++t) {
             threads.emplace_back([&, t] {
-                Pruner pruner(tree, leaves, operators, nodes, slack, options.emptyAbove, options.motionReach);
-                for (std::uint32_t z = t; z < dims.z; z += threadCount) {
-                    for (std::uint32_t y = 0; y < dims.y; ++y) {
-                        for (std::uint32_t x = 0; x < dims.x; ++x) {
-                            const glm::vec3 lo = region.min + cellSize * glm::vec3(x, y, z);
-                            pruner.pruneCell({lo, lo + cellSize}, options.splitAbove, programs[x + dims.x * (y + dims.y * z)]);
-                        }
-                    }
+                Pruner pruner(tree, leaves, operators, nodes, slack, options.emptyAbove, options.motionReach, block > 1, t, programWords[t]);
+                for (std::uint32_t b = t; b < blockCount; b += threadCount) {
+                    const glm::uvec3 first = block * glm::uvec3(b % blocks.x, (b / blocks.x) % blocks.y, b / (blocks.x * blocks.y));
+                    pruner.pruneCells(first, glm::min(first + block, dims), cellBox, cellProgram, options.splitAbove, nullptr);
                 }
             });
         }
     }
 
     const std::uint32_t base = static_cast<std::uint32_t>(words.size());
-    GridWriter writer(words);
+    GridWriter writer(words, programWords);
     writer.write(region.min, cellSize, dims, programs, margin);
     if (stats) {
         *stats = writer.stats;

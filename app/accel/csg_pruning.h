@@ -42,6 +42,12 @@ struct CsgPruningOptions {
     // every leaf's interval is widened by this, so each cell's program stays the tree's there for
     // any leaves moved that far, and a moving scene rewrites its leaves without pruning again.
     float motionReach = 0.0f;
+    // Cells per side of the blocks the build shares among its threads. Each block halves down to
+    // its cells, each half pruned over its box from what the half holding it kept, so that a cell
+    // (and a split cell's finer cells likewise) prunes from what a box about twice its size kept,
+    // not from the whole tree: what a region keeps holds in every region inside it. 1: every cell
+    // from the whole tree, and the same programs, in more time (tests compare the two).
+    std::uint32_t buildBlock = 8;
 };
 
 struct CsgPruningStats {

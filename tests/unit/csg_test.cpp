@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -417,6 +418,36 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
         EXPECT_LE(stats.maxLeaves, whole.leaves);
         EXPECT_GT(stats.splitCells, 0u);
         EXPECT_EQ(stats.words, words.size());
+    }
+}
+
+// The build prunes each cell from what a box about twice its size kept, not from the whole tree
+// (CsgPruningOptions::buildBlock): the same words and records, on LipschitzPruning's scenes, the
+// hand-written groups and random trees, still and moving, coarse and fine.
+TEST(CsgPruningGrid, BuildingInBlocksGivesEveryCellItsOwnProgram) {
+    for (const auto& [name, scene] : pruningTestScenes({"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}, 5, 6)) {
+        for (const SceneObject& object : scene.objects) {
+            if (!object.isGroup()) continue;
+            for (const auto& [cells, reach] : {std::pair{512u, 0.0f}, std::pair{32768u, 0.0f}, std::pair{4096u, 0.02f}}) {
+                SCOPED_TRACE(name + ", " + std::to_string(cells) + " cells, reach " + std::to_string(reach));
+                std::vector<gpu::GpuCsgNode> nodes;
+                CsgTree tree;
+                const CsgProgramRange whole = appendCsgProgram(object, nodes, &tree);
+                if (tree.nodes[0].childCount == 0) continue;
+                const auto build = [&](std::uint32_t block) {
+                    std::vector<gpu::GpuCsgNode> records = nodes;
+                    std::vector<std::uint32_t> words;
+                    const CsgPruningOptions options{.targetCells = cells, .motionReach = reach, .buildBlock = block};
+                    appendCsgPruningGrid(tree, whole, csgPruningRegion(object, reach), csgPruningMargin(object), options, records, words);
+                    return std::pair{records, words};
+                };
+                const auto [blockRecords, blockWords] = build(8);
+                const auto [cellRecords, cellWords] = build(1);
+                EXPECT_EQ(blockWords, cellWords);
+                ASSERT_EQ(blockRecords.size(), cellRecords.size());
+                EXPECT_EQ(std::memcmp(blockRecords.data(), cellRecords.data(), blockRecords.size() * sizeof(gpu::GpuCsgNode)), 0);
+            }
+        }
     }
 }
 
