@@ -2,12 +2,16 @@
 # Re-records the counters that bench.pinned_* tests hold every change to, at 200x200:
 #   tests/pinned/paper_counters.json  the paper suite (its default configurations, fragment path);
 #   tests/pinned/tiled_counters.json  the scaling suite's walls of 16 to 10^5 objects on the tiled
-#                                     path with both BVH kinds (the list pass's walk and the rays).
+#                                     path with both BVH kinds (the list pass's walk and the rays);
+#   tests/pinned/csg_counters.json    the csg suite's LipschitzPruning scenes with the default
+#                                     pruning grid (the grid's cells and programs decide the work).
 # Run it through `cmake --build BUILD --target update-pinned-counters` (or directly:
-# tools/update-pinned-counters.sh BUILD), read the diff, and commit it with a message that says
-# why the work changed.
+# tools/update-pinned-counters.sh BUILD [paper|tiled|csg ...], only those named if any), read the
+# diff, and commit it with a message that says why the work changed.
 set -euo pipefail
-build=${1:?usage: tools/update-pinned-counters.sh BUILD_DIR}
+build=${1:?usage: tools/update-pinned-counters.sh BUILD_DIR [paper|tiled|csg ...]}
+shift
+wanted=("$@")
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -18,6 +22,9 @@ trap 'rm -rf "$out"' EXIT
 pin() {
     local pinned=$1
     shift
+    local name
+    name=$(basename "$pinned" _counters.json)
+    if ((${#wanted[@]})) && [[ " ${wanted[*]} " != *" $name "* ]]; then return; fi
     rm -rf "$out/run"
     "$build/hart" bench "$@" --out "$out/run" --validation --no-plots
     python3 - "$out/run/results.json" "$pinned" "$@" <<'PY'
@@ -42,3 +49,4 @@ frame=(--width 200 --height 200 --frames 1 --warmup 0)
 pin "$root/tests/pinned/paper_counters.json" --suite paper "${frame[@]}"
 # The walls up to 10^5 objects: the 10^6 and 2 * 10^6 ones would take minutes of a test run.
 pin "$root/tests/pinned/tiled_counters.json" --suite scaling --configs "bvh=box,sphere traversal=ray path=tiled" --max-objects 100000 "${frame[@]}"
+pin "$root/tests/pinned/csg_counters.json" --suite csg --configs "csg_pruning=grid" "${frame[@]}"

@@ -441,6 +441,7 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
     if (stats) {
         *stats = writer.stats;
         stats->fullLeaves = whole.leaves;
+        stats->targetCells = options.targetCells;
         stats->words = static_cast<std::uint32_t>(std::min<std::size_t>(words.size() - base, std::numeric_limits<std::uint32_t>::max()));
     }
     if (words.size() > std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("the CSG pruning grids need more than 2^32 words");

@@ -20,17 +20,15 @@
 
 #include "accel/csg_program.h"
 #include "scene/primitive_extent.h"
+#include "scene/scene.h"
 #include "shaders/gpu_types.h"
 
 namespace hart {
 
 struct CsgPruningOptions {
-    // Cells of the grid, about, before splitting (the box's longest side gets the most). Measured on
-    // LipschitzPruning's scenes with lavapipe (docs/results.md): 4 096 split where needed traced
-    // as fast as 32 768 and pruned in a sixth of the time; since the cell programs' steps got
-    // cheaper, 32 768 traces in 0.79-0.91 of the time for 3.5-4x the build, so 4 096 stays
-    // while the first frame's latency matters as much (the demo prunes again at every reload).
-    std::uint32_t targetCells = 4096;
+    // Cells of the grid, about, before splitting (the box's longest side gets the most; the scene's
+    // csgGridCells, kCsgGridCellsDefault unless --csg-cells says otherwise).
+    std::uint32_t targetCells = kCsgGridCellsDefault;
     // A cell whose distance is certainly above this everywhere (in the group's units) holds no
     // surface a march can stop at: it gets no program but that lower bound, and a step there goes
     // at least that far past the cell's wall (csg_eval.glsl). Twice the hit epsilon, say.
@@ -59,6 +57,7 @@ struct CsgPruningStats {
     double meanLeaves = 0.0;           // primitive evaluations per evaluation, over the cells that have a program
     std::uint32_t maxLeaves = 0;
     std::uint32_t fullLeaves = 0;      // the whole program's
+    std::uint32_t targetCells = 0;     // the cells asked for (CsgPruningOptions)
 };
 
 // Appends the pruning grid of the group whose tree and program range are given to `words` (the

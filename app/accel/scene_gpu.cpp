@@ -46,6 +46,7 @@ void addPruningStats(CsgPruningStats& total, const CsgPruningStats& grid) {
     total.words += grid.words;
     total.maxLeaves = std::max(total.maxLeaves, grid.maxLeaves);
     total.fullLeaves = std::max(total.fullLeaves, grid.fullLeaves);
+    total.targetCells = std::max(total.targetCells, grid.targetCells);
 }
 
 } // namespace
@@ -76,7 +77,8 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
         if (pruning == CsgPruning::Grid) {
             const auto start = std::chrono::steady_clock::now();
             CsgPruningStats stats;
-            const CsgPruningOptions options{.emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
+            const CsgPruningOptions options{
+                .targetCells = scene.csgGridCells, .emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
             const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object, motionReach), csgPruningMargin(object), options,
                                                             out.csgNodes, out.csgCells, &stats);
             out.csgPruningMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

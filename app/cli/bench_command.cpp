@@ -230,6 +230,7 @@ void addBenchCommand(CLI::App& app, BenchCommandOptions& o) {
     bench->add_option("--width", o.width, "Image width for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     bench->add_option("--height", o.height, "Image height for every case (default: the suite's or scene's)")->check(CLI::Range(1u, unsigned{kMaxImageSide}));
     addMotionFlag(*bench, o.motion);
+    addCsgCellsFlag(*bench, o.csgCells);
     bench->add_option("--out", o.out, "Output folder (results.json, results.csv, report.md, images/, heatmaps/, plots/); "
                                       "one with files in it only with --force")
         ->check(nonEmptyFlag("a folder name"))->capture_default_str();
@@ -268,7 +269,10 @@ BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resum
     const auto make = [&] {
         BenchPlan plan = makeBenchPlan({.suite = settings.suite, .sceneFiles = settings.scenes, .axes = parseConfigAxes(settings.configs),
                                         .width = settings.width, .height = settings.height, .maxObjects = settings.maxObjects});
-        for (Scene& scene : plan.scenes) setSceneMotion(scene, settings.motion, "scene " + scene.name);
+        for (Scene& scene : plan.scenes) {
+            setSceneMotion(scene, settings.motion, "scene " + scene.name);
+            setCsgGridCells(scene, settings.csgCells, "scene " + scene.name);
+        }
         return plan;
     };
     if (resume.empty()) return make();

@@ -28,6 +28,7 @@ struct BenchCommandOptions {
     unsigned height = 0;
     unsigned maxObjects = 0; // only scenes of at most this many objects; 0: every scene
     double motion = 0.0;     // --motion: every scene's CSG leaves move this far (SceneMotion); 0: still
+    unsigned csgCells = 0;   // --csg-cells: every scene's pruning grids; 0: kCsgGridCellsDefault
     std::string out = "bench-out";
     std::string device;
     bool validation = false;

@@ -94,7 +94,7 @@ nlohmann::json benchSettingsJson(const BenchCommandOptions& o) {
     for (const std::string& file : o.scenes) scenes.push_back(std::filesystem::absolute(file).lexically_normal().string());
     return {{"suite", o.suite}, {"scenes", scenes}, {"configs", o.configs}, {"seconds", o.seconds}, {"min_frames", o.minFrames},
             {"frames", o.frames},
-            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"max_objects", o.maxObjects}, {"motion", o.motion}, {"device", o.device},
+            {"warmup", o.warmup}, {"width", o.width}, {"height", o.height}, {"max_objects", o.maxObjects}, {"motion", o.motion}, {"csg_cells", o.csgCells}, {"device", o.device},
             {"validation", o.validation}};
 }
 
@@ -131,6 +131,8 @@ nlohmann::json readInterruptedRun(const BenchCommandOptions& o, BenchCommandOpti
     settings.maxObjects = read.has("max_objects") ? read.count("max_objects", static_cast<unsigned>(kMaxSceneObjects)) : 0;
     // A run of a hart from before --motion stood still.
     settings.motion = read.has("motion") ? read.number("motion", 0.0, kMaxFlagFloat) : 0.0;
+    // 0: the flag left out, the default grid (a run of a hart from before --csg-cells too).
+    settings.csgCells = read.has("csg_cells") ? read.count("csg_cells", kCsgGridCellsMax) : 0;
     settings.device = read.text("device");
     settings.validation = read.flag("validation") || o.validation;
     settings.out = dir.string();

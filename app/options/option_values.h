@@ -114,6 +114,13 @@ struct OptionTable<CsgPruning> {
     }};
 };
 
+// Cells of a CSG group's pruning grid, about, before splitting (--csg-cells; accel/csg_pruning.h):
+// the default, measured on LipschitzPruning's scenes (docs/results.md, "Finer pruning cells"),
+// and the most the flag takes (128^3: the grid's build grows with its cells, about a second for
+// the default's on 2 cores).
+inline constexpr std::uint32_t kCsgGridCellsDefault = 32'768;
+inline constexpr std::uint32_t kCsgGridCellsMax = 2'097'152;
+
 // The trace shader's colour (--shading); the shaders' kShading.
 enum class Shading : std::uint32_t { Paper = gpu::kShadingPaper, Lit = gpu::kShadingLit, Steps = gpu::kShadingSteps };
 

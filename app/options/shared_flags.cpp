@@ -39,6 +39,7 @@ void addAccelerationFlags(CLI::App& app, AccelerationFlags& f) {
     app.add_option("--bvh-leaf-size", f.bvhLeafSize, "Most objects per BVH leaf (default: binned 4, paper 1)")->check(CLI::Range(1u, 64u));
     app.add_option("--csg-pruning", f.csgPruning, offeredHelp<CsgPruning>())
         ->check(oneOfFlag(offeredNames<CsgPruning>()))->capture_default_str();
+    addCsgCellsFlag(app, f.csgCells);
     app.add_option("--path", f.path,
                    "Trace pipeline: auto (tiled for --bvh-traversal ray with 4 or more objects; else fragment), " +
                        offeredHelp<TracePath>())
@@ -54,6 +55,12 @@ AccelerationOptions parseAccelerationFlags(const AccelerationFlags& flags) {
     a.bvhBuild = flags.bvhBuild.empty() ? BvhBuildMethod::BinnedSah : parseOption<BvhBuildMethod>(flags.bvhBuild, "--bvh-build");
     a.bvhLeafSize = flags.bvhLeafSize;
     a.csgPruning = parseOption<CsgPruning>(flags.csgPruning, "--csg-pruning");
+    if (flags.csgCells) {
+        if (a.csgPruning == CsgPruning::None) {
+            throw UsageError("--csg-cells " + std::to_string(flags.csgCells) + ": sizes the pruning grids, and there are none (--csg-pruning none)");
+        }
+        a.csgGridCells = flags.csgCells;
+    }
     // A build flag without a BVH would be accepted and do nothing.
     if (a.bvh == BvhKind::None && !flags.bvhBuild.empty()) {
         throw UsageError("--bvh-build " + flags.bvhBuild + ": builds a BVH, and there is none (--bvh none" +
@@ -80,6 +87,13 @@ std::string accelerationChoice(const AccelerationFlags& flags) {
 
 void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help) {
     app.add_option("--camera", camera, help)->check(nonEmptyFlag("a camera name"));
+}
+
+void addCsgCellsFlag(CLI::App& app, unsigned& cells) {
+    app.add_option("--csg-cells", cells,
+                   "Cells of each CSG group's pruning grid, about, before the busiest are split 4x4x4: more cells, fewer primitives "
+                   "per step and a longer build (default " + std::to_string(kCsgGridCellsDefault) + ")")
+        ->check(CLI::Range(1u, kCsgGridCellsMax));
 }
 
 void addMotionFlag(CLI::App& app, double& amplitude) {

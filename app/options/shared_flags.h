@@ -24,6 +24,7 @@ struct AccelerationFlags {
     unsigned bvhLeafSize = 0;         // --bvh-leaf-size; 0: the build method's default
     std::string path = "auto";        // --path: a TracePath or auto (render/trace_pipeline.h chooses)
     std::string csgPruning = "grid";  // --csg-pruning: a CsgPruning
+    unsigned csgCells = 0;            // --csg-cells; 0: kCsgGridCellsDefault
 };
 
 void addAccelerationFlags(CLI::App& app, AccelerationFlags& flags);
@@ -38,6 +39,10 @@ std::string accelerationChoice(const AccelerationFlags& flags);
 
 // --camera NAME (empty refused: it would silently mean the first camera); `help` says what it does.
 void addCameraFlag(CLI::App& app, std::string& camera, const std::string& help);
+
+// --csg-cells N (1 to kCsgGridCellsMax): the cells of each CSG group's pruning grid, about; 0,
+// left out, the default.
+void addCsgCellsFlag(CLI::App& app, unsigned& cells);
 
 // --motion A: the scene's CSG leaves move, each up to A world units from where the file puts
 // them (SceneMotion); 0, the default, keeps it still.

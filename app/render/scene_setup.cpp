@@ -13,6 +13,14 @@ void setSceneMotion(Scene& scene, double amplitude, const std::string& sceneFile
     scene.motion.amplitude = static_cast<float>(amplitude);
 }
 
+void setCsgGridCells(Scene& scene, unsigned cells, const std::string& sceneFile) {
+    if (cells == 0) return;
+    if (!scene.hasGroups()) {
+        throw UsageError("--csg-cells " + std::to_string(cells) + ": sizes the pruning grids of CSG groups, and " + sceneFile + " has none");
+    }
+    scene.csgGridCells = cells;
+}
+
 PreparedScene prepareScene(const Scene& source, const AccelerationOptions& options, const GpuContext& gpu, const CalibrationView& view) {
     PreparedScene prepared;
     prepared.scene = source;
@@ -23,6 +31,7 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
     if (options.boundThreshold) scene.march.boundThreshold = *options.boundThreshold;
     if (options.relaxation) scene.march.relaxation = *options.relaxation;
     prepared.csgPruning = options.csgPruning;
+    if (options.csgGridCells) scene.csgGridCells = *options.csgGridCells;
 
     const bool culled = options.traversal == Traversal::Ray;
     const std::uint32_t leafSize = options.bvhLeafSize ? options.bvhLeafSize : BvhBuildOptions{}.maxLeafSize;

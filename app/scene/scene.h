@@ -91,6 +91,7 @@ struct Scene {
     std::vector<Camera> cameras;            // at least one
     std::vector<SceneObject> objects;       // at least one
     SceneMotion motion;                     // set by --motion, not by the file
+    std::uint32_t csgGridCells = kCsgGridCellsDefault; // each group's pruning grid; set by --csg-cells, not by the file
 
     const Camera* findCamera(const std::string& cameraName) const;
     // The index of the camera a --camera flag names (0, the first, for ""); a name this scene

@@ -269,7 +269,8 @@ hart_add_bench_test(resume.relative_scene.from_elsewhere FIXTURE bench_relative_
 # Pinned counters (tests/pinned/, tools/update-pinned-counters.sh): hit counts within a few pixels
 # and evaluations per pixel within 0.1% of the file's, the same cases on both sides, run with the
 # arguments the file was recorded with. bench.pinned_paper_counters: the paper's scenes;
-# bench.pinned_tiled_counters: the scaling walls on the tiled path (its list pass and rays).
+# bench.pinned_tiled_counters: the scaling walls on the tiled path (its list pass and rays);
+# bench.pinned_csg_counters: LipschitzPruning's scenes with the default pruning grid.
 function(hart_add_pinned_counters_test name file)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
   if(NOT EXISTS ${file})
@@ -292,6 +293,7 @@ function(hart_add_pinned_counters_test name file)
 endfunction()
 hart_add_pinned_counters_test(paper ${HART_PINNED_COUNTERS})
 hart_add_pinned_counters_test(tiled ${CMAKE_CURRENT_SOURCE_DIR}/pinned/tiled_counters.json)
+hart_add_pinned_counters_test(csg ${CMAKE_CURRENT_SOURCE_DIR}/pinned/csg_counters.json)
 # The two longest tests of the suite (300 s and 180 s on a cold cache): a COST makes a fresh
 # clone's ctest, which has no timings of its own yet, start them first instead of last.
 if(TEST bench.pinned_paper_counters)
@@ -304,7 +306,7 @@ endif()
 add_custom_target(update-pinned-counters
   COMMAND ${CMAKE_SOURCE_DIR}/tools/update-pinned-counters.sh ${CMAKE_BINARY_DIR}
   DEPENDS hart
-  COMMENT "Re-recording tests/pinned/paper_counters.json (commit it with a message saying why the work changed)"
+  COMMENT "Re-recording tests/pinned/*_counters.json (commit them with a message saying why the work changed)"
   VERBATIM USES_TERMINAL)
 
 # Faults lose nothing: SIGINT stops a run after the frame in progress, keeping its finished cases,

@@ -203,6 +203,18 @@ hart_add_usage_test(bench_motion_without_groups hart hart
   "--motion: moves the primitives inside CSG groups, and scene minimal has none (its objects stay where they are)"
   ABSENT ${CMAKE_CURRENT_BINARY_DIR}/cli_out/bench_motion_without_groups)
 
+# --csg-cells sizes the CSG pruning grids: refused out of range and where there is no grid to size.
+hart_add_usage_test(csg_cells_zero hart hart "render|${csg_scene}|--csg-cells|0" "--csg-cells: Value 0 not in range 1 to 2097152")
+hart_add_usage_test(csg_cells_too_many hart hart "render|${csg_scene}|--csg-cells|2097153" "--csg-cells: Value 2097153 not in range 1 to 2097152")
+hart_add_usage_test(csg_cells_without_grid hart hart "render|${csg_scene}|--csg-cells|512|--csg-pruning|none"
+  "--csg-cells 512: sizes the pruning grids, and there are none (--csg-pruning none)")
+hart_add_usage_test(csg_cells_without_groups hart hart "render|${good_scene}|--csg-cells|512"
+  "--csg-cells 512: sizes the pruning grids of CSG groups, and ${good_scene} has none")
+hart_add_usage_test(bench_csg_cells_without_groups hart hart
+  "bench|--scenes|${good_scene}|--csg-cells|512|--frames|1|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_out/bench_csg_cells_without_groups"
+  "--csg-cells 512: sizes the pruning grids of CSG groups, and scene minimal has none"
+  ABSENT ${CMAKE_CURRENT_BINARY_DIR}/cli_out/bench_csg_cells_without_groups)
+
 # Help shows each fixed default and, for --configs, its keys and values.
 add_test(NAME cli.help.render_shows_defaults COMMAND hart render --help)
 set_tests_properties(cli.help.render_shows_defaults PROPERTIES

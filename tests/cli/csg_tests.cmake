@@ -2,7 +2,7 @@
 # scaled, every operator) and LipschitzPruning's three scenes as import-lp converts them
 # (tests/scenes/lp/). Each is rendered brute force (every leaf of the whole tree at every step,
 # no early out, no pruning grid) and compared with its golden in tests/golden/csg/; every
-# acceleration (each with the default pruning grid) is
+# acceleration (each with the default pruning grid, and the default one with a coarse grid) is
 # compared with the same golden by hart-imgdiff's default metric, its hit count within
 # HART_MAX_HIT_DELTA pixels of brute force's. All in lit shading (golden_tests.cmake says why).
 set(HART_CSG_CASES
@@ -20,7 +20,8 @@ set(HART_CSG_CONFIGS
   "ray_compute" "--accel|paper|--bvh-traversal|ray|--path|compute"
   "ray_tiled" "--accel|paper|--bvh-traversal|ray|--path|tiled"
   "bvh_box" "--bvh|box|--bvh-traversal|pruned"
-  "bvh_box_ray_tiled" "--bvh|box|--bvh-traversal|ray|--path|tiled")
+  "bvh_box_ray_tiled" "--bvh|box|--bvh-traversal|ray|--path|tiled"
+  "coarse_grid" "--csg-cells|512")
 set(HART_CSG_GOLDEN_SIZE 200)
 
 while(HART_CSG_CASES)

@@ -398,7 +398,8 @@ TEST(LeafMotion, EachLeafSwingsItsOwnWayWithinItsReach) {
 }
 
 // The grid prunes: on LipschitzPruning's scenes its programs evaluate a small part of the tree,
-// most cells are empty, and no program needs more than the tree.
+// a fifth of the cells or more are empty (most of the rest are split cells' finer cells, near the
+// surface), and no program needs more than the tree.
 TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
     for (const char* file : {"lp/trees.json", "lp/molecule.json"}) {
         SCOPED_TRACE(file);
@@ -413,7 +414,8 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
         const std::uint32_t base = appendCsgPruningGrid(tree, whole, csgPruningRegion(object), csgPruningMargin(object), {}, nodes, words, &stats);
         EXPECT_EQ(base, 0u);
         EXPECT_EQ(stats.fullLeaves, whole.leaves);
-        EXPECT_GT(stats.emptyCells, stats.cells / 4);
+        EXPECT_GT(stats.emptyCells, stats.cells / 5);
+        EXPECT_EQ(stats.targetCells, kCsgGridCellsDefault);
         EXPECT_LT(stats.meanLeaves, 0.2 * whole.leaves);
         EXPECT_LE(stats.maxLeaves, whole.leaves);
         EXPECT_GT(stats.splitCells, 0u);
@@ -428,7 +430,7 @@ TEST(CsgPruningGrid, BuildingInBlocksGivesEveryCellItsOwnProgram) {
     for (const auto& [name, scene] : pruningTestScenes({"good/csg.json", "lp/test.json", "lp/trees.json", "lp/molecule.json"}, 5, 6)) {
         for (const SceneObject& object : scene.objects) {
             if (!object.isGroup()) continue;
-            for (const auto& [cells, reach] : {std::pair{512u, 0.0f}, std::pair{32768u, 0.0f}, std::pair{4096u, 0.02f}}) {
+            for (const auto& [cells, reach] : {std::pair{512u, 0.0f}, std::pair{kCsgGridCellsDefault, 0.0f}, std::pair{4096u, 0.02f}}) {
                 SCOPED_TRACE(name + ", " + std::to_string(cells) + " cells, reach " + std::to_string(reach));
                 std::vector<gpu::GpuCsgNode> nodes;
                 CsgTree tree;
