@@ -30,8 +30,9 @@ struct CsgProgram {
 // bound of any of its points, so none lies within that bound plus the way to the cell's wall.
 CsgProgram csgProgramAt(vec4 a, vec3 q, uvec2 whole) {
     CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0);
-    if (a.z <= 0.0) return program;
-    uint base = uint(a.z) - 1u;
+    uint grid = floatBitsToUint(a.z); // its first word plus one, as bits (app/accel/scene_gpu.cpp)
+    if (grid == 0u) return program;
+    uint base = grid - 1u;
     vec3 origin, perUnit, cell;
     uint entry;
     for (uint level = 0u; level < 2u; ++level) {

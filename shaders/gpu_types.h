@@ -36,7 +36,7 @@ HART_CONST(uint, kPrimBevelBox, 13u);
 HART_CONST(uint, kPrimCount, 14u);
 // Not a primitive: a CSG group (GpuObject.info.x), whose distance is its post-order program of
 // GpuCsgNode records, params0.x = the first record, params0.y = how many, params0.z = its pruning
-// grid's first word plus one, or 0 (csg_eval.glsl).
+// grid's first word plus one as the float's bits, or 0 (csg_eval.glsl).
 HART_CONST(uint, kPrimCsg, 15u);
 
 // Not a type: a bit of kPrimitiveTypes (sdf_primitives.glsl) beside the types', set where a CSG
@@ -103,7 +103,7 @@ HART_CONST(uint, kTileListGroupHeight, 4u);
 HART_CONST(uint, kBindingCsgNodes, 7u);  // every CSG group's program (GpuCsgNode), one array
 HART_CONST(uint, kBindingCsgCells, 8u);  // every CSG group's pruning grid, one array of words
 // A group's pruning grid (app/accel/csg_pruning.h) in the kBindingCsgCells words, from its first
-// (GpuObject.params0.z holds it plus one, as a float; 0: the group has none): the grid's origin
+// (GpuObject.params0.z holds it plus one, as the float's bits; 0: the group has none): the grid's origin
 // and its cells per unit along x, y, z as float bits, its cells along x, y, z, the margin by which
 // it exceeds the group's box on every side (float bits; 0 in a split cell's grid), then
 // kCsgCellWords per cell, x fastest: the first word of the cell's program (in post-order, as a

@@ -26,8 +26,8 @@
 namespace hart {
 
 struct CsgPruningOptions {
-    // Cells of the grid, about, before splitting (the box's longest side gets the most; the scene's
-    // csgGridCells, kCsgGridCellsDefault unless --csg-cells says otherwise).
+    // Cells of the grid, about, before splitting (the box's longest side gets the most; packObject
+    // gives the scene's csgGridCells, or kCsgGridCellsDefault).
     std::uint32_t targetCells = kCsgGridCellsDefault;
     // A cell whose distance is certainly above this everywhere (in the group's units) holds no
     // surface a march can stop at: it gets no program but that lower bound, and a step there goes

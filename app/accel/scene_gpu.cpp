@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -73,20 +75,22 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
                                             .rows = {node.toLeaf0, node.toLeaf1, node.toLeaf2}});
             }
         }
-        float grid = 0.0f; // its first word plus one; 0: none
+        std::uint32_t grid = 0; // its first word plus one; 0: none
         if (pruning == CsgPruning::Grid) {
             const auto start = std::chrono::steady_clock::now();
             CsgPruningStats stats;
             const CsgPruningOptions options{
-                .targetCells = scene.csgGridCells, .emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
+                .targetCells = scene.csgGridCells ? scene.csgGridCells : kCsgGridCellsDefault, .emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
             const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object, motionReach), csgPruningMargin(object), options,
                                                             out.csgNodes, out.csgCells, &stats);
             out.csgPruningMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             addPruningStats(out.csgPruning, stats);
-            grid = static_cast<float>(base + 1u);
+            if (base >= std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("the CSG pruning grids need more than 2^32 words");
+            grid = base + 1u;
         }
-        // Record and word indices as floats: exact below 2^24, which packObjects checks.
-        g.params0 = glm::vec4(static_cast<float>(program.first), static_cast<float>(program.count), grid, 0.0f);
+        // Record indices as floats, exact below 2^24, which packObjects checks; the grid's word as
+        // the float's bits (csg_eval.glsl reads them back with floatBitsToUint, no arithmetic).
+        g.params0 = glm::vec4(static_cast<float>(program.first), static_cast<float>(program.count), std::bit_cast<float>(grid), 0.0f);
         evaluationCost = program.cost;
         evaluations = program.leaves;
     } else {
@@ -127,9 +131,9 @@ PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds,
         if (!isTranslationOnly(node)) out.primitiveTypes |= 1u << gpu::kCsgFramedLeaves;
     }
     constexpr std::size_t kExactFloatIndices = std::size_t(1) << 24;
-    if (out.csgNodes.size() >= kExactFloatIndices || out.csgCells.size() >= kExactFloatIndices) {
-        throw std::runtime_error("the scene's CSG groups need " + std::to_string(out.csgNodes.size()) + " program records and " +
-                                 std::to_string(out.csgCells.size()) + " pruning words; at most 2^24 - 1 of each are addressed");
+    if (out.csgNodes.size() >= kExactFloatIndices) {
+        throw std::runtime_error("the scene's CSG groups need " + std::to_string(out.csgNodes.size()) +
+                                 " program records; at most 2^24 - 1 are addressed");
     }
     return out;
 }

@@ -39,7 +39,7 @@ struct AccelerationOptions {
     // one leaf adds a node test to every ray and culls nothing culling without one does not.
     bool bvhByPreset = false;
     CsgPruning csgPruning = CsgPruning::Grid;
-    std::optional<std::uint32_t> csgGridCells; // overrides the scene's (kCsgGridCellsDefault): --csg-cells
+    std::optional<std::uint32_t> csgGridCells; // overrides the scene's (Scene::csgGridCells): --csg-cells
 };
 
 } // namespace hart

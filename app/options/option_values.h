@@ -120,6 +120,8 @@ struct OptionTable<CsgPruning> {
 // the default's on 2 cores).
 inline constexpr std::uint32_t kCsgGridCellsDefault = 32'768;
 inline constexpr std::uint32_t kCsgGridCellsMax = 2'097'152;
+// The fewest the default comes down to where the device cannot bind a scene's grids.
+inline constexpr std::uint32_t kCsgGridCellsFewest = 512;
 
 // The trace shader's colour (--shading); the shaders' kShading.
 enum class Shading : std::uint32_t { Paper = gpu::kShadingPaper, Lit = gpu::kShadingLit, Steps = gpu::kShadingSteps };

@@ -1,6 +1,8 @@
 #include "render/scene_buffers.h"
 
+#include <algorithm>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -35,6 +37,18 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
                                  std::to_string(gpu::kBvhMaxDepth) + " levels");
     }
     PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, csgPruning);
+    b.csgGridCells = scene.csgGridCells ? scene.csgGridCells : kCsgGridCellsDefault;
+    // The default grid comes down, eightfold at a time, where one binding cannot hold the grids of
+    // a scene of many groups (a cell count asked for stays, and is refused below).
+    const auto gridBytes = [&] { return scenePacked.csgCells.size() * sizeof(std::uint32_t); };
+    if (scene.csgGridCells == 0 && gridBytes() > gpu.info.maxStorageBufferRange) {
+        Scene coarser = scene;
+        while (gridBytes() > gpu.info.maxStorageBufferRange && b.csgGridCells > kCsgGridCellsFewest) {
+            b.csgGridCells = std::max(b.csgGridCells / 8, kCsgGridCellsFewest);
+            coarser.csgGridCells = b.csgGridCells;
+            scenePacked = packedInBufferOrder(coarser, bounds, bvh, csgPruning);
+        }
+    }
     const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
     if (bvh) {
         b.hasBvh = true;
@@ -57,7 +71,9 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
     b.csgNodes = createHostBufferWith<gpu::GpuCsgNode>(gpu, csg, vk::BufferUsageFlagBits::eStorageBuffer, "the CSG program buffer");
     if (scenePacked.csgCells.empty()) scenePacked.csgCells.resize(1);
     const std::vector<std::uint32_t>& cells = scenePacked.csgCells;
-    checkStorageBufferRange(gpu, cells.size() * sizeof(std::uint32_t), "the CSG pruning buffer (" + std::to_string(cells.size()) + " words)");
+    checkStorageBufferRange(gpu, cells.size() * sizeof(std::uint32_t),
+                            "the CSG pruning buffer (" + std::to_string(cells.size()) + " words, grids of " + std::to_string(b.csgGridCells) +
+                                " cells; fewer --csg-cells take less)");
     b.csgCells = createHostBufferWith<std::uint32_t>(gpu, cells, vk::BufferUsageFlagBits::eStorageBuffer, "the CSG pruning buffer");
     b.csgPruning = scenePacked.csgPruning;
     b.csgPruningMs = scenePacked.csgPruningMs;
@@ -74,7 +90,13 @@ void moveSceneLeaves(SceneBuffers& buffers, double seconds) {
 
 void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                         CsgPruning csgPruning) {
-    PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, csgPruning);
+    // Grids of the cells createSceneBuffers chose, so that each group's first word is the buffer's.
+    std::optional<Scene> coarser;
+    if ((scene.csgGridCells ? scene.csgGridCells : kCsgGridCellsDefault) != buffers.csgGridCells) {
+        coarser = scene;
+        coarser->csgGridCells = buffers.csgGridCells;
+    }
+    PackedScene scenePacked = packedInBufferOrder(coarser ? *coarser : scene, bounds, bvh, csgPruning);
     const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
     if (packed.size() != buffers.objectCount) throw std::invalid_argument("updateObjectBuffer: the object count changed");
     // The pipelines built so far hold only the types they were specialised to.

@@ -28,12 +28,14 @@ struct SceneBuffers {
     std::uint32_t objectCount = 0;
     std::uint32_t primitiveTypes = 0; // PackedScene::primitiveTypes: the trace pipelines are specialised to these
     SceneMotion motion;               // the scene's, which its bounds and grids were built for
+    std::uint32_t csgGridCells = 0;   // the cells its grids were built with (Scene::csgGridCells, or the default it came down to)
     std::vector<MovingCsgLeaf> movingLeaves; // empty unless the scene moves
 };
 
 // Throws std::runtime_error naming the limit when a buffer exceeds what its bindings can see
 // (kStorageChunksMax of maxStorageBufferRange for objects and nodes, one for the rest) or the BVH
-// is deeper than the traversal stack.
+// is deeper than the traversal stack. A scene left at the default grid (Scene::csgGridCells 0)
+// whose grids one binding cannot hold gets coarser ones, down to kCsgGridCellsFewest cells.
 SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                                 CsgPruning csgPruning);
 

@@ -91,7 +91,9 @@ struct Scene {
     std::vector<Camera> cameras;            // at least one
     std::vector<SceneObject> objects;       // at least one
     SceneMotion motion;                     // set by --motion, not by the file
-    std::uint32_t csgGridCells = kCsgGridCellsDefault; // each group's pruning grid; set by --csg-cells, not by the file
+    // Cells of each group's pruning grid: set by --csg-cells, not by the file; 0: the default,
+    // kCsgGridCellsDefault, or fewer where the device cannot bind the grids (render/scene_buffers.h).
+    std::uint32_t csgGridCells = 0;
 
     const Camera* findCamera(const std::string& cameraName) const;
     // The index of the camera a --camera flag names (0, the first, for ""); a name this scene

@@ -67,6 +67,37 @@ while(HART_CSG_CASES)
   endwhile()
 endwhile()
 
+# A device whose one binding cannot hold the default grids (simulated: 16 MiB, where the
+# molecule's 32 768-cell grid needs 35 MiB): the default comes down to 4 096 cells, says so, and
+# still matches brute force's golden; a cell count asked for is refused naming the buffer.
+set(small_binding "HART_MAX_STORAGE_BUFFER_RANGE=16777216")
+set(molecule ${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/molecule.json)
+add_test(NAME csg.lp_molecule.default.coarsened_to_fit
+         COMMAND ${CMAKE_COMMAND}
+           -DHART=$<TARGET_FILE:hart> -DIMGDIFF=$<TARGET_FILE:hart-imgdiff>
+           -DSCENE=${molecule} -DCAMERA=default -DSIZE=${HART_CSG_GOLDEN_SIZE}
+           "-DEXTRA_ARGS=--shading|lit|--warmup|0" -DREFERENCE_STATS=${CMAKE_BINARY_DIR}/test-output/csg/brute/lp_molecule/molecule_default.json
+           -DMAX_HIT_DELTA=${HART_MAX_HIT_DELTA} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/csg/lp_molecule_default.png
+           -DOUT_DIR=${CMAKE_BINARY_DIR}/test-output/csg/coarsened/lp_molecule
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_and_compare.cmake)
+set_tests_properties(csg.lp_molecule.default.coarsened_to_fit PROPERTIES ENVIRONMENT "${HART_TEST_ENV};${small_binding}" COST 40
+                     FIXTURES_REQUIRED csg_brute_lp_molecule_default)
+set(coarsened_out ${CMAKE_BINARY_DIR}/test-output/csg/coarsened/notice)
+file(MAKE_DIRECTORY ${coarsened_out})
+add_test(NAME csg.lp_molecule.default.coarsened_says_so
+         COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart>
+           "-DARGS=render|${molecule}|--width|64|--height|64|--warmup|0|--out|${coarsened_out}/m.png"
+           "-DSTDERR_MATCHES=hart: the CSG pruning grids have 4096 cells each, not 32768: one binding of this device holds no more"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+set_tests_properties(csg.lp_molecule.default.coarsened_says_so PROPERTIES ENVIRONMENT "${HART_TEST_ENV};${small_binding}" COST 20)
+add_test(NAME csg.lp_molecule.default.asked_cells_refused
+         COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSTATUS=1
+           "-DARGS=render|${molecule}|--width|64|--height|64|--warmup|0|--csg-cells|32768|--out|${coarsened_out}/refused.png"
+           "-DSTDERR=the CSG pruning buffer (9178012 words, grids of 32768 cells; fewer --csg-cells take less) needs 35 MiB, more than this device's maxStorageBufferRange of 16 MiB"
+           -DABSENT=${coarsened_out}/refused.png
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+set_tests_properties(csg.lp_molecule.default.asked_cells_refused PROPERTIES ENVIRONMENT "${HART_TEST_ENV};${small_binding}" COST 20)
+
 # import-lp: converting the committed copies of LipschitzPruning's files gives the committed
 # imports byte for byte (so a change to the importer shows in the diff of tests/scenes/lp/), and
 # each import reads back and writes out as the same text (scene_json_test checks the format's

@@ -4,6 +4,7 @@
 // trip of groups.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -327,6 +328,38 @@ TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
             EXPECT_EQ(reached, 0u) << "of " << inBalls.size() << " points within an empty cell's distance, some are inside the tree";
         }
     }
+}
+
+// Grids beyond the first 2^24 words (where a float no longer holds every index: the group's
+// first word travels as the float's bits): three molecules side by side, 9.2 M words each, and
+// the last one's grid, past 2^24, still equals its whole tree near its surface.
+TEST_F(CsgDeviceTest, GridsPastTwoToTheTwentyFourWordsAreFound) {
+    Scene scene = loadScene(kScenesDir / "lp" / "molecule.json");
+    const SceneObject molecule = scene.objects.at(0);
+    for (int copy = 1; copy < 3; ++copy) {
+        scene.objects.push_back(molecule);
+        scene.objects.back().position.x += 4.0f * static_cast<float>(copy);
+    }
+    const std::vector<ObjectBound> noBounds(scene.objects.size());
+    const PackedScene packed = packObjects(scene, noBounds, CsgPruning::Grid);
+    ASSERT_GE(std::bit_cast<std::uint32_t>(packed.objects[2].params0.z), 1u << 24);
+    Scene last = scene;
+    last.objects = {scene.objects[2]};
+    last.objects[0].bound = BoundKind::None;
+    const Aabb box = worldAabb(last.objects[0]);
+    std::vector<glm::vec3> points = randomPoints(20000, box.min, box.max, 9);
+    ASSERT_GT(addSurfacePoints(last, points, 2000), 200u);
+    for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
+    const std::vector<float> whole = distances(last, points, CsgPruning::None);
+    const std::vector<float> pruned = distances(scene, points, CsgPruning::Grid);
+    std::size_t near = 0, differing = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (std::abs(whole[i]) >= 2.0f * scene.march.hitEpsilon) continue;
+        ++near;
+        if (std::abs(pruned[i] - whole[i]) > 1e-5f * std::max(1.0f, std::abs(whole[i]))) ++differing;
+    }
+    EXPECT_GT(near, 200u);
+    EXPECT_EQ(differing, 0u);
 }
 
 // A moving scene (SceneMotion): its group's bound and pruning grid are built once, for the
