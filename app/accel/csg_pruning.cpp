@@ -209,11 +209,15 @@ private:
         out.length = static_cast<std::uint32_t>(programWords_.size()) - out.first;
     }
 
+    // A leaf's interval over the cell, for leaves moved up to motionReach_.
+    float leafLowerEnd(std::uint32_t index, const Aabb& cell) const { return leafLower(leaves_[index], cell) - motionReach_; }
+    float leafUpperEnd(std::uint32_t index, const Aabb& cell) const { return leafUpper(leaves_[index], cell) + motionReach_; }
+
     Interval prune(std::uint32_t index, const Aabb& cell) {
         const CsgTreeNode& node = tree_.nodes[index];
         if (node.childCount == 0) {
             need_[index] = 1;
-            return {leafLower(leaves_[index], cell) - motionReach_, leafUpper(leaves_[index], cell) + motionReach_};
+            return {leafLowerEnd(index, cell), leafUpperEnd(index, cell)};
         }
         const CsgOperator op = node.object->csgOperator;
         const float k = node.blend, margin = node.blend + slack_;
@@ -228,12 +232,15 @@ private:
         for (std::size_t j = 0; j < count; ++j) {
             const std::uint32_t i = candidates ? candidates[j] : static_cast<std::uint32_t>(j);
             const std::uint32_t child = node.firstChild + i;
-            // A union's leaf whose lower end alone drops it (below) needs no upper end.
-            if (op == CsgOperator::Union && j > 0 && tree_.nodes[child].childCount == 0 &&
-                leafLower(leaves_[child], cell) - motionReach_ >= acc.hi + margin) {
-                continue;
+            Interval c;
+            if (tree_.nodes[child].childCount == 0) {
+                // A union's leaf whose lower end alone drops it (below) needs no upper end.
+                c.lo = leafLowerEnd(child, cell);
+                if (op == CsgOperator::Union && j > 0 && c.lo >= acc.hi + margin) continue;
+                c.hi = leafUpperEnd(child, cell);
+            } else {
+                c = prune(child, cell);
             }
-            Interval c = prune(child, cell);
             if (op == CsgOperator::Subtraction && i > 0) c = {-c.hi, -c.lo}; // the fold takes the maximum with -c
             if (j == 0) {
                 kept.push_back(i);

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <bit>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -80,12 +79,11 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
             const auto start = std::chrono::steady_clock::now();
             CsgPruningStats stats;
             const CsgPruningOptions options{
-                .targetCells = scene.csgGridCells ? scene.csgGridCells : kCsgGridCellsDefault, .emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
+                .targetCells = scene.csgGridCellsOrDefault(), .emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
             const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object, motionReach), csgPruningMargin(object), options,
                                                             out.csgNodes, out.csgCells, &stats);
             out.csgPruningMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             addPruningStats(out.csgPruning, stats);
-            if (base >= std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("the CSG pruning grids need more than 2^32 words");
             grid = base + 1u;
         }
         // Record indices as floats, exact below 2^24, which packObjects checks; the grid's word as

@@ -100,6 +100,7 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
     }
     acceleration.relaxation = c.relaxation;
     acceleration.csgPruning = parseOption<CsgPruning>(c.csgPruning, "--configs csg_pruning");
+    if (o.csgCells) acceleration.csgGridCells = o.csgCells;
     const Camera* planCamera = plan.scenes[c.scene].findCamera(c.camera);
     if (!planCamera) throw std::runtime_error(plan.scenes[c.scene].name + ": no camera named " + c.camera);
     const PreparedScene prepared = prepareScene(plan.scenes[c.scene], acceleration, gpu, {.camera = planCamera, .width = c.width, .height = c.height});
@@ -271,7 +272,7 @@ BenchPlan makePlan(const BenchCommandOptions& settings, const std::string& resum
                                         .width = settings.width, .height = settings.height, .maxObjects = settings.maxObjects});
         for (Scene& scene : plan.scenes) {
             setSceneMotion(scene, settings.motion, "scene " + scene.name);
-            setCsgGridCells(scene, settings.csgCells, "scene " + scene.name);
+            checkCsgCellsFlag(scene, settings.csgCells, "scene " + scene.name);
         }
         return plan;
     };

@@ -158,7 +158,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     double loadMs = 0.0;
     Scene scene = loadSceneNoticed(o.scenePath, loadMs);
     setSceneMotion(scene, o.motion, o.scenePath);
-    setCsgGridCells(scene, o.acceleration.csgCells, o.scenePath);
+    checkCsgCellsFlag(scene, o.acceleration.csgCells, o.scenePath);
     if (o.time && !scene.motion.moves()) throw UsageError("--time: only a moving scene has a time; add --motion A");
     AccelerationOptions acceleration = parseAccelerationFlags(o.acceleration);
     if (o.relaxation) {

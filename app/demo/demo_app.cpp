@@ -381,7 +381,7 @@ int runDemo(const DemoOptions& options) {
     // Everything the flags and the file can get wrong fails here, before a window opens.
     Scene scene = loadScene(options.scenePath);
     setSceneMotion(scene, options.motion, options.scenePath);
-    setCsgGridCells(scene, options.acceleration.csgCells, options.scenePath);
+    checkCsgCellsFlag(scene, options.acceleration.csgCells, options.scenePath);
     demoSettings(options);
     windowSize(options, scene);
     startCameraIndex(options, scene);

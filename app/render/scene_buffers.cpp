@@ -37,7 +37,7 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
                                  std::to_string(gpu::kBvhMaxDepth) + " levels");
     }
     PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, csgPruning);
-    b.csgGridCells = scene.csgGridCells ? scene.csgGridCells : kCsgGridCellsDefault;
+    b.csgGridCells = scene.csgGridCellsOrDefault();
     // The default grid comes down, eightfold at a time, where one binding cannot hold the grids of
     // a scene of many groups (a cell count asked for stays, and is refused below).
     const auto gridBytes = [&] { return scenePacked.csgCells.size() * sizeof(std::uint32_t); };
@@ -92,7 +92,7 @@ void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<con
                         CsgPruning csgPruning) {
     // Grids of the cells createSceneBuffers chose, so that each group's first word is the buffer's.
     std::optional<Scene> coarser;
-    if ((scene.csgGridCells ? scene.csgGridCells : kCsgGridCellsDefault) != buffers.csgGridCells) {
+    if (scene.csgGridCellsOrDefault() != buffers.csgGridCells) {
         coarser = scene;
         coarser->csgGridCells = buffers.csgGridCells;
     }

@@ -13,12 +13,10 @@ void setSceneMotion(Scene& scene, double amplitude, const std::string& sceneFile
     scene.motion.amplitude = static_cast<float>(amplitude);
 }
 
-void setCsgGridCells(Scene& scene, unsigned cells, const std::string& sceneFile) {
-    if (cells == 0) return;
-    if (!scene.hasGroups()) {
+void checkCsgCellsFlag(const Scene& scene, unsigned cells, const std::string& sceneFile) {
+    if (cells != 0 && !scene.hasGroups()) {
         throw UsageError("--csg-cells " + std::to_string(cells) + ": sizes the pruning grids of CSG groups, and " + sceneFile + " has none");
     }
-    scene.csgGridCells = cells;
 }
 
 PreparedScene prepareScene(const Scene& source, const AccelerationOptions& options, const GpuContext& gpu, const CalibrationView& view) {

@@ -32,9 +32,10 @@ struct PreparedScene {
 // nothing: a moving scene needs a CSG group, whose leaves are what moves.
 void setSceneMotion(Scene& scene, double amplitude, const std::string& sceneFile);
 
-// --csg-cells N on the scene (read from sceneFile); 0, the flag left out, keeps its cells. Throws
-// UsageError where the scene has no CSG group, so no grid for the cells to size.
-void setCsgGridCells(Scene& scene, unsigned cells, const std::string& sceneFile);
+// Throws UsageError where --csg-cells N (0: left out) is given for a scene (read from sceneFile)
+// without a CSG group, so no grid for the cells to size. The count itself reaches the scene
+// through AccelerationOptions::csgGridCells (prepareScene), at every reload too.
+void checkCsgCellsFlag(const Scene& scene, unsigned cells, const std::string& sceneFile);
 
 // `view` is what --bounds auto chooses for; it is needed only then.
 // The BVH that ran: options.bvh, or none where prepareScene left --accel auto's out.

@@ -94,6 +94,7 @@ struct Scene {
     // Cells of each group's pruning grid: set by --csg-cells, not by the file; 0: the default,
     // kCsgGridCellsDefault, or fewer where the device cannot bind the grids (render/scene_buffers.h).
     std::uint32_t csgGridCells = 0;
+    std::uint32_t csgGridCellsOrDefault() const { return csgGridCells ? csgGridCells : kCsgGridCellsDefault; }
 
     const Camera* findCamera(const std::string& cameraName) const;
     // The index of the camera a --camera flag names (0, the first, for ""); a name this scene
