@@ -22,45 +22,47 @@ struct CsgProgram {
     uint evaluations;
     uint work;
     float emptyDistance; // indexed with no records: an empty cell, and this the group's distance bound at the point
+    vec3 blendSlots;     // the k of the operators' blend slots 1 to kCsgBlendSlots (GpuObject.params1)
 };
 
-// The program of the group whose GpuObject params0 is a, at q in its frame: its pruning grid's
+// The program of the group whose GpuObject params0 and params1 are a and b, at q in its frame: its pruning grid's
 // cell's, or outside the grid (and for a group without one) the whole program, whose evaluations
 // and work are whole (GpuObject.info.w, .z). In an empty cell no surface lies within the cell's
 // bound of any of its points, so none lies within that bound plus the way to the cell's wall.
-CsgProgram csgProgramAt(vec4 a, vec3 q, uvec2 whole) {
-    CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0);
+CsgProgram csgProgramAt(vec4 a, vec4 b, vec3 q, uvec2 whole) {
+    CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0, b.xyz);
     uint grid = floatBitsToUint(a.z); // its first word plus one, as bits (app/accel/scene_gpu.cpp)
     if (grid == 0u) return program;
     uint base = grid - 1u;
-    vec3 origin, perUnit, cell;
-    uint entry;
-    for (uint level = 0u; level < 2u; ++level) {
-        origin = uintBitsToFloat(uvec3(csgCells[base], csgCells[base + 1u], csgCells[base + 2u]));
-        perUnit = uintBitsToFloat(uvec3(csgCells[base + 3u], csgCells[base + 4u], csgCells[base + 5u]));
-        uvec3 dims = uvec3(csgCells[base + 6u], csgCells[base + 7u], csgCells[base + 8u]);
-        cell = floor((q - origin) * perUnit);
-        if (level == 0u) {
-            // Written so that NaN falls outside too (and gets the whole program).
-            if (!(all(greaterThanEqual(cell, vec3(0.0))) && all(lessThan(cell, vec3(dims))))) {
-                if (!all(lessThan(abs(q), vec3(3.0e38)))) return program;
-                // Outside the grid: no surface lies nearer than the group's box, the grid's less its margin.
-                vec3 halfSize = 0.5 * vec3(dims) / perUnit;
-                float margin = uintBitsToFloat(csgCells[base + 9u]);
-                program = CsgProgram(0u, 0u, true, 0u, 0u, sdBox(q - (origin + halfSize), halfSize - margin));
-                return program;
-            }
-        } else {
-            cell = clamp(cell, vec3(0.0), vec3(dims - 1u)); // q is in the split cell, but for rounding
-        }
-        uvec3 c = uvec3(cell);
-        entry = base + kCsgGridHeaderWords + kCsgCellWords * (c.x + dims.x * (c.y + dims.y * c.z));
-        if (csgCells[entry + 1u] != kCsgSplitCell) break;
-        base = csgCells[entry];
+    vec3 origin = uintBitsToFloat(uvec3(csgCells[base], csgCells[base + 1u], csgCells[base + 2u]));
+    vec3 perUnit = uintBitsToFloat(uvec3(csgCells[base + 3u], csgCells[base + 4u], csgCells[base + 5u]));
+    uvec3 dims = uvec3(csgCells[base + 6u], csgCells[base + 7u], csgCells[base + 8u]);
+    vec3 u = (q - origin) * perUnit;
+    vec3 cell = floor(u);
+    // Written so that NaN falls outside too (and gets the whole program).
+    if (!(all(greaterThanEqual(cell, vec3(0.0))) && all(lessThan(cell, vec3(dims))))) {
+        if (!all(lessThan(abs(q), vec3(3.0e38)))) return program;
+        // Outside the grid: no surface lies nearer than the group's box, the grid's less its margin.
+        vec3 halfSize = 0.5 * vec3(dims) / perUnit;
+        float margin = uintBitsToFloat(csgCells[base + 9u]);
+        program = CsgProgram(0u, 0u, true, 0u, 0u, sdBox(q - (origin + halfSize), halfSize - margin), b.xyz);
+        return program;
     }
-    program = CsgProgram(csgCells[entry], csgCells[entry + 1u], true, csgCells[entry + 2u], csgCells[entry + 3u], 0.0);
+    uvec3 c = uvec3(cell);
+    uint entry = base + kCsgGridHeaderWords + kCsgCellWords * (c.x + dims.x * (c.y + dims.y * c.z));
+    vec3 low = cell, size = vec3(1.0); // the cell, in units of the grid's cells
+    if (csgCells[entry + 1u] == kCsgSplitCell) {
+        // A split cell's finer cells, kCsgSplit^3 of them without a header: where q lies in the
+        // cell says which (u - cell is exact, and so is its product with kCsgSplit: below it).
+        vec3 fine = floor((u - cell) * float(kCsgSplit));
+        uvec3 f = uvec3(fine);
+        entry = csgCells[entry] + kCsgCellWords * (f.x + kCsgSplit * (f.y + kCsgSplit * f.z));
+        size = vec3(1.0 / float(kCsgSplit));
+        low = cell + fine * size;
+    }
+    program = CsgProgram(csgCells[entry], csgCells[entry + 1u], true, csgCells[entry + 2u], csgCells[entry + 3u], 0.0, b.xyz);
     if (program.count == 0u) {
-        vec3 toLow = q - (origin + cell / perUnit), toHigh = origin + (cell + 1.0) / perUnit - q;
+        vec3 toLow = (u - low) / perUnit, toHigh = (low + size - u) / perUnit;
         vec3 toWall = max(min(toLow, toHigh), vec3(0.0));
         program.emptyDistance = uintBitsToFloat(program.first) + min(toWall.x, min(toWall.y, toWall.z));
     }
@@ -69,9 +71,9 @@ CsgProgram csgProgramAt(vec4 a, vec3 q, uvec2 whole) {
 
 // For a colour: the cell program, or the whole one in an empty cell (only a march that does not
 // stop at a surface gets there).
-CsgProgram csgColorProgramAt(vec4 a, vec3 q) {
-    CsgProgram program = csgProgramAt(a, q, uvec2(0u));
-    if (program.indexed && program.count == 0u) return CsgProgram(uint(a.x), uint(a.y), false, 0u, 0u, 0.0);
+CsgProgram csgColorProgramAt(vec4 a, vec4 b, vec3 q) {
+    CsgProgram program = csgProgramAt(a, b, q, uvec2(0u));
+    if (program.indexed && program.count == 0u) return CsgProgram(uint(a.x), uint(a.y), false, 0u, 0u, 0.0, b.xyz);
     return program;
 }
 
@@ -85,6 +87,17 @@ uint csgWord(CsgProgram program, uint i) {
 uint csgWordRecord(uint word) { return word & kCsgWordRecordMask; }
 uint csgWordOperator(uint word) { return (word >> kCsgWordRecordBits) & kCsgWordOperatorMask; }
 bool csgWordSwapped(uint word) { return (word & kCsgWordSwapped) != 0u; }
+
+// The blend radius of the operator whose word and record are given: its slot's, with no load,
+// or its record's (a branch, not a select, so that a SIMD group whose lanes all have slots skips
+// the load).
+float csgOperatorBlend(CsgProgram program, uint word, uint n) {
+    uint slot = (word >> kCsgWordBlendShift) & kCsgWordBlendMask;
+    float k;
+    if (slot == 0u) k = csgNodes[n].params0.x;
+    else k = slot == 1u ? program.blendSlots.x : slot == 2u ? program.blendSlots.y : program.blendSlots.z;
+    return k;
+}
 
 // max(k - |a - b|, 0)^2 / (4k): how far the quadratic smooth minimum lies below the hard one (at
 // most k / 4, where a = b); 0 for the hard operator, k = 0.
@@ -142,7 +155,7 @@ float csgDistance(CsgProgram program, vec3 p) {
             continue;
         }
         bool swapped = csgWordSwapped(word);
-        top = csgCombine(op, swapped ? top : second, swapped ? second : top, csgNodes[n].params0.x);
+        top = csgCombine(op, swapped ? top : second, swapped ? second : top, csgOperatorBlend(program, word, n));
         --depth;
         if (depth >= 2u) second = below[depth - 2u];
     }
@@ -171,7 +184,7 @@ vec3 csgColor(CsgProgram program, vec3 p) {
             float swap = a; a = b; b = swap;
             vec3 swapColor = ca; ca = cb; cb = swapColor;
         }
-        float k = csgNodes[n].params0.x;
+        float k = csgOperatorBlend(program, word, n);
         colors[top - 1u] = mix(ca, cb, csgRightWeight(op, a, b, k));
         stack[top - 1u] = csgCombine(op, a, b, k);
     }
@@ -180,7 +193,7 @@ vec3 csgColor(CsgProgram program, vec3 p) {
 
 // An object's own distance in its frame: a primitive's SDF, or a group's program at q.
 float objectSdf(uint type, vec3 q, vec4 a, vec4 b) {
-    if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgDistance(csgProgramAt(a, q, uvec2(0u)), q);
+    if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgDistance(csgProgramAt(a, b, q, uvec2(0u)), q);
     return primitiveDistance(type, q, a, b);
 }
 
@@ -188,7 +201,7 @@ float objectSdf(uint type, vec3 q, vec4 a, vec4 b) {
 // info.w and .z) but for a group inside its pruning grid, its cell program's.
 uvec2 objectEvaluationsAt(uint type, vec3 q, vec4 a, uvec2 whole) {
     if (!scenePrimitiveType(kPrimCsg) || type != kPrimCsg) return whole;
-    CsgProgram program = csgProgramAt(a, q, whole);
+    CsgProgram program = csgProgramAt(a, vec4(0.0), q, whole); // only its counts
     return uvec2(program.evaluations, program.work);
 }
 

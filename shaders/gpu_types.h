@@ -36,7 +36,8 @@ HART_CONST(uint, kPrimBevelBox, 13u);
 HART_CONST(uint, kPrimCount, 14u);
 // Not a primitive: a CSG group (GpuObject.info.x), whose distance is its post-order program of
 // GpuCsgNode records, params0.x = the first record, params0.y = how many, params0.z = its pruning
-// grid's first word plus one as the float's bits, or 0 (csg_eval.glsl).
+// grid's first word plus one as the float's bits, or 0 (csg_eval.glsl); params1.xyz = the blend
+// radii of its grid's operator slots (kCsgWordBlendShift), 0 where unused.
 HART_CONST(uint, kPrimCsg, 15u);
 
 // Not a type: a bit of kPrimitiveTypes (sdf_primitives.glsl) beside the types', set where a CSG
@@ -110,8 +111,9 @@ HART_CONST(uint, kBindingCsgCells, 8u);  // every CSG group's pruning grid, one 
 // group's program; words as below), its length, the primitive evaluations it makes and their
 // summed cost (what GpuObject.info.w and .z say of the whole program). A cell of length 0 is
 // empty: its first word is a lower bound of the group's distance in it, as float bits. A cell of
-// length kCsgSplitCell is split: its first word is the first of a grid of kCsgSplit^3 cells over
-// it, laid out the same way (whose cells are not split again).
+// length kCsgSplitCell is split: its first word is the first of kCsgSplit^3 finer cells over it,
+// kCsgCellWords each, x fastest, without a header (where the point lies in the split cell says
+// which), and not split again.
 // A cell program's word holds a GpuCsgNode index in its low kCsgWordRecordBits bits and, above
 // them, what the program loop needs of the record before the record itself: its kCsg* (info.x)
 // and, for an operator stacked right first (info.w), kCsgWordSwapped (app/accel/csg_program.h,
@@ -120,6 +122,12 @@ HART_CONST(uint, kCsgWordRecordBits, 24u);
 HART_CONST(uint, kCsgWordRecordMask, 0xFFFFFFu);
 HART_CONST(uint, kCsgWordOperatorMask, 3u);      // (word >> kCsgWordRecordBits) & this: kCsg*
 HART_CONST(uint, kCsgWordSwapped, 0x4000000u);   // bit 26
+// An operator's blend slot, (word >> kCsgWordBlendShift) & kCsgWordBlendMask (GpuCsgNode.info.y):
+// 1 to kCsgBlendSlots, its k is the group's GpuObject.params1 x, y or z, the group's most used
+// blend radii (app/accel/csg_pruning.h), with no load of its record; 0: its record's params0.x.
+HART_CONST(uint, kCsgWordBlendShift, 27u);
+HART_CONST(uint, kCsgWordBlendMask, 3u);
+HART_CONST(uint, kCsgBlendSlots, 3u);
 HART_CONST(uint, kCsgGridHeaderWords, 10u);
 HART_CONST(uint, kCsgCellWords, 4u);
 HART_CONST(uint, kCsgSplit, 4u);
@@ -172,7 +180,8 @@ struct GpuCsgNode {
     vec4 params0;  // leaf: as GpuObject.params0; operator: x = blend radius k in the group's frame
     vec4 params1;  // leaf: as GpuObject.params1
     vec4 color;    // leaf: rgb, w = scale (primitive distance * w = group-frame distance)
-    uvec4 info;    // x = kCsg*, y = leaf primitive type, z = leaf evaluation cost (as GpuObject.info.z),
+    uvec4 info;    // x = kCsg*, y = leaf primitive type, operator: its blend slot (kCsgWordBlendShift; 0 but
+                   // in a pruning grid's records), z = leaf evaluation cost (as GpuObject.info.z),
                    // w = operator: 1 when its operands are stacked right first (the stack need is smaller)
 };
 

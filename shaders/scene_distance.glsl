@@ -51,7 +51,7 @@ void countObjectEvaluation(uint i, vec3 q) {
 vec3 objectColor(uint i, vec3 p) {
     if (scenePrimitiveType(kPrimCsg) && sceneObject(i, info).x == kPrimCsg) {
         vec3 q = toObjectSpace(i, p);
-        return csgColor(csgColorProgramAt(sceneObject(i, params0), q), q);
+        return csgColor(csgColorProgramAt(sceneObject(i, params0), sceneObject(i, params1), q), q);
     }
     return sceneObject(i, color).rgb;
 }

@@ -95,10 +95,10 @@ private:
 
 } // namespace
 
-gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap) {
+gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap, std::uint32_t blendSlot) {
     gpu::GpuCsgNode record{};
     record.params0 = glm::vec4(blend, 0.0f, 0.0f, 0.0f);
-    record.info = glm::uvec4(static_cast<std::uint32_t>(op), 0u, 0u, swap ? 1u : 0u);
+    record.info = glm::uvec4(static_cast<std::uint32_t>(op), blendSlot, 0u, swap ? 1u : 0u);
     return record;
 }
 
@@ -114,7 +114,10 @@ CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuC
 
 std::uint32_t csgProgramWord(std::uint32_t index, const gpu::GpuCsgNode& record) {
     if (index > gpu::kCsgWordRecordMask) throw std::invalid_argument("csgProgramWord: the record index needs more than kCsgWordRecordBits");
-    return index | (record.info.x << gpu::kCsgWordRecordBits) | (record.info.w != 0u ? gpu::kCsgWordSwapped : 0u);
+    const std::uint32_t slot = record.info.x == gpu::kCsgLeaf ? 0u : record.info.y;
+    if (slot > gpu::kCsgBlendSlots) throw std::invalid_argument("csgProgramWord: a blend slot above kCsgBlendSlots");
+    return index | (record.info.x << gpu::kCsgWordRecordBits) | (record.info.w != 0u ? gpu::kCsgWordSwapped : 0u) |
+           (slot << gpu::kCsgWordBlendShift);
 }
 
 } // namespace hart

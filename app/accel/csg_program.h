@@ -42,12 +42,14 @@ struct CsgTree {
 CsgProgramRange appendCsgProgram(const SceneObject& group, std::vector<gpu::GpuCsgNode>& nodes, CsgTree* tree = nullptr);
 
 // An operator record: combines the two distances on top of the stack with blend k (in the
-// group's units), the right one first when swap.
-gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap);
+// group's units), the right one first when swap; blendSlot: where a pruning grid's program finds
+// k without the record (gpu_types.h, kCsgWordBlendShift), 0: in the record.
+gpu::GpuCsgNode csgOperatorRecord(CsgOperator op, float blend, bool swap, std::uint32_t blendSlot = 0);
 
 // The word a pruning cell's program holds for record `index` of the node array: the index, with
-// the record's operator and stacking in the bits above it (gpu_types.h, kCsgWord*). index must
-// be below 2^kCsgWordRecordBits (packObjects refuses more records).
+// the record's operator, stacking and (an operator's) blend slot in the bits above it
+// (gpu_types.h, kCsgWord*). index must be below 2^kCsgWordRecordBits (packObjects refuses more
+// records).
 std::uint32_t csgProgramWord(std::uint32_t index, const gpu::GpuCsgNode& record);
 
 } // namespace hart

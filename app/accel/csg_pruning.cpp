@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <thread>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "accel/object_bounds.h"
@@ -304,6 +305,23 @@ private:
 
 std::uint32_t floatWord(float value) { return std::bit_cast<std::uint32_t>(value); }
 
+// The blend radii the tree's operators apply most, at most kCsgBlendSlots of them, most applied
+// first (a node of c children applies its k c - 1 times; ties: the first in the tree), to the bit.
+std::vector<float> mostAppliedBlends(const CsgTree& tree) {
+    std::vector<std::pair<float, std::uint64_t>> uses; // radius, applications; in the tree's order
+    std::unordered_map<std::uint32_t, std::size_t> at;  // a radius's bits -> its entry
+    for (const CsgTreeNode& node : tree.nodes) {
+        if (node.childCount < 2) continue;
+        const auto [it, added] = at.try_emplace(std::bit_cast<std::uint32_t>(node.blend), uses.size());
+        if (added) uses.emplace_back(node.blend, 0);
+        uses[it->second].second += node.childCount - 1;
+    }
+    std::stable_sort(uses.begin(), uses.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::vector<float> radii;
+    for (std::size_t i = 0; i < std::min<std::size_t>(uses.size(), gpu::kCsgBlendSlots); ++i) radii.push_back(uses[i].first);
+    return radii;
+}
+
 // Grids and their cells into the word array (layout in shaders/gpu_types.h), equal programs once.
 class GridWriter {
 public:
@@ -311,22 +329,28 @@ public:
         : words_(words), programWords_(programWords) {}
     CsgPruningStats stats;
 
-    // Returns the grid's first word.
+    // Writes a grid, its header and then its cells; returns its first word.
     std::uint32_t write(const glm::vec3& origin, const glm::vec3& cellSize, const glm::uvec3& dims, std::span<const CellProgram> cells,
-                        float margin = 0.0f) {
+                        float margin) {
         const std::size_t base = words_.size();
         words_.insert(words_.end(), {floatWord(origin.x), floatWord(origin.y), floatWord(origin.z), floatWord(1.0f / cellSize.x),
                                      floatWord(1.0f / cellSize.y), floatWord(1.0f / cellSize.z), dims.x, dims.y, dims.z,
                                      floatWord(margin)});
+        writeCells(cells);
+        return static_cast<std::uint32_t>(base);
+    }
+
+private:
+    // Writes a table of cells (a split cell's finer ones have no header: the shader finds them from
+    // where the point lies in the split cell); returns its first word.
+    std::uint32_t writeCells(std::span<const CellProgram> cells) {
         const std::size_t table = words_.size();
         words_.resize(table + cells.size() * gpu::kCsgCellWords);
         for (std::size_t cell = 0; cell < cells.size(); ++cell) {
             const CellProgram& p = cells[cell];
             std::array<std::uint32_t, gpu::kCsgCellWords> entry{};
             if (!p.split.empty()) {
-                const glm::uvec3 c(cell % dims.x, (cell / dims.x) % dims.y, cell / (std::size_t(dims.x) * dims.y));
-                const glm::vec3 lo = origin + cellSize * glm::vec3(c);
-                entry = {write(lo, cellSize / static_cast<float>(gpu::kCsgSplit), glm::uvec3(gpu::kCsgSplit), p.split), gpu::kCsgSplitCell, 0u, 0u};
+                entry = {writeCells(p.split), gpu::kCsgSplitCell, 0u, 0u};
                 ++stats.splitCells;
             } else if (p.length == 0) { // an empty cell: its distance bound where the program would start
                 entry = {floatWord(p.lo), 0u, 0u, 0u};
@@ -349,10 +373,9 @@ public:
             std::copy(entry.begin(), entry.end(), words_.begin() + static_cast<std::ptrdiff_t>(table + cell * gpu::kCsgCellWords));
         }
         if (words_.size() >= (std::size_t(1) << 31)) throw std::runtime_error("the CSG pruning grids need more than 2^31 words");
-        return static_cast<std::uint32_t>(base);
+        return static_cast<std::uint32_t>(table);
     }
 
-private:
     // A program written in words_, compared and hashed by its words.
     struct ProgramAt {
         std::uint32_t first, length;
@@ -388,7 +411,7 @@ Aabb csgPruningRegion(const SceneObject& group, float motionReach) {
     return {box.min - margin, box.max + margin};
 }
 
-std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& whole, const Aabb& region, float margin,
+CsgGridPlacement appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& whole, const Aabb& region, float margin,
                                    const CsgPruningOptions& options, std::vector<gpu::GpuCsgNode>& nodes,
                                    std::vector<std::uint32_t>& words, CsgPruningStats* stats) {
     if (tree.nodes.empty() || tree.nodes[0].childCount == 0) throw std::invalid_argument("appendCsgPruningGrid: a group's tree expected");
@@ -401,6 +424,14 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
     const glm::vec3 cellSize = extent / glm::vec3(dims);
     const std::uint32_t cellCount = dims.x * dims.y * dims.z;
 
+    CsgGridPlacement placement;
+    const std::vector<float> slotted = mostAppliedBlends(tree);
+    for (std::size_t slot = 0; slot < slotted.size(); ++slot) placement.blendSlots[static_cast<glm::length_t>(slot)] = slotted[slot];
+    const auto blendSlot = [&](float blend) {
+        const auto it = std::find_if(slotted.begin(), slotted.end(), [&](float k) { return std::bit_cast<std::uint32_t>(k) == std::bit_cast<std::uint32_t>(blend); });
+        return it == slotted.end() ? 0u : static_cast<std::uint32_t>(it - slotted.begin()) + 1u;
+    };
+
     std::vector<LeafExtent> leaves(tree.nodes.size());
     std::vector<std::array<std::uint32_t, 2>> operators(tree.nodes.size());
     for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
@@ -411,7 +442,7 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
         }
         for (std::size_t swap = 0; swap < 2; ++swap) {
             operators[i][swap] = static_cast<std::uint32_t>(nodes.size());
-            nodes.push_back(csgOperatorRecord(node.object->csgOperator, node.blend, swap == 1));
+            nodes.push_back(csgOperatorRecord(node.object->csgOperator, node.blend, swap == 1, blendSlot(node.blend)));
         }
     }
     const float slack = 1e-4f * glm::length(extent);
@@ -443,6 +474,7 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
     }
 
     const std::uint32_t base = static_cast<std::uint32_t>(words.size());
+    placement.firstWord = base;
     GridWriter writer(words, programWords);
     writer.write(region.min, cellSize, dims, programs, margin);
     if (stats) {
@@ -451,8 +483,7 @@ std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& w
         stats->targetCells = options.targetCells;
         stats->words = static_cast<std::uint32_t>(std::min<std::size_t>(words.size() - base, std::numeric_limits<std::uint32_t>::max()));
     }
-    if (words.size() > std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("the CSG pruning grids need more than 2^32 words");
-    return base;
+    return placement;
 }
 
 } // namespace hart

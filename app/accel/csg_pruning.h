@@ -60,12 +60,21 @@ struct CsgPruningStats {
     std::uint32_t targetCells = 0;     // the cells asked for (CsgPruningOptions)
 };
 
+// Where appendCsgPruningGrid put a group's grid: its first word in the cell buffer, and the blend
+// radii of its operators' slots (gpu_types.h, kCsgWordBlendShift; 0 where unused), which the
+// group's GpuObject.params1 carries: the kCsgBlendSlots radii the tree's operators apply most, so
+// that most operators of most programs combine with no load of their record.
+struct CsgGridPlacement {
+    std::uint32_t firstWord = 0;
+    glm::vec4 blendSlots{0.0f};
+};
+
 // Appends the pruning grid of the group whose tree and program range are given to `words` (the
 // kBindingCsgCells array; layout in shaders/gpu_types.h) and the operator records its cell
 // programs need to `nodes`. region: the grid's box in the group's frame, the group's own box
 // grown by margin on every side; outside it the distance to the group's box stands in for the
-// tree's (no surface lies nearer). Returns the grid's first word.
-std::uint32_t appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& whole, const Aabb& region, float margin,
+// tree's (no surface lies nearer).
+CsgGridPlacement appendCsgPruningGrid(const CsgTree& tree, const CsgProgramRange& whole, const Aabb& region, float margin,
                                    const CsgPruningOptions& options, std::vector<gpu::GpuCsgNode>& nodes,
                                    std::vector<std::uint32_t>& words, CsgPruningStats* stats = nullptr);
 

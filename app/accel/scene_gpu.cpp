@@ -75,20 +75,23 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
             }
         }
         std::uint32_t grid = 0; // its first word plus one; 0: none
+        glm::vec4 blendSlots(0.0f);
         if (pruning == CsgPruning::Grid) {
             const auto start = std::chrono::steady_clock::now();
             CsgPruningStats stats;
             const CsgPruningOptions options{
                 .targetCells = scene.csgGridCellsOrDefault(), .emptyAbove = 2.0f * scene.march.hitEpsilon / object.scale, .motionReach = motionReach};
-            const std::uint32_t base = appendCsgPruningGrid(tree, program, csgPruningRegion(object, motionReach), csgPruningMargin(object), options,
-                                                            out.csgNodes, out.csgCells, &stats);
+            const CsgGridPlacement placement = appendCsgPruningGrid(tree, program, csgPruningRegion(object, motionReach), csgPruningMargin(object),
+                                                                    options, out.csgNodes, out.csgCells, &stats);
             out.csgPruningMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             addPruningStats(out.csgPruning, stats);
-            grid = base + 1u;
+            grid = placement.firstWord + 1u;
+            blendSlots = placement.blendSlots;
         }
         // Record indices as floats, exact below 2^24, which packObjects checks; the grid's word as
         // the float's bits (csg_eval.glsl reads them back with floatBitsToUint, no arithmetic).
         g.params0 = glm::vec4(static_cast<float>(program.first), static_cast<float>(program.count), std::bit_cast<float>(grid), 0.0f);
+        g.params1 = blendSlots;
         evaluationCost = program.cost;
         evaluations = program.leaves;
     } else {

@@ -93,7 +93,7 @@ set_tests_properties(csg.lp_molecule.default.coarsened_says_so PROPERTIES ENVIRO
 add_test(NAME csg.lp_molecule.default.asked_cells_refused
          COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSTATUS=1
            "-DARGS=render|${molecule}|--width|64|--height|64|--warmup|0|--csg-cells|32768|--out|${coarsened_out}/refused.png"
-           "-DSTDERR=the CSG pruning buffer (9178012 words, grids of 32768 cells; fewer --csg-cells take less) needs 35 MiB, more than this device's maxStorageBufferRange of 16 MiB"
+           "-DSTDERR=the CSG pruning buffer (9138942 words, grids of 32768 cells; fewer --csg-cells take less) needs 34 MiB, more than this device's maxStorageBufferRange of 16 MiB"
            -DABSENT=${coarsened_out}/refused.png
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
 set_tests_properties(csg.lp_molecule.default.asked_cells_refused PROPERTIES ENVIRONMENT "${HART_TEST_ENV};${small_binding}" COST 20)

@@ -271,11 +271,26 @@ SceneObject randomTree(std::mt19937& rng, int depth) {
     return group(op, blend, std::move(children), position() * 0.3f, rotation(), uniform(0.8f, 1.3f));
 }
 
-// The scene files named, then `randomTrees` scenes of one random tree each (from seed), every
-// early out off: the probes evaluate each group's tree itself.
+// A tree of more blend radii than a grid has slots for (kCsgBlendSlots): a smooth union (k 0.1,
+// applied 4 times) of spheres and of a smooth union (0.2, twice), an intersection (0.3), a
+// subtraction (0.25) and a union (0.15), each applied once: the last two, applied as often as
+// the intersection but later in the tree, keep their k in their records.
+SceneObject manyBlendsTree() {
+    const auto ball = [](float r, glm::vec3 at) { return primitive(PrimitiveType::Sphere, {r}, at); };
+    return group(CsgOperator::Union, 0.1f,
+                 {ball(0.3f, {-0.6f, 0, 0}), ball(0.25f, {0.6f, 0.1f, 0}),
+                  group(CsgOperator::Union, 0.2f, {ball(0.2f, {0, 0.5f, 0}), ball(0.2f, {0.2f, 0.6f, 0.1f}), ball(0.15f, {-0.2f, 0.55f, 0})}),
+                  group(CsgOperator::Intersection, 0.3f, {ball(0.35f, {0, -0.5f, 0}), primitive(PrimitiveType::Box, {0.3f, 0.2f, 0.3f}, {0.1f, -0.5f, 0})}),
+                  group(CsgOperator::Subtraction, 0.25f, {ball(0.3f, {0, 0, 0.6f}), ball(0.15f, {0.15f, 0, 0.75f})}),
+                  group(CsgOperator::Union, 0.15f, {ball(0.1f, {0, 0, -0.6f}), ball(0.12f, {0.1f, 0.05f, -0.65f})})});
+}
+
+// The scene files named, a scene of manyBlendsTree, then `randomTrees` scenes of one random tree
+// each (from seed), every early out off: the probes evaluate each group's tree itself.
 std::vector<std::pair<std::string, Scene>> pruningTestScenes(std::initializer_list<const char*> files, std::uint32_t seed, int randomTrees) {
     std::vector<std::pair<std::string, Scene>> scenes;
     for (const char* file : files) scenes.emplace_back(file, loadScene(kScenesDir / file));
+    scenes.emplace_back("more blend radii than slots", sceneOf({manyBlendsTree()}));
     std::mt19937 rng(seed);
     for (int i = 0; i < randomTrees; ++i) {
         Scene random = sceneOf({});
@@ -331,7 +346,7 @@ TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
 }
 
 // Grids beyond the first 2^24 words (where a float no longer holds every index: the group's
-// first word travels as the float's bits): three molecules side by side, 9.2 M words each, and
+// first word travels as the float's bits): three molecules side by side, 9.1 M words each, and
 // the last one's grid, past 2^24, still equals its whole tree near its surface.
 TEST_F(CsgDeviceTest, GridsPastTwoToTheTwentyFourWordsAreFound) {
     Scene scene = loadScene(kScenesDir / "lp" / "molecule.json");
@@ -444,8 +459,8 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
         ASSERT_EQ(tree.nodes[0].childCount, object.children.size());
         std::vector<std::uint32_t> words;
         CsgPruningStats stats;
-        const std::uint32_t base = appendCsgPruningGrid(tree, whole, csgPruningRegion(object), csgPruningMargin(object), {}, nodes, words, &stats);
-        EXPECT_EQ(base, 0u);
+        const CsgGridPlacement grid = appendCsgPruningGrid(tree, whole, csgPruningRegion(object), csgPruningMargin(object), {}, nodes, words, &stats);
+        EXPECT_EQ(grid.firstWord, 0u);
         EXPECT_EQ(stats.fullLeaves, whole.leaves);
         EXPECT_GT(stats.emptyCells, stats.cells / 5);
         EXPECT_EQ(stats.targetCells, kCsgGridCellsDefault);
@@ -454,6 +469,41 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
         EXPECT_GT(stats.splitCells, 0u);
         EXPECT_EQ(stats.words, words.size());
     }
+}
+
+// A grid's operators whose k is one of the kCsgBlendSlots radii the tree applies most find it in
+// the group's record (GpuObject.params1, csg_eval.glsl csgOperatorBlend), named by their words;
+// the others, and the whole program's operators, keep it in their own records (slot 0).
+TEST(CsgPruningGrid, OperatorsOfTheMostAppliedBlendRadiiFindThemInSlots) {
+    const SceneObject object = manyBlendsTree();
+    std::vector<gpu::GpuCsgNode> nodes;
+    CsgTree tree;
+    const CsgProgramRange whole = appendCsgProgram(object, nodes, &tree);
+    std::vector<std::uint32_t> words;
+    const CsgGridPlacement grid = appendCsgPruningGrid(tree, whole, csgPruningRegion(object), csgPruningMargin(object), {.targetCells = 512}, nodes, words);
+    EXPECT_EQ(grid.blendSlots, glm::vec4(0.1f, 0.2f, 0.3f, 0.0f));
+    std::array<std::uint32_t, gpu::kCsgBlendSlots + 1> bySlot{};
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+        const gpu::GpuCsgNode& record = nodes[i];
+        if (record.info.x == gpu::kCsgLeaf) continue;
+        const float k = record.params0.x;
+        const std::uint32_t slot = i < whole.first + whole.count ? 0u : k == 0.1f ? 1u : k == 0.2f ? 2u : k == 0.3f ? 3u : 0u;
+        SCOPED_TRACE("record " + std::to_string(i) + ", k " + std::to_string(k));
+        EXPECT_EQ(record.info.y, slot);
+        EXPECT_EQ((csgProgramWord(i, record) >> gpu::kCsgWordBlendShift) & gpu::kCsgWordBlendMask, slot);
+        if (i >= whole.first + whole.count) ++bySlot[slot];
+    }
+    EXPECT_EQ(bySlot, (std::array<std::uint32_t, 4>{4u, 2u, 2u, 2u})) << "each grid operator record once, both stackings";
+
+    // LipschitzPruning's molecule: one radius, every operator slotted.
+    const Scene molecule = loadScene(kScenesDir / "lp/molecule.json");
+    std::vector<gpu::GpuCsgNode> moleculeNodes;
+    CsgTree moleculeTree;
+    const CsgProgramRange moleculeWhole = appendCsgProgram(molecule.objects.at(0), moleculeNodes, &moleculeTree);
+    words.clear();
+    const CsgGridPlacement moleculeGrid = appendCsgPruningGrid(moleculeTree, moleculeWhole, csgPruningRegion(molecule.objects[0]),
+                                                               csgPruningMargin(molecule.objects[0]), {.targetCells = 512}, moleculeNodes, words);
+    EXPECT_EQ(moleculeGrid.blendSlots, glm::vec4(moleculeTree.nodes[0].blend, 0.0f, 0.0f, 0.0f));
 }
 
 // The build prunes each cell from what a box about twice its size kept, not from the whole tree
@@ -530,27 +580,31 @@ TEST(CsgPacking, FramedLeavesAreThoseRotatedOrScaledInTheirGroup) {
     EXPECT_EQ(framed(sceneOf({rotatedLeaf, group(CsgOperator::Union, 0.1f, {sphere, nested})})), 0u);
 }
 
-// A cell program's word carries its record's operator and stacking (gpu_types.h, kCsgWord*), which
-// csg_eval.glsl reads in place of the record's info.x and info.w: both, for every operator and both
-// stackings, and the index in full up to the last one the bits hold.
+// A cell program's word carries its record's operator, stacking and blend slot (gpu_types.h,
+// kCsgWord*), which csg_eval.glsl reads in place of the record's info.x, info.w and k: all three,
+// for every operator, both stackings and every slot, and the index in full up to the last one the
+// bits hold.
 TEST(CsgPacking, ProgramWordsCarryTheRecordsOperatorAndStacking) {
     const auto decode = [](std::uint32_t word) {
         return std::array{word & gpu::kCsgWordRecordMask, (word >> gpu::kCsgWordRecordBits) & gpu::kCsgWordOperatorMask,
-                          (word & gpu::kCsgWordSwapped) != 0u ? 1u : 0u};
+                          (word & gpu::kCsgWordSwapped) != 0u ? 1u : 0u, (word >> gpu::kCsgWordBlendShift) & gpu::kCsgWordBlendMask};
     };
     std::vector<gpu::GpuCsgNode> nodes;
     appendCsgProgram(group(CsgOperator::Union, 0.1f, {primitive(PrimitiveType::Sphere, {0.5f}, {})}), nodes);
     const gpu::GpuCsgNode leaf = nodes.front();
     ASSERT_EQ(leaf.info.x, gpu::kCsgLeaf);
-    EXPECT_EQ(decode(csgProgramWord(7, leaf)), (std::array{7u, gpu::kCsgLeaf, 0u}));
-    EXPECT_EQ(decode(csgProgramWord(gpu::kCsgWordRecordMask, leaf)), (std::array{gpu::kCsgWordRecordMask, gpu::kCsgLeaf, 0u}));
+    EXPECT_EQ(decode(csgProgramWord(7, leaf)), (std::array{7u, gpu::kCsgLeaf, 0u, 0u}));
+    EXPECT_EQ(decode(csgProgramWord(gpu::kCsgWordRecordMask, leaf)), (std::array{gpu::kCsgWordRecordMask, gpu::kCsgLeaf, 0u, 0u}));
     for (CsgOperator op : {CsgOperator::Union, CsgOperator::Intersection, CsgOperator::Subtraction}) {
         for (bool swap : {false, true}) {
-            const gpu::GpuCsgNode record = csgOperatorRecord(op, 0.25f, swap);
-            EXPECT_EQ(decode(csgProgramWord(123456, record)), (std::array{123456u, record.info.x, swap ? 1u : 0u}));
+            for (std::uint32_t slot = 0; slot <= gpu::kCsgBlendSlots; ++slot) {
+                const gpu::GpuCsgNode record = csgOperatorRecord(op, 0.25f, swap, slot);
+                EXPECT_EQ(decode(csgProgramWord(123456, record)), (std::array{123456u, record.info.x, swap ? 1u : 0u, slot}));
+            }
         }
     }
     EXPECT_THROW(csgProgramWord(gpu::kCsgWordRecordMask + 1u, leaf), std::invalid_argument);
+    EXPECT_THROW(csgProgramWord(0, csgOperatorRecord(CsgOperator::Union, 0.25f, false, gpu::kCsgBlendSlots + 1u)), std::invalid_argument);
 }
 
 TEST(CsgStack, LeftDeepChainsNeedTwoAndEachLaterNestingOneMore) {
