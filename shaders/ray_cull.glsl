@@ -213,12 +213,42 @@ float fullSceneDistance(vec3 p, uint objectCount, float boundThreshold, bool thr
     return sceneDistance(p, objectCount, boundThreshold);
 }
 
+// marchCulled of a scene of one object without a BVH (kSmallObjectCount 1): the list would
+// hold that object alone, so its clear point and exit are two floats, with no list and no loop
+// over it. The same steps, t and result as the list's march below, step for step: a first
+// step that only reaches the interval's entry, an evaluation where the clear point is reached,
+// and the end where it passes the exit.
+MarchResult marchCulledOneObject(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps) {
+    vec2 span = objectInterval(0u, origin, direction, hitEpsilon);
+    float clear = max(span.x, 0.0), exit = span.y;
+    if (clear > min(exit, maxDistance)) return MarchResult(0.0, 0u, 0u, kNoObject);
+    float t = 0.0;
+    uint steps = 0u;
+    while (steps < maxSteps) {
+        if (t > maxDistance) return MarchResult(t, steps, 0u, kNoObject);
+        ++steps;
+        if (clear <= t) {
+            vec3 p = origin + t * direction;
+            countObjectEvaluation(0u, toObjectSpace(0u, p));
+            float d = exactObjectDistance(0u, p);
+            if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, 0u);
+            if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);
+            clear = t + d;
+            if (clear > exit) return MarchResult(t, steps, 0u, kNoObject);
+        }
+        if (clear >= kNoEntry) return MarchResult(t, steps, 0u, kNoObject);
+        t = clear;
+    }
+    return MarchResult(t, maxSteps, kCostStepLimit, kNoObject);
+}
+
 // The march of march.glsl with culling: the same hit test (an object's distance below the hit
 // epsilon) and step limit. Each step evaluates only the objects whose clear point the ray has
 // reached, and moves to the nearest clear point or the horizon, whichever comes first: each
 // object is stepped by its own distance, not by the minimum over all of them.
 MarchResult marchCulled(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps, uint objectCount,
                         float boundThreshold, bool throughBvh) {
+    if (kSmallObjectCount == 1u && !throughBvh) return marchCulledOneObject(origin, direction, hitEpsilon, maxDistance, maxSteps);
     float t = 0.0;
     float horizon;
     g_cullCount = 0u;
