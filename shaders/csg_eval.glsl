@@ -25,10 +25,11 @@ struct CsgProgram {
     vec3 blendSlots;     // the k of the operators' blend slots 1 to kCsgBlendSlots (GpuObject.params1)
 };
 
-// The program of the group whose GpuObject params0 and params1 are a and b, at q in its frame: its pruning grid's
-// cell's, or outside the grid (and for a group without one) the whole program, whose evaluations
-// and work are whole (GpuObject.info.w, .z). In an empty cell no surface lies within the cell's
-// bound of any of its points, so none lies within that bound plus the way to the cell's wall.
+// The program of the group whose GpuObject params0 and params1 are a and b, at q in its frame:
+// its pruning grid's cell's, or outside the grid (and for a group without one) the whole program,
+// whose evaluations and work are whole (GpuObject.info.w, .z). In an empty cell no surface lies
+// within the cell's bound of any of its points, so none lies within that bound plus the way to
+// the cell's wall.
 CsgProgram csgProgramAt(vec4 a, vec4 b, vec3 q, uvec2 whole) {
     CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0, b.xyz);
     uint grid = floatBitsToUint(a.z); // its first word plus one, as bits (app/accel/scene_gpu.cpp)
