@@ -14,8 +14,8 @@ namespace hart {
 Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                    std::uint64_t tileListBudgetBytes, CsgPruning pruning)
     : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext),
-      tileListBudget(std::min<std::uint64_t>(tileListBudgetBytes, gpuContext.info.maxStorageBufferRange)), csgPruning(pruning) {
-    buffers = createSceneBuffers(gpu, scene, bounds, bvh, csgPruning);
+      tileListBudget(std::min<std::uint64_t>(tileListBudgetBytes, gpuContext.info.maxStorageBufferRange)) {
+    buffers = createSceneBuffers(gpu, scene, bounds, bvh, pruning);
     unusedCosts = createHostBuffer(gpu, sizeof(gpu::PixelCost), vk::BufferUsageFlagBits::eStorageBuffer, "an empty cost buffer");
     emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 

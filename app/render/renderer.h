@@ -49,7 +49,7 @@ public:
 
     // Re-reads the scene's objects (bound kinds, colours, ...; same count, same BVH) into the
     // object buffer, keeping the pipelines: `--bounds auto` renders each candidate this way.
-    void updateObjects(std::span<const ObjectBound> bounds, const FlatBvh* bvh) { updateObjectBuffer(buffers, scene, bounds, bvh, csgPruning); }
+    void updateObjects(std::span<const ObjectBound> bounds, const FlatBvh* bvh) { updateObjectBuffer(buffers, scene, bounds, bvh); }
 
     // A moving scene's CSG leaves to where they are `seconds` into its motion (SceneMotion), for
     // the frames after; nothing for a still scene. Rewrites the leaves' records in place.
@@ -92,7 +92,6 @@ private:
     SceneBuffers buffers;
     GpuBuffer unusedCosts;                 // bound where the variant writes no costs
     std::uint64_t tileListBudget;
-    CsgPruning csgPruning;
     TileBands tileBands;                   // the bands tileLists was made for; count 0: none made
     GpuBuffer tileLists;                   // one band's lists
     GpuBuffer emptyTileLists;              // one list, bound until tileLists is made (and while it is remade)

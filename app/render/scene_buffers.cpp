@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -88,19 +87,23 @@ void moveSceneLeaves(SceneBuffers& buffers, double seconds) {
     moveCsgLeaves(buffers.movingLeaves, buffers.motion, seconds, static_cast<gpu::GpuCsgNode*>(buffers.csgNodes.mapped));
 }
 
-void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
-                        CsgPruning csgPruning) {
-    // Grids of the cells createSceneBuffers chose, so that each group's first word is the buffer's.
-    std::optional<Scene> coarser;
-    if (scene.csgGridCellsOrDefault() != buffers.csgGridCells) {
-        coarser = scene;
-        coarser->csgGridCells = buffers.csgGridCells;
-    }
-    PackedScene scenePacked = packedInBufferOrder(coarser ? *coarser : scene, bounds, bvh, csgPruning);
-    const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
+void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh) {
+    // A group's program, grid and blend slots do not depend on any object's bound, so the groups
+    // are packed without pruning (no grid built again for each `--bounds auto` candidate: 0.8 s a
+    // time for LipschitzPruning's molecule) and keep the program and grid fields of the records
+    // uploaded, which are in the same order (same BVH).
+    PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, CsgPruning::None);
+    std::vector<gpu::GpuObject>& packed = scenePacked.objects;
     if (packed.size() != buffers.objectCount) throw std::invalid_argument("updateObjectBuffer: the object count changed");
     // The pipelines built so far hold only the types they were specialised to.
     if (scenePacked.primitiveTypes != buffers.primitiveTypes) throw std::invalid_argument("updateObjectBuffer: the primitive types changed");
+    auto* uploaded = static_cast<gpu::GpuObject*>(buffers.objects.mapped);
+    for (std::size_t i = 0; i < packed.size(); ++i) {
+        if (packed[i].info.x != gpu::kPrimCsg) continue;
+        if (uploaded[i].info.x != gpu::kPrimCsg) throw std::invalid_argument("updateObjectBuffer: the groups changed");
+        packed[i].params0 = uploaded[i].params0;
+        packed[i].params1 = uploaded[i].params1;
+    }
     std::memcpy(buffers.objects.mapped, packed.data(), packed.size() * sizeof(gpu::GpuObject));
 }
 

@@ -40,9 +40,9 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
                                 CsgPruning csgPruning);
 
 // Rewrites the object buffer in place from the scene's current objects (same count, same BVH, same groups):
-// for `--bounds auto`, which tries bound kinds without rebuilding anything. No frame may be in flight.
-void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
-                        CsgPruning csgPruning);
+// for `--bounds auto`, which tries bound kinds without rebuilding anything (the groups keep the
+// programs and pruning grids uploaded). No frame may be in flight.
+void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh);
 
 // Moves a moving scene's CSG leaves to where they are `seconds` into its motion (accel/csg_motion.h);
 // nothing for a still scene. No frame may be in flight.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include "scenegen/paper_scenes.h"
 #include "render/renderer.h"
 #include "render/scene_setup.h"
+#include "scene/scene_json.h"
 
 namespace hart {
 namespace {
@@ -120,6 +123,35 @@ TEST_F(AutoBoundsTest, MixedSceneDecidesPerTypeAndNeverModelsWorseThanNoBounds) 
     PreparedScene again = prepared(*findPaperScene(paper, "high"), BvhKind::Box);
     const AutoBoundsChoice second = chooseAutoBounds(gpu, again.scene, again.bounds, &*again.bvh, Traversal::Pruned, view);
     EXPECT_EQ(toJson(second), toJson(choice));
+}
+
+// Each candidate of --bounds auto rewrites the object records in place (Renderer::updateObjects),
+// which rebuilds no CSG group's program or pruning grid: a frame after it is the frame a renderer
+// made for those bounds draws, image and counters, grids and all (without its grid a group would
+// evaluate its whole tree, the same image at many more SDF evaluations).
+TEST_F(AutoBoundsTest, UpdatedBoundsRenderAsANewRendererAndGroupsKeepTheirGrids) {
+    const Scene scene = loadScene(std::filesystem::path(HART_TEST_DATA_DIR) / "scenes" / "lp" / "trees.json");
+    PreparedScene p = prepared(scene);
+    const Camera& camera = p.scene.cameras.front();
+    const TraceVariant counting{.recordCost = true, .traversal = Traversal::Linear};
+    for (SceneObject& object : p.scene.objects) object.bound = BoundKind::None;
+    Renderer updated(gpu, p.scene, p.bounds);
+    const FrameResult before = updated.render(camera, 48, 32, counting);
+    for (SceneObject& object : p.scene.objects) object.bound = BoundKind::Box;
+    updated.updateObjects(p.bounds, nullptr);
+    const FrameResult after = updated.render(camera, 48, 32, counting);
+    Renderer fresh(gpu, p.scene, p.bounds);
+    const FrameResult expected = fresh.render(camera, 48, 32, counting);
+    EXPECT_TRUE(after.image.pixels == expected.image.pixels) << "the image differs from a new renderer's";
+    ASSERT_EQ(after.costs.size(), expected.costs.size());
+    EXPECT_EQ(std::memcmp(after.costs.data(), expected.costs.data(), after.costs.size() * sizeof(gpu::PixelCost)), 0);
+    EXPECT_GT(updated.csgPruningStats().cells, 0u);
+    EXPECT_EQ(updated.csgPruningStats().words, fresh.csgPruningStats().words);
+    // The box changed the work (its bound tests), so the rewrite was read.
+    std::uint64_t boundsBefore = 0, boundsAfter = 0;
+    for (const gpu::PixelCost& c : before.costs) boundsBefore += c.boundEvals;
+    for (const gpu::PixelCost& c : after.costs) boundsAfter += c.boundEvals;
+    EXPECT_NE(boundsBefore, boundsAfter);
 }
 
 // The device weights each evaluation by its object's cost: over a frame of the Mandelbulb, the SDF
