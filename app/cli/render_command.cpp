@@ -203,10 +203,7 @@ int runRenderCommand(const RenderCommandOptions& o) {
     renderer.prepareSize(width, height, !o.stats.empty()); // a size it cannot count is refused before any frame
     renderer.moveLeaves(o.time.value_or(0.0));
     uploading.reset();
-    if (const std::uint32_t cells = renderer.csgPruningStats().targetCells; cells && cells < kCsgGridCellsDefault && prepared.scene.csgGridCells == 0) {
-        std::fprintf(stderr, "hart: the CSG pruning grids have %u cells each, not %u: one binding of this device holds no more (--csg-cells sets the count)\n",
-                     cells, kCsgGridCellsDefault);
-    }
+    if (const std::string notice = renderer.csgGridNotice(); !notice.empty()) std::fprintf(stderr, "hart: %s\n", notice.c_str());
     const double uploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - uploadStart).count();
     if (o.warmup > 0) {
         // The first frame compiles the pipelines: a minute on lavapipe for a cold cache, and a frame

@@ -40,7 +40,12 @@ void onCloseSignal(int) { closeSignalled = 1; }
 struct LiveScene {
     LiveScene(PreparedScene scene, const GpuContext& gpu)
         : prepared(std::move(scene)), fileMarch(prepared.scene.march),
-          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning) {}
+          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning) {
+        if (const std::string notice = renderer.csgGridNotice(); !notice.empty()) {
+            std::fprintf(stderr, "hart-demo: %s\n", notice.c_str());
+            std::fflush(stderr);
+        }
+    }
     LiveScene(const LiveScene&) = delete;
     LiveScene& operator=(const LiveScene&) = delete;
 
@@ -211,6 +216,9 @@ PanelFacts Demo::panelFacts(vk::Extent2D windowExtent, vk::Extent2D trace) const
     PanelFacts facts;
     facts.scenePath = options.scenePath;
     facts.scene = &live->prepared;
+    facts.csgGrid = &live->renderer.csgPruningStats();
+    facts.csgGridMs = live->renderer.csgPruningMs();
+    facts.csgGridNotice = live->renderer.csgGridNotice();
     facts.device = &gpu.info;
     facts.window = windowExtent;
     facts.trace = trace;

@@ -40,6 +40,11 @@ void sceneSection(const PanelFacts& facts) {
     } else {
         ImGui::Text("BVH: none (brute force)");
     }
+    if (facts.csgGrid && facts.csgGrid->cells > 0) {
+        ImGui::Text("CSG pruning grids: %u cells (%u split), %.1f M words, built in %.0f ms", facts.csgGrid->targetCells,
+                    facts.csgGrid->splitCells, facts.csgGrid->words / 1e6, facts.csgGridMs);
+    }
+    if (!facts.csgGridNotice.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", facts.csgGridNotice.c_str());
     if (prepared.scene.motion.moves()) {
         ImGui::Text("moving: CSG leaves up to %.3g, every %.3g s (bounds and grids built for that reach)", prepared.scene.motion.amplitude,
                     prepared.scene.motion.periodSeconds);

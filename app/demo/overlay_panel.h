@@ -9,6 +9,7 @@
 
 #include <vulkan/vulkan.hpp>
 
+#include "accel/csg_pruning.h"
 #include "demo/demo_settings.h"
 #include "gpu/gpu_context.h"
 #include "render/scene_setup.h"
@@ -34,6 +35,9 @@ private:
 struct PanelFacts {
     std::string scenePath;
     const PreparedScene* scene = nullptr;
+    const CsgPruningStats* csgGrid = nullptr; // the CSG groups' pruning grids as uploaded (no cells: none)
+    double csgGridMs = 0.0;                   // building them, on the host
+    std::string csgGridNotice;                // Renderer::csgGridNotice: the grids came down from the cells asked for
     const DeviceInfo* device = nullptr; // its name is shown; what it can run decides "auto"
     vk::Extent2D window;
     vk::Extent2D trace;

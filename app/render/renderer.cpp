@@ -11,6 +11,13 @@
 #include "render/scene_buffers.h"
 
 namespace hart {
+std::string Renderer::csgGridNotice() const {
+    const std::uint32_t asked = scene.csgGridCellsOrDefault();
+    if (buffers.csgGridCells == asked) return {};
+    return "the CSG pruning grids have " + std::to_string(buffers.csgGridCells) + " cells each, not " + std::to_string(asked) +
+           ": one binding of this device holds no more (--csg-cells sets the count)";
+}
+
 Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
                    std::uint64_t tileListBudgetBytes, CsgPruning pruning)
     : gpu(gpuContext), scene(sceneToRender), layout(gpuContext), timestamps(gpuContext),

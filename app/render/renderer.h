@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "accel/bvh_builder.h"
@@ -60,6 +61,9 @@ public:
     // The scene's CSG pruning grids as uploaded, and the host time they took.
     const CsgPruningStats& csgPruningStats() const { return buffers.csgPruning; }
     double csgPruningMs() const { return buffers.csgPruningMs; }
+    // Empty, or the line to show when the grids came down from the default because one binding
+    // could not hold them (createSceneBuffers): the CLI prints it, the demo prints and shows it.
+    std::string csgGridNotice() const;
     // How many descriptors the objects and the BVH nodes are split over (render/storage_chunks.h).
     const StorageChunks& objectChunks() const { return buffers.objectChunks; }
     const StorageChunks& bvhNodeChunks() const { return buffers.bvhNodeChunks; }

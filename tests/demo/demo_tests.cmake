@@ -104,3 +104,13 @@ add_test(NAME demo.motion.runs
 set_tests_properties(demo.motion.runs PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" RESOURCE_LOCK xvfb TIMEOUT 300 FIXTURES_SETUP demo_motion)
 add_test(NAME demo.motion.moves COMMAND hart-imgdiff ${demo_motion_shot} ${CMAKE_CURRENT_SOURCE_DIR}/golden/csg/lp_trees_default.png)
 set_tests_properties(demo.motion.moves PROPERTIES FIXTURES_REQUIRED demo_motion PASS_REGULAR_EXPRESSION "-> FAIL \\(bad_pixels")
+
+# A scene whose pruning grids one binding cannot hold at the default cells gets coarser ones, and
+# the demo says so on stderr, as hart render does (a 16 MiB binding, simulated).
+add_test(NAME demo.csg_grids_coarsened_says_so
+  COMMAND ${HART_XVFB} ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart-demo> -DPREFIX=hart-demo:
+          "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/molecule.json|--size|64x64|--frames|1|--hidden"
+          "-DSTDERR_MATCHES=hart-demo: the CSG pruning grids have 4096 cells each, not 32768: one binding of this device holds no more"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+set_tests_properties(demo.csg_grids_coarsened_says_so PROPERTIES ENVIRONMENT "${HART_TEST_ENV};HART_MAX_STORAGE_BUFFER_RANGE=16777216"
+                     RESOURCE_LOCK xvfb TIMEOUT 300)
