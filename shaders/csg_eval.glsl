@@ -25,32 +25,48 @@ struct CsgProgram {
     vec3 blendSlots;     // the k of the operators' blend slots 1 to kCsgBlendSlots (GpuObject.params1)
 };
 
-// The program of the group whose GpuObject params0 and params1 are a and b, at q in its frame:
-// its pruning grid's cell's, or outside the grid (and for a group without one) the whole program,
-// whose evaluations and work are whole (GpuObject.info.w, .z). In an empty cell no surface lies
-// within the cell's bound of any of its points, so none lies within that bound plus the way to
-// the cell's wall.
-CsgProgram csgProgramAt(vec4 a, vec4 b, vec3 q, uvec2 whole) {
-    CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0, b.xyz);
+// A group's pruning grid as its header gives it (gpu_types.h): read once per evaluation, or once
+// per ray where a march has one object (ray_cull.glsl, marchCulledOneObject), since a step in an
+// empty cell does little else.
+struct CsgGrid {
+    uint base;    // its first word; kCsgNoGrid: the group has none
+    vec3 origin;
+    vec3 perUnit; // cells per unit along x, y, z
+    uvec3 dims;   // cells along x, y, z
+};
+const uint kCsgNoGrid = 0xFFFFFFFFu;
+
+// The grid of the group whose GpuObject params0 is a.
+CsgGrid csgGridOf(vec4 a) {
     uint grid = floatBitsToUint(a.z); // its first word plus one, as bits (app/accel/scene_gpu.cpp)
-    if (grid == 0u) return program;
+    if (grid == 0u) return CsgGrid(kCsgNoGrid, vec3(0.0), vec3(0.0), uvec3(0u));
     uint base = grid - 1u;
-    vec3 origin = uintBitsToFloat(uvec3(csgCells[base], csgCells[base + 1u], csgCells[base + 2u]));
-    vec3 perUnit = uintBitsToFloat(uvec3(csgCells[base + 3u], csgCells[base + 4u], csgCells[base + 5u]));
-    uvec3 dims = uvec3(csgCells[base + 6u], csgCells[base + 7u], csgCells[base + 8u]);
-    vec3 u = (q - origin) * perUnit;
+    return CsgGrid(base, uintBitsToFloat(uvec3(csgCells[base], csgCells[base + 1u], csgCells[base + 2u])),
+                   uintBitsToFloat(uvec3(csgCells[base + 3u], csgCells[base + 4u], csgCells[base + 5u])),
+                   uvec3(csgCells[base + 6u], csgCells[base + 7u], csgCells[base + 8u]));
+}
+
+// The program of the group whose GpuObject params0 and params1 are a and b and whose grid is
+// given, at q in its frame: its pruning grid's cell's, or outside the grid (and for a group
+// without one) the whole program, whose evaluations and work are whole (GpuObject.info.w, .z). In
+// an empty cell no surface lies within the cell's bound of any of its points, so none lies within
+// that bound plus the way to the cell's wall.
+CsgProgram csgProgramIn(CsgGrid grid, vec4 a, vec4 b, vec3 q, uvec2 whole) {
+    CsgProgram program = CsgProgram(uint(a.x), uint(a.y), false, whole.x, whole.y, 0.0, b.xyz);
+    if (grid.base == kCsgNoGrid) return program;
+    vec3 u = (q - grid.origin) * grid.perUnit;
     vec3 cell = floor(u);
     // Written so that NaN falls outside too (and gets the whole program).
-    if (!(all(greaterThanEqual(cell, vec3(0.0))) && all(lessThan(cell, vec3(dims))))) {
+    if (!(all(greaterThanEqual(cell, vec3(0.0))) && all(lessThan(cell, vec3(grid.dims))))) {
         if (!all(lessThan(abs(q), vec3(3.0e38)))) return program;
         // Outside the grid: no surface lies nearer than the group's box, the grid's less its margin.
-        vec3 halfSize = 0.5 * vec3(dims) / perUnit;
-        float margin = uintBitsToFloat(csgCells[base + 9u]);
-        program = CsgProgram(0u, 0u, true, 0u, 0u, sdBox(q - (origin + halfSize), halfSize - margin), b.xyz);
+        vec3 halfSize = 0.5 * vec3(grid.dims) / grid.perUnit;
+        float margin = uintBitsToFloat(csgCells[grid.base + 9u]);
+        program = CsgProgram(0u, 0u, true, 0u, 0u, sdBox(q - (grid.origin + halfSize), halfSize - margin), b.xyz);
         return program;
     }
     uvec3 c = uvec3(cell);
-    uint entry = base + kCsgGridHeaderWords + kCsgCellWords * (c.x + dims.x * (c.y + dims.y * c.z));
+    uint entry = grid.base + kCsgGridHeaderWords + kCsgCellWords * (c.x + grid.dims.x * (c.y + grid.dims.y * c.z));
     vec3 low = cell, size = vec3(1.0); // the cell, in units of the grid's cells
     if (csgCells[entry + 1u] == kCsgSplitCell) {
         // A split cell's finer cells, kCsgSplit^3 of them without a header: where q lies in the
@@ -63,12 +79,14 @@ CsgProgram csgProgramAt(vec4 a, vec4 b, vec3 q, uvec2 whole) {
     }
     program = CsgProgram(csgCells[entry], csgCells[entry + 1u], true, csgCells[entry + 2u], csgCells[entry + 3u], 0.0, b.xyz);
     if (program.count == 0u) {
-        vec3 toLow = (u - low) / perUnit, toHigh = (low + size - u) / perUnit;
+        vec3 toLow = (u - low) / grid.perUnit, toHigh = (low + size - u) / grid.perUnit;
         vec3 toWall = max(min(toLow, toHigh), vec3(0.0));
         program.emptyDistance = uintBitsToFloat(program.first) + min(toWall.x, min(toWall.y, toWall.z));
     }
     return program;
 }
+
+CsgProgram csgProgramAt(vec4 a, vec4 b, vec3 q, uvec2 whole) { return csgProgramIn(csgGridOf(a), a, b, q, whole); }
 
 // For a colour: the cell program, or the whole one in an empty cell (only a march that does not
 // stop at a surface gets there).
@@ -192,11 +210,20 @@ vec3 csgColor(CsgProgram program, vec3 p) {
     return colors[0];
 }
 
-// An object's own distance in its frame: a primitive's SDF, or a group's program at q.
-float objectSdf(uint type, vec3 q, vec4 a, vec4 b) {
-    if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgDistance(csgProgramAt(a, b, q, uvec2(0u)), q);
+// The pruning grid an object's distance reads: a group's (csgGridOf), none for a primitive.
+CsgGrid objectSdfGrid(uint type, vec4 a) {
+    if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgGridOf(a);
+    return CsgGrid(kCsgNoGrid, vec3(0.0), vec3(0.0), uvec3(0u));
+}
+
+// An object's own distance in its frame: a primitive's SDF, or a group's program at q, its grid
+// given (objectSdfGrid; a march of one object reads it once per ray).
+float objectSdfIn(uint type, vec3 q, vec4 a, vec4 b, CsgGrid grid) {
+    if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgDistance(csgProgramIn(grid, a, b, q, uvec2(0u)), q);
     return primitiveDistance(type, q, a, b);
 }
+
+float objectSdf(uint type, vec3 q, vec4 a, vec4 b) { return objectSdfIn(type, q, a, b, objectSdfGrid(type, a)); }
 
 // The primitive evaluations one objectSdf at q makes and their summed cost: whole (GpuObject
 // info.w and .z) but for a group inside its pruning grid, its cell program's.

@@ -217,11 +217,13 @@ float fullSceneDistance(vec3 p, uint objectCount, float boundThreshold, bool thr
 // hold that object alone, so its clear point and exit are two floats, with no list and no loop
 // over it. The same steps, t and result as the list's march below, step for step: a first
 // step that only reaches the interval's entry, an evaluation where the clear point is reached,
-// and the end where it passes the exit.
+// and the end where it passes the exit. A group's grid header is read once (objectGrid), not
+// at every step.
 MarchResult marchCulledOneObject(vec3 origin, vec3 direction, float hitEpsilon, float maxDistance, uint maxSteps) {
     vec2 span = objectInterval(0u, origin, direction, hitEpsilon);
     float clear = max(span.x, 0.0), exit = span.y;
     if (clear > min(exit, maxDistance)) return MarchResult(0.0, 0u, 0u, kNoObject);
+    CsgGrid grid = objectGrid(0u);
     float t = 0.0;
     uint steps = 0u;
     while (steps < maxSteps) {
@@ -230,7 +232,7 @@ MarchResult marchCulledOneObject(vec3 origin, vec3 direction, float hitEpsilon, 
         if (clear <= t) {
             vec3 p = origin + t * direction;
             countObjectEvaluation(0u, toObjectSpace(0u, p));
-            float d = exactObjectDistance(0u, p);
+            float d = exactObjectDistanceIn(0u, p, grid);
             if (d < hitEpsilon) return MarchResult(t, steps, kCostHit, 0u);
             if (isnan(d) || isinf(d)) return MarchResult(t, steps, kCostNonFinite, kNoObject);
             clear = t + d;

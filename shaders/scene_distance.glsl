@@ -34,10 +34,17 @@ float boundDistance(uint i, uint kind, vec3 p) {
     return sdBox(p - sceneObject(i, boundBoxCentre).xyz, sceneObject(i, boundBoxHalf).xyz);
 }
 
-// The object's own SDF, no early out. The uniform scale takes it back to world units.
-float exactObjectDistance(uint i, vec3 p) {
-    return objectSdf(sceneObject(i, info).x, toObjectSpace(i, p), sceneObject(i, params0), sceneObject(i, params1)) * sceneObject(i, color).w;
+// The pruning grid object i's distance reads (objectSdfGrid): read at every evaluation, or once
+// per ray by a march of one object (ray_cull.glsl, marchCulledOneObject), whose steps in a group's
+// empty cells would otherwise be mostly the grid header's loads.
+CsgGrid objectGrid(uint i) { return objectSdfGrid(sceneObject(i, info).x, sceneObject(i, params0)); }
+
+// The object's own SDF, no early out, its grid given. The uniform scale takes it back to world units.
+float exactObjectDistanceIn(uint i, vec3 p, CsgGrid grid) {
+    return objectSdfIn(sceneObject(i, info).x, toObjectSpace(i, p), sceneObject(i, params0), sceneObject(i, params1), grid) * sceneObject(i, color).w;
 }
+
+float exactObjectDistance(uint i, vec3 p) { return exactObjectDistanceIn(i, p, objectGrid(i)); }
 
 // Counts one evaluation of object i's SDF at q (object space): its primitive evaluations (a
 // group's leaves, its cell program's inside its pruning grid) and their cost.
