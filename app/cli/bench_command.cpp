@@ -156,8 +156,11 @@ BenchRecord runCase(const GpuContext& gpu, const BenchPlan& plan, const BenchCas
                     {"move", toJson(frameStatistics(motion.moveMs))}, {"move_frame_ms", motion.moveMs}};
     }
 
-    // The counting pass: never timed, so counters cannot perturb the frames above.
+    // The counting pass: never timed, so counters cannot perturb the frames above. A moving scene
+    // is counted with its leaves where they are at the motion's start, not after the last timed
+    // frame, whose number depends on the machine's speed under --seconds.
     progress.phase("counting");
+    renderer.moveLeaves(0.0);
     const FrameResult counted = renderer.render(*camera, c.width, c.height, {.shading = Shading::Paper, .recordCost = true, .traversal = prepared.traversal, .path = path});
     r.cost = summarizeCosts(counted.costs, c.width);
     r.image = "images/" + r.id + ".png";

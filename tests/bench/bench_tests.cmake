@@ -68,6 +68,17 @@ add_test(NAME bench.csg.motion.results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_bench_results.py ${bench_out}/bench-motion
                  --frames 3 --motion 0.05)
 set_tests_properties(bench.csg.motion.results PROPERTIES FIXTURES_REQUIRED bench_motion)
+# The counters of a moving case do not depend on how many frames were timed (which --seconds
+# leaves to the machine): counted with the leaves at the motion's start, 7 frames give the 3
+# frames' counters exactly.
+hart_add_bench_test(csg.motion_more_frames CLEAN_DIR ${bench_out}/bench-motion-more
+  ARGS "bench|--scenes|${CMAKE_CURRENT_SOURCE_DIR}/scenes/lp/trees.json|--configs|bvh=none,box traversal=ray|--motion|0.05|--width|96|--height|54|--frames|7|--warmup|1|--no-plots|--out|${bench_out}/bench-motion-more"
+  TIMEOUT 180)
+set_tests_properties(bench.csg.motion_more_frames PROPERTIES FIXTURES_SETUP bench_motion_more)
+hart_add_bench_test(csg.motion_counters_whatever_the_frames
+  ARGS "bench|--compare|${bench_out}/bench-motion-more/results.json|--against|${bench_out}/bench-motion/results.json|--counter-tolerance|0|--hit-tolerance|0"
+  STDOUT "[1-9][0-9]* case.s. compared, 0 counter regression")
+set_tests_properties(bench.csg.motion_counters_whatever_the_frames PROPERTIES FIXTURES_REQUIRED "bench_motion;bench_motion_more")
 
 # --seconds far too short for many frames: every case is timed on until it has --min-frames (by
 # default 10, here more than 0.01 s of 64x64 frames holds), and the run records it for --resume.
