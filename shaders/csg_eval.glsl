@@ -25,9 +25,10 @@ struct CsgProgram {
     vec3 blendSlots;     // the k of the operators' blend slots 1 to kCsgBlendSlots (GpuObject.params1)
 };
 
-// A group's pruning grid as its header gives it (gpu_types.h): read once per evaluation, or once
-// per ray where a march has one object (ray_cull.glsl, marchCulledOneObject), since a step in an
-// empty cell does little else.
+// A group's pruning grid as its header gives it (gpu_types.h): read once per evaluation, or, in
+// the timed frames, once per ray where a march has one object (ray_cull.glsl,
+// marchCulledOneObject), since a step in an empty cell does little else. (A counting pass's
+// evaluation counts read it again per step: objectEvaluationsAt.)
 struct CsgGrid {
     uint base;    // its first word; kCsgNoGrid: the group has none
     vec3 origin;
@@ -35,11 +36,12 @@ struct CsgGrid {
     uvec3 dims;   // cells along x, y, z
 };
 const uint kCsgNoGrid = 0xFFFFFFFFu;
+CsgGrid csgNoGrid() { return CsgGrid(kCsgNoGrid, vec3(0.0), vec3(0.0), uvec3(0u)); }
 
 // The grid of the group whose GpuObject params0 is a.
 CsgGrid csgGridOf(vec4 a) {
     uint grid = floatBitsToUint(a.z); // its first word plus one, as bits (app/accel/scene_gpu.cpp)
-    if (grid == 0u) return CsgGrid(kCsgNoGrid, vec3(0.0), vec3(0.0), uvec3(0u));
+    if (grid == 0u) return csgNoGrid();
     uint base = grid - 1u;
     return CsgGrid(base, uintBitsToFloat(uvec3(csgCells[base], csgCells[base + 1u], csgCells[base + 2u])),
                    uintBitsToFloat(uvec3(csgCells[base + 3u], csgCells[base + 4u], csgCells[base + 5u])),
@@ -213,7 +215,7 @@ vec3 csgColor(CsgProgram program, vec3 p) {
 // The pruning grid an object's distance reads: a group's (csgGridOf), none for a primitive.
 CsgGrid objectSdfGrid(uint type, vec4 a) {
     if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgGridOf(a);
-    return CsgGrid(kCsgNoGrid, vec3(0.0), vec3(0.0), uvec3(0u));
+    return csgNoGrid();
 }
 
 // An object's own distance in its frame: a primitive's SDF, or a group's program at q, its grid

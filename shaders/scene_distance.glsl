@@ -35,7 +35,7 @@ float boundDistance(uint i, uint kind, vec3 p) {
 }
 
 // The pruning grid object i's distance reads (objectSdfGrid): read at every evaluation, or once
-// per ray by a march of one object (ray_cull.glsl, marchCulledOneObject), whose steps in a group's
+// per ray by a march of one object's distances (ray_cull.glsl, marchCulledOneObject), whose steps in a group's
 // empty cells would otherwise be mostly the grid header's loads.
 CsgGrid objectGrid(uint i) { return objectSdfGrid(sceneObject(i, info).x, sceneObject(i, params0)); }
 

@@ -40,9 +40,10 @@ void onCloseSignal(int) { closeSignalled = 1; }
 struct LiveScene {
     LiveScene(PreparedScene scene, const GpuContext& gpu)
         : prepared(std::move(scene)), fileMarch(prepared.scene.march),
-          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning) {
-        if (const std::string notice = renderer.csgGridNotice(); !notice.empty()) {
-            std::fprintf(stderr, "hart-demo: %s\n", notice.c_str());
+          renderer(gpu, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, kTileListBudgetBytes, prepared.csgPruning),
+          csgGridNotice(renderer.csgGridNotice()) {
+        if (!csgGridNotice.empty()) {
+            std::fprintf(stderr, "hart-demo: %s\n", csgGridNotice.c_str());
             std::fflush(stderr);
         }
     }
@@ -52,6 +53,7 @@ struct LiveScene {
     PreparedScene prepared;
     MarchSettings fileMarch; // before the overlay's overrides
     Renderer renderer;
+    std::string csgGridNotice; // Renderer::csgGridNotice, said once and shown in the overlay
 };
 
 // Declared last among the Vulkan users: waits for the last frame before any of them is destroyed,
@@ -218,7 +220,7 @@ PanelFacts Demo::panelFacts(vk::Extent2D windowExtent, vk::Extent2D trace) const
     facts.scene = &live->prepared;
     facts.csgGrid = &live->renderer.csgPruningStats();
     facts.csgGridMs = live->renderer.csgPruningMs();
-    facts.csgGridNotice = live->renderer.csgGridNotice();
+    facts.csgGridNotice = live->csgGridNotice;
     facts.device = &gpu.info;
     facts.window = windowExtent;
     facts.trace = trace;

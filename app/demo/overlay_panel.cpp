@@ -41,7 +41,7 @@ void sceneSection(const PanelFacts& facts) {
         ImGui::Text("BVH: none (brute force)");
     }
     if (facts.csgGrid && facts.csgGrid->cells > 0) {
-        ImGui::Text("CSG pruning grids: %u cells (%u split), %.1f M words, built in %.0f ms", facts.csgGrid->targetCells,
+        ImGui::Text("CSG pruning grids of %u cells (%u split), %.1f M words, built in %.0f ms", facts.csgGrid->targetCells,
                     facts.csgGrid->splitCells, facts.csgGrid->words / 1e6, facts.csgGridMs);
     }
     if (!facts.csgGridNotice.empty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", facts.csgGridNotice.c_str());

@@ -36,7 +36,7 @@ double modelledFrameCost(std::span<const gpu::PixelCost> costs) {
 }
 
 AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
-                                  Traversal traversal, const CalibrationView& view) {
+                                  Traversal traversal, const CalibrationView& view, CsgPruning csgPruning) {
     AutoBoundsChoice choice;
     for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
 
@@ -69,7 +69,7 @@ AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span
     choice.calibrationWidth = scaledSide(view.width, scale);
     choice.calibrationHeight = scaledSide(view.height, scale);
 
-    Renderer renderer(gpu, scene, bounds, bvh);
+    Renderer renderer(gpu, scene, bounds, bvh, kTileListBudgetBytes, csgPruning);
     const TraceVariant counting{.shading = Shading::Paper, .recordCost = true, .traversal = traversal};
     const auto cost = [&] {
         renderer.updateObjects(bounds, bvh);

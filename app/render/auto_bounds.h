@@ -60,8 +60,9 @@ double modelledFrameCost(std::span<const gpu::PixelCost> costs);
 // work, sphere and box are tried and the cheapest of the three is kept. `bounds` must hold both
 // bounds of every object. Ray culling evaluates objects without their early out (only its rare
 // full-list fallback step uses it), so for Traversal::Ray every object gets none without rendering.
+// The calibration renders evaluate CSG groups as the frames will (csgPruning).
 AutoBoundsChoice chooseAutoBounds(const GpuContext& gpu, Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,
-                                  Traversal traversal, const CalibrationView& view);
+                                  Traversal traversal, const CalibrationView& view, CsgPruning csgPruning = CsgPruning::Grid);
 
 nlohmann::json toJson(const AutoBoundsChoice& choice);
 

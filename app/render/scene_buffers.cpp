@@ -100,7 +100,11 @@ void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<con
     auto* uploaded = static_cast<gpu::GpuObject*>(buffers.objects.mapped);
     for (std::size_t i = 0; i < packed.size(); ++i) {
         if (packed[i].info.x != gpu::kPrimCsg) continue;
-        if (uploaded[i].info.x != gpu::kPrimCsg) throw std::invalid_argument("updateObjectBuffer: the groups changed");
+        // The same group in the same place: its program's length and evaluations as uploaded.
+        if (uploaded[i].info.x != gpu::kPrimCsg || uploaded[i].params0.y != packed[i].params0.y ||
+            uploaded[i].info.z != packed[i].info.z || uploaded[i].info.w != packed[i].info.w) {
+            throw std::invalid_argument("updateObjectBuffer: the groups changed");
+        }
         packed[i].params0 = uploaded[i].params0;
         packed[i].params1 = uploaded[i].params1;
     }

@@ -49,7 +49,8 @@ PreparedScene prepareScene(const Scene& source, const AccelerationOptions& optio
     }
     if (options.autoBounds) {
         const auto autoStart = std::chrono::steady_clock::now();
-        prepared.autoBounds = chooseAutoBounds(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, prepared.traversal, view);
+        prepared.autoBounds = chooseAutoBounds(gpu, scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, prepared.traversal, view,
+                                               prepared.csgPruning);
         prepared.autoBoundsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - autoStart).count();
     }
     return prepared;

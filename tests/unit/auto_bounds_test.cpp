@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -127,31 +128,45 @@ TEST_F(AutoBoundsTest, MixedSceneDecidesPerTypeAndNeverModelsWorseThanNoBounds) 
 
 // Each candidate of --bounds auto rewrites the object records in place (Renderer::updateObjects),
 // which rebuilds no CSG group's program or pruning grid: a frame after it is the frame a renderer
-// made for those bounds draws, image and counters, grids and all (without its grid a group would
-// evaluate its whole tree, the same image at many more SDF evaluations).
+// made for those bounds draws, image and counters, grids and all (a group that lost its grid word
+// evaluates its whole tree: the same image at many more evaluations). Two groups and a sphere
+// under a BVH, so that the records' order is the BVH's, not the scene's.
 TEST_F(AutoBoundsTest, UpdatedBoundsRenderAsANewRendererAndGroupsKeepTheirGrids) {
-    const Scene scene = loadScene(std::filesystem::path(HART_TEST_DATA_DIR) / "scenes" / "lp" / "trees.json");
-    PreparedScene p = prepared(scene);
+    Scene scene = loadScene(std::filesystem::path(HART_TEST_DATA_DIR) / "scenes" / "lp" / "trees.json");
+    scene.objects.push_back(scene.objects.front());
+    scene.objects.back().position.x += 0.6f;
+    SceneObject sphere;
+    sphere.type = PrimitiveType::Sphere;
+    sphere.params = {0.25f};
+    sphere.position = {-0.7f, 0.1f, 0.0f};
+    scene.objects.push_back(sphere);
+    PreparedScene p = prepared(scene, BvhKind::Box);
+    ASSERT_TRUE(p.bvh);
     const Camera& camera = p.scene.cameras.front();
-    const TraceVariant counting{.recordCost = true, .traversal = Traversal::Linear};
+    const TraceVariant counting{.recordCost = true, .traversal = Traversal::Pruned};
     for (SceneObject& object : p.scene.objects) object.bound = BoundKind::None;
-    Renderer updated(gpu, p.scene, p.bounds);
+    Renderer updated(gpu, p.scene, p.bounds, &*p.bvh);
     const FrameResult before = updated.render(camera, 48, 32, counting);
     for (SceneObject& object : p.scene.objects) object.bound = BoundKind::Box;
-    updated.updateObjects(p.bounds, nullptr);
+    updated.updateObjects(p.bounds, &*p.bvh);
     const FrameResult after = updated.render(camera, 48, 32, counting);
-    Renderer fresh(gpu, p.scene, p.bounds);
+    Renderer fresh(gpu, p.scene, p.bounds, &*p.bvh);
     const FrameResult expected = fresh.render(camera, 48, 32, counting);
     EXPECT_TRUE(after.image.pixels == expected.image.pixels) << "the image differs from a new renderer's";
     ASSERT_EQ(after.costs.size(), expected.costs.size());
     EXPECT_EQ(std::memcmp(after.costs.data(), expected.costs.data(), after.costs.size() * sizeof(gpu::PixelCost)), 0);
     EXPECT_GT(updated.csgPruningStats().cells, 0u);
-    EXPECT_EQ(updated.csgPruningStats().words, fresh.csgPruningStats().words);
-    // The box changed the work (its bound tests), so the rewrite was read.
+    // The box changed the work (its bound tests), so the rewrite was read; and the frame hit
+    // all three objects.
     std::uint64_t boundsBefore = 0, boundsAfter = 0;
+    std::set<std::uint32_t> objectsHit;
     for (const gpu::PixelCost& c : before.costs) boundsBefore += c.boundEvals;
-    for (const gpu::PixelCost& c : after.costs) boundsAfter += c.boundEvals;
+    for (const gpu::PixelCost& c : after.costs) {
+        boundsAfter += c.boundEvals;
+        if (c.flags & gpu::kCostHit) objectsHit.insert(c.objectIndex);
+    }
     EXPECT_NE(boundsBefore, boundsAfter);
+    EXPECT_EQ(objectsHit.size(), 3u);
 }
 
 // The device weights each evaluation by its object's cost: over a frame of the Mandelbulb, the SDF
