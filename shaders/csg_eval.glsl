@@ -219,7 +219,7 @@ CsgGrid objectSdfGrid(uint type, vec4 a) {
 }
 
 // An object's own distance in its frame: a primitive's SDF, or a group's program at q, its grid
-// given (objectSdfGrid; a march of one object reads it once per ray).
+// given (objectSdfGrid).
 float objectSdfIn(uint type, vec3 q, vec4 a, vec4 b, CsgGrid grid) {
     if (scenePrimitiveType(kPrimCsg) && type == kPrimCsg) return csgDistance(csgProgramIn(grid, a, b, q, uvec2(0u)), q);
     return primitiveDistance(type, q, a, b);

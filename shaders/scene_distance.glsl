@@ -34,9 +34,7 @@ float boundDistance(uint i, uint kind, vec3 p) {
     return sdBox(p - sceneObject(i, boundBoxCentre).xyz, sceneObject(i, boundBoxHalf).xyz);
 }
 
-// The pruning grid object i's distance reads (objectSdfGrid): read at every evaluation, or once
-// per ray by a march of one object's distances (ray_cull.glsl, marchCulledOneObject), whose steps in a group's
-// empty cells would otherwise be mostly the grid header's loads.
+// The pruning grid object i's distance reads (objectSdfGrid; CsgGrid says who reads it when).
 CsgGrid objectGrid(uint i) { return objectSdfGrid(sceneObject(i, info).x, sceneObject(i, params0)); }
 
 // The object's own SDF, no early out, its grid given. The uniform scale takes it back to world units.
