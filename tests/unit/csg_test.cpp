@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -87,23 +88,25 @@ class CsgDeviceTest : public ::testing::Test {
 protected:
     void TearDown() override { EXPECT_EQ(gpu.validationMessages(), 0u); }
 
-    // The scene's distance at every point, brute force: by default the whole tree (no pruning grid);
-    // a moving scene's with its leaves where they are `seconds` into its motion.
-    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points, CsgPruning pruning = CsgPruning::None,
-                                 double seconds = 0.0) {
+    // The scene's distance at every point, brute force: by default the whole tree (no pruning grid).
+    std::vector<float> distances(const Scene& scene, std::span<const glm::vec3> points, CsgPruning pruning = CsgPruning::None) {
+        return probeOf(scene, pruning)->distances(points, Traversal::Linear);
+    }
+
+    // A probe of the scene: one serves many queries (and a moving scene's times, SceneProbe::
+    // moveLeaves), where each new one would prepare the scene and build its pipeline again.
+    std::unique_ptr<SceneProbe> probeOf(const Scene& scene, CsgPruning pruning = CsgPruning::None) {
         AccelerationOptions options;
         options.csgPruning = pruning;
         const PreparedScene prepared = prepareScene(scene, options, gpu);
-        SceneProbe probe(gpu, prepared);
-        probe.moveLeaves(seconds);
-        return probe.distances(points, Traversal::Linear);
+        return std::make_unique<SceneProbe>(gpu, prepared);
     }
 
-    // Appends up to `count` points within rounding of the scene's surface: 20 bisections (of the
-    // whole tree, through the probe) of segments between consecutive points on either side of it.
+    // Appends up to `count` points within rounding of the probed scene's surface: 20 bisections
+    // (through a probe of the whole tree) of segments between consecutive points on either side of it.
     // Returns how many: none where the tree has no surface.
-    std::size_t addSurfacePoints(const Scene& scene, std::vector<glm::vec3>& points, std::size_t count, double seconds = 0.0) {
-        const std::vector<float> d = distances(scene, points, CsgPruning::None, seconds);
+    std::size_t addSurfacePoints(SceneProbe& wholeTree, std::vector<glm::vec3>& points, std::size_t count) {
+        const std::vector<float> d = wholeTree.distances(points, Traversal::Linear);
         std::vector<glm::vec3> inside, outside;
         for (std::size_t i = 0; i + 1 < points.size() && inside.size() < count; ++i) {
             if ((d[i] <= 0.0f) == (d[i + 1] <= 0.0f)) continue;
@@ -113,7 +116,7 @@ protected:
         for (int step = 0; step < 20; ++step) {
             std::vector<glm::vec3> middle(inside.size());
             for (std::size_t i = 0; i < middle.size(); ++i) middle[i] = 0.5f * (inside[i] + outside[i]);
-            const std::vector<float> m = distances(scene, middle, CsgPruning::None, seconds);
+            const std::vector<float> m = wholeTree.distances(middle, Traversal::Linear);
             for (std::size_t i = 0; i < middle.size(); ++i) (m[i] <= 0.0f ? inside[i] : outside[i]) = middle[i];
         }
         points.insert(points.end(), outside.begin(), outside.end());
@@ -320,8 +323,9 @@ TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
             std::vector<glm::vec3> points = randomPoints(100000, box.min - 0.2f * size, box.max + 0.2f * size, 7);
             Scene alone = scene;
             alone.objects = {object};
-            const std::size_t onSurface = addSurfacePoints(alone, points, 4000);
-            const std::vector<float> whole = distances(alone, points, CsgPruning::None);
+            const std::unique_ptr<SceneProbe> wholeTree = probeOf(alone);
+            const std::size_t onSurface = addSurfacePoints(*wholeTree, points, 4000);
+            const std::vector<float> whole = wholeTree->distances(points, Traversal::Linear);
             const std::vector<float> pruned = distances(alone, points, CsgPruning::Grid);
             std::size_t near = 0, differing = 0;
             std::vector<glm::vec3> inBalls; // points within the grid's distance of those where it is above the tree's
@@ -338,7 +342,7 @@ TEST_F(CsgDeviceTest, PruningGridEqualsTheWholeTreeWhereAMarchCanStop) {
             }
             EXPECT_GE(near, onSurface) << "the bisected points should all be near the surface";
             EXPECT_EQ(differing, 0u) << "pruned programs that differ from the tree near its surface";
-            const std::vector<float> ballDistances = distances(alone, inBalls, CsgPruning::None);
+            const std::vector<float> ballDistances = wholeTree->distances(inBalls, Traversal::Linear);
             const std::size_t reached = static_cast<std::size_t>(std::count_if(ballDistances.begin(), ballDistances.end(), [](float d) { return d <= 0.0f; }));
             EXPECT_EQ(reached, 0u) << "of " << inBalls.size() << " points within an empty cell's distance, some are inside the tree";
         }
@@ -363,9 +367,10 @@ TEST_F(CsgDeviceTest, GridsPastTwoToTheTwentyFourWordsAreFound) {
     last.objects[0].bound = BoundKind::None;
     const Aabb box = worldAabb(last.objects[0]);
     std::vector<glm::vec3> points = randomPoints(20000, box.min, box.max, 9);
-    ASSERT_GT(addSurfacePoints(last, points, 2000), 200u);
+    const std::unique_ptr<SceneProbe> wholeTree = probeOf(last);
+    ASSERT_GT(addSurfacePoints(*wholeTree, points, 2000), 200u);
     for (SceneObject& object : scene.objects) object.bound = BoundKind::None;
-    const std::vector<float> whole = distances(last, points, CsgPruning::None);
+    const std::vector<float> whole = wholeTree->distances(points, Traversal::Linear);
     const std::vector<float> pruned = distances(scene, points, CsgPruning::Grid);
     std::size_t near = 0, differing = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -393,12 +398,17 @@ TEST_F(CsgDeviceTest, BoundAndPruningGridHoldWhileTheLeavesMove) {
             alone.objects = {object};
             alone.motion.amplitude = 0.08f * std::max({size.x, size.y, size.z});
             const Aabb moving = transformedAabb(csgGroupAabb(object, alone.motion.amplitude / object.scale), object);
+            // One grid for every time, as a moving scene's frames keep theirs.
+            const std::unique_ptr<SceneProbe> wholeTree = probeOf(alone);
+            const std::unique_ptr<SceneProbe> pruning = probeOf(alone, CsgPruning::Grid);
             for (const double seconds : {0.35, 1.2}) {
                 SCOPED_TRACE(seconds);
+                wholeTree->moveLeaves(seconds);
+                pruning->moveLeaves(seconds);
                 std::vector<glm::vec3> points = randomPoints(50000, still.min - 0.2f * size, still.max + 0.2f * size, 13);
-                const std::size_t onSurface = addSurfacePoints(alone, points, 3000, seconds);
-                const std::vector<float> whole = distances(alone, points, CsgPruning::None, seconds);
-                const std::vector<float> pruned = distances(alone, points, CsgPruning::Grid, seconds);
+                const std::size_t onSurface = addSurfacePoints(*wholeTree, points, 3000);
+                const std::vector<float> whole = wholeTree->distances(points, Traversal::Linear);
+                const std::vector<float> pruned = pruning->distances(points, Traversal::Linear);
                 std::size_t near = 0, differing = 0, inside = 0, escaped = 0;
                 const float slack = 1e-4f * glm::length(size);
                 for (std::size_t i = 0; i < points.size(); ++i) {
