@@ -25,9 +25,12 @@ DistanceProbe::DistanceProbe(const GpuContext& gpuContext) : gpu(gpuContext) {
     const vk::DescriptorSetLayout layouts[] = {*setLayout};
     pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
         .setLayoutCount = 1, .pSetLayouts = layouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
-    const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = sizeof(probe_comp_spv), .pCode = probe_comp_spv});
-    pipeline = vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
-        .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *module, .pName = "main"}, .layout = *pipelineLayout});
+    // Made once per device (every probe's layout is defined alike): numerical bounds make a probe per scene.
+    pipeline = &gpu.pipelines->get("distance_probe", [&] {
+        const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = sizeof(probe_comp_spv), .pCode = probe_comp_spv});
+        return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
+            .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *module, .pName = "main"}, .layout = *pipelineLayout});
+    });
 
     const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 2};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
@@ -65,7 +68,7 @@ std::vector<float> DistanceProbe::primitiveDistances(PrimitiveType type, std::sp
                                 .count = glm::uvec4(static_cast<std::uint32_t>(query.size()), static_cast<std::uint32_t>(type), 0, 0)};
     const auto groups = static_cast<std::uint32_t>((query.size() + kProbeGroupSize - 1) / kProbeGroupSize);
     gpu.submitAndWait("a distance probe", [&](vk::CommandBuffer cmd) {
-        cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+        cmd.bindPipeline(vk::PipelineBindPoint::eCompute, **pipeline);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipelineLayout, 0, *set, {});
         cmd.pushConstants<gpu::ProbeParams>(*pipelineLayout, vk::ShaderStageFlagBits::eCompute, 0, push);
         cmd.dispatch(groups, 1, 1);

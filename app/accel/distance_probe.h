@@ -26,7 +26,7 @@ private:
     const GpuContext& gpu;
     vk::raii::DescriptorSetLayout setLayout = nullptr;
     vk::raii::PipelineLayout pipelineLayout = nullptr;
-    vk::raii::Pipeline pipeline = nullptr;
+    const vk::raii::Pipeline* pipeline = nullptr; // in gpu.pipelines
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet set = nullptr;
     std::size_t capacity = 0;

@@ -11,6 +11,8 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "gpu/pipeline_store.h"
+
 namespace hart {
 
 struct GpuContextOptions {
@@ -61,6 +63,8 @@ public:
     vk::raii::Device device = nullptr;
     vk::raii::Queue queue = nullptr;
     vk::raii::CommandPool commandPool = nullptr;
+    // Every pipeline made on this device, for its lifetime (destroyed before it, being declared after).
+    std::unique_ptr<PipelineStore> pipelines = std::make_unique<PipelineStore>();
     DeviceInfo info;
 
     bool validationEnabled() const { return static_cast<bool>(*messenger); }

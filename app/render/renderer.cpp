@@ -75,7 +75,7 @@ void Renderer::writeTileListDescriptor(const vk::raii::DescriptorSet& set) const
 }
 
 void Renderer::prepareTileLists(std::uint32_t width, std::uint32_t height) {
-    if (!*tileListPipeline) tileListPipeline = createTileListPipeline(gpu, layout, buffers.bvh, buffers.objectChunks.bits, buffers.bvhNodeChunks.bits);
+    if (!listPassPipeline) listPassPipeline = &tileListPipeline(gpu, layout, buffers.bvh, buffers.objectChunks.bits, buffers.bvhNodeChunks.bits);
     const TileBands bands = planTileBands(width, height, tileListBudget);
     if (bands.bufferBytes == tileBands.bufferBytes && bands.rowsPerBand == tileBands.rowsPerBand) {
         tileBands = bands;
@@ -126,8 +126,8 @@ const vk::raii::Pipeline& Renderer::pipeline(const TraceVariant& requested) {
     variant.objectChunkBits = buffers.objectChunks.bits;
     variant.bvhNodeChunkBits = buffers.bvhNodeChunks.bits;
     auto it = pipelines.find(variant);
-    if (it == pipelines.end()) it = pipelines.emplace(variant, createTracePipeline(gpu, layout, kColorFormat, variant)).first;
-    return it->second;
+    if (it == pipelines.end()) it = pipelines.emplace(variant, &tracePipeline(gpu, layout, kColorFormat, variant)).first;
+    return *it->second;
 }
 
 void Renderer::record(vk::CommandBuffer cmd, const vk::raii::Pipeline& pipe, const vk::raii::DescriptorSet& set,
@@ -185,7 +185,7 @@ void Renderer::recordCompute(vk::CommandBuffer cmd, const vk::raii::Pipeline& pi
         frame.band = glm::uvec4(first, first + rows, 0, 0);
         if (tiled) {
             if (first > 0) storageBarrier(vk::AccessFlagBits2::eShaderStorageRead, vk::AccessFlagBits2::eShaderStorageWrite);
-            cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *tileListPipeline);
+            cmd.bindPipeline(vk::PipelineBindPoint::eCompute, **listPassPipeline);
             cmd.pushConstants<gpu::FrameParams>(*layout.pipelineLayout, kTraceStages, 0, frame);
             const std::uint32_t tileColumns = groups(width, gpu::kTileListTileSize), tileRows = groups(rows, gpu::kTileListTileSize);
             cmd.dispatch(groups(tileColumns, gpu::kTileListGroupWidth), groups(tileRows, gpu::kTileListGroupHeight), 1);

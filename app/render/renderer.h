@@ -99,11 +99,11 @@ private:
     TileBands tileBands;                   // the bands tileLists was made for; count 0: none made
     GpuBuffer tileLists;                   // one band's lists
     GpuBuffer emptyTileLists;              // one list, bound until tileLists is made (and while it is remade)
-    vk::raii::Pipeline tileListPipeline = nullptr;
+    const vk::raii::Pipeline* listPassPipeline = nullptr; // in gpu.pipelines, as every pipeline below
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet plainSet = nullptr;
     vk::raii::DescriptorSet costSet = nullptr;
-    std::map<TraceVariant, vk::raii::Pipeline> pipelines;
+    std::map<TraceVariant, const vk::raii::Pipeline*> pipelines; // the variants asked for, without the store's lock
     std::unique_ptr<RenderTarget> target;
     GpuBuffer readback;
     GpuBuffer costs;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 
 #include "shaders/scene_probe_comp.spv.h"
 #include "shaders/scene_probe_comp_split.spv.h"
@@ -45,7 +46,7 @@ SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepar
 
 const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
     auto it = pipelines.find(traversal);
-    if (it != pipelines.end()) return it->second;
+    if (it != pipelines.end()) return *it->second;
     // The same query code as the trace pass, specialized the same way.
     const std::array<std::uint32_t, 4> specData{static_cast<std::uint32_t>(traversal), static_cast<std::uint32_t>(buffers.bvh),
                                                 buffers.objectChunks.bits, buffers.bvhNodeChunks.bits};
@@ -57,12 +58,18 @@ const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
     };
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()), .pMapEntries = specEntries.data(),
                                           .dataSize = sizeof(specData), .pData = specData.data()};
-    const std::span<const std::uint32_t> spirv =
-        storageBuild(buffers.objectChunks.bits, buffers.bvhNodeChunks.bits, scene_probe_comp_spv, scene_probe_comp_split_spv);
-    const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
-    return pipelines.emplace(traversal, vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
-        .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *module, .pName = "main", .pSpecializationInfo = &specInfo},
-        .layout = *pipelineLayout})).first->second;
+    // Made once per device (every probe's layout is defined alike), as the trace pipelines are.
+    std::string key = "scene_probe";
+    for (const std::uint32_t value : specData) key += " " + std::to_string(value);
+    const vk::raii::Pipeline& made = gpu.pipelines->get(key, [&] {
+        const std::span<const std::uint32_t> spirv =
+            storageBuild(buffers.objectChunks.bits, buffers.bvhNodeChunks.bits, scene_probe_comp_spv, scene_probe_comp_split_spv);
+        const vk::raii::ShaderModule module(gpu.device, vk::ShaderModuleCreateInfo{.codeSize = spirv.size_bytes(), .pCode = spirv.data()});
+        return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
+            .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *module, .pName = "main", .pSpecializationInfo = &specInfo},
+            .layout = *pipelineLayout});
+    });
+    return *pipelines.emplace(traversal, &made).first->second;
 }
 
 std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Traversal traversal) {

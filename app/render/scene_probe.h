@@ -34,7 +34,7 @@ private:
     vk::raii::PipelineLayout pipelineLayout = nullptr;
     vk::raii::DescriptorPool descriptorPool = nullptr;
     vk::raii::DescriptorSet set = nullptr;
-    std::map<Traversal, vk::raii::Pipeline> pipelines;
+    std::map<Traversal, const vk::raii::Pipeline*> pipelines; // in gpu.pipelines
     std::size_t capacity = 0;
     GpuBuffer points;
     GpuBuffer results;

@@ -48,6 +48,8 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
         .setLayoutCount = 1, .pSetLayouts = setLayouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
 }
 
+namespace {
+
 vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                        const TraceVariant& variant) {
     struct SpecData {
@@ -143,6 +145,28 @@ vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayo
     return vk::raii::Pipeline(gpu.device, nullptr, vk::ComputePipelineCreateInfo{
         .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *compute, .pName = "main", .pSpecializationInfo = &specInfo},
         .layout = *layout.pipelineLayout});
+}
+
+} // namespace
+
+// Every field of the variant is in the key: a new one must be added to it.
+static_assert(sizeof(TraceVariant) == 10 * sizeof(std::uint32_t), "a field added to TraceVariant goes into tracePipeline's key");
+
+const vk::raii::Pipeline& tracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
+                                        const TraceVariant& v) {
+    const std::string key = "trace " + std::to_string(static_cast<int>(colorFormat)) + " " + std::to_string(static_cast<int>(v.shading)) + " " +
+                            std::to_string(v.recordCost) + " " + std::to_string(static_cast<int>(v.traversal)) + " " +
+                            std::to_string(static_cast<int>(v.bvh)) + " " + std::to_string(static_cast<int>(v.path)) + " " +
+                            std::to_string(static_cast<int>(v.trivial)) + " " + std::to_string(v.primitiveTypes) + " " +
+                            std::to_string(v.smallObjectCount) + " " + std::to_string(v.objectChunkBits) + " " + std::to_string(v.bvhNodeChunkBits);
+    return gpu.pipelines->get(key, [&] { return createTracePipeline(gpu, layout, colorFormat, v); });
+}
+
+const vk::raii::Pipeline& tileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh, std::uint32_t objectChunkBits,
+                                           std::uint32_t bvhNodeChunkBits) {
+    const std::string key = "tile_lists " + std::to_string(static_cast<int>(bvh)) + " " + std::to_string(objectChunkBits) + " " +
+                            std::to_string(bvhNodeChunkBits);
+    return gpu.pipelines->get(key, [&] { return createTileListPipeline(gpu, layout, bvh, objectChunkBits, bvhNodeChunkBits); });
 }
 
 TracePath chooseTracePath(Traversal traversal, std::size_t objectCount) {

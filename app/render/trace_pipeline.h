@@ -50,14 +50,17 @@ struct TraceLayout {
 // The stages that see set 0 and the push constants.
 inline constexpr vk::ShaderStageFlags kTraceStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStageFlagBits::eCompute;
 
-// A graphics pipeline drawing into colorFormat, or for TracePath::Compute a compute pipeline.
-vk::raii::Pipeline createTracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
-                                       const TraceVariant& variant);
+// A graphics pipeline drawing into colorFormat, or for the compute paths a compute pipeline: made
+// once per device and variant (gpu.pipelines), for every renderer after. The layout is any
+// TraceLayout: all are defined alike.
+const vk::raii::Pipeline& tracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
+                                        const TraceVariant& variant);
 
 // The tiled path's list pass (tile_lists.comp) for BVH nodes of kind bvh (None: no BVH), its
-// objects and nodes split as the chunk bits say (render/storage_chunks.h).
-vk::raii::Pipeline createTileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh, std::uint32_t objectChunkBits,
-                                          std::uint32_t bvhNodeChunkBits);
+// objects and nodes split as the chunk bits say (render/storage_chunks.h); made once per device
+// and variant, as tracePipeline.
+const vk::raii::Pipeline& tileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh, std::uint32_t objectChunkBits,
+                                           std::uint32_t bvhNodeChunkBits);
 
 // --path auto: the tiled path for ray culling of kTiledPathMinObjects objects or more, with or
 // without a BVH, else the fragment path; untiled compute never wins on lavapipe. The threshold is

@@ -55,6 +55,31 @@ TEST_F(RenderTest, SphereCoversTheAnalyticPixelCount) {
     EXPECT_GT(cost.meanStepsHit, 1.0);
 }
 
+// A renderer made after another (the next bench case, hart-demo's next scene) takes the
+// pipelines the first built from the device's store, and draws with them what the first drew:
+// another variant, or a scene specialised otherwise, gets its own.
+TEST_F(RenderTest, LaterRenderersUseThePipelinesTheFirstBuilt) {
+    const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
+    const TraceVariant lit{.shading = Shading::Lit};
+    Rgba8Image first;
+    {
+        Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
+        first = renderer.render(scene.cameras[0], 64, 48, lit).image;
+    }
+    const std::size_t built = gpu.pipelines->size();
+    Renderer again(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
+    EXPECT_EQ(again.render(scene.cameras[0], 64, 48, lit).image.pixels, first.pixels);
+    EXPECT_EQ(gpu.pipelines->size(), built);
+    again.render(scene.cameras[0], 64, 48, {.shading = Shading::Steps});
+    EXPECT_EQ(gpu.pipelines->size(), built + 1);
+
+    Scene twoTypes = scene;
+    twoTypes.objects.push_back({.type = PrimitiveType::Box, .params = {0.2f, 0.2f, 0.2f}, .position = {2, 0, 0}, .color = {0, 1, 0}});
+    Renderer other(gpu, twoTypes, computeObjectBounds(twoTypes, BoundEstimator::Auto, gpu));
+    other.render(twoTypes.cameras[0], 64, 48, lit);
+    EXPECT_EQ(gpu.pipelines->size(), built + 2);
+}
+
 TEST_F(RenderTest, SameSceneRendersBitIdenticalTwice) {
     const Scene scene = sphereScene(1.0f, 4.0f, 60.0f);
     Renderer renderer(gpu, scene, computeObjectBounds(scene, BoundEstimator::Auto, gpu));
