@@ -16,4 +16,10 @@ std::size_t PipelineStore::size() const {
     return pipelines.size();
 }
 
+std::string pipelineKey(std::string_view name, std::initializer_list<std::uint32_t> values) {
+    std::string key(name);
+    for (const std::uint32_t value : values) key += " " + std::to_string(value);
+    return key;
+}
+
 } // namespace hart

@@ -1,14 +1,17 @@
 // Pipelines kept for as long as their device, under a key their maker chooses. hart bench makes
 // a renderer for each case and hart-demo one for each scene it shows, and each would otherwise
-// build again the variants the last one built: on lavapipe a pipeline takes 0.3-0.5 s to create
+// build again the variants the last one built: on lavapipe a pipeline takes 0.25-0.55 s to create
 // even when Mesa's shader cache holds its machine code (the SPIR-V translation and NIR passes run
 // every time, and a VkPipelineCache did not shorten them).
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <mutex>
 #include <string>
+#include <string_view>
 
 #include <vulkan/vulkan_raii.hpp>
 
@@ -30,5 +33,8 @@ private:
     mutable std::mutex mutex;
     std::map<std::string, vk::raii::Pipeline> pipelines;
 };
+
+// A key for PipelineStore::get: the pipeline's name and the values it is specialised by.
+std::string pipelineKey(std::string_view name, std::initializer_list<std::uint32_t> values);
 
 } // namespace hart

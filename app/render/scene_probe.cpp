@@ -59,8 +59,7 @@ const vk::raii::Pipeline& SceneProbe::pipeline(Traversal traversal) {
     const vk::SpecializationInfo specInfo{.mapEntryCount = static_cast<std::uint32_t>(specEntries.size()), .pMapEntries = specEntries.data(),
                                           .dataSize = sizeof(specData), .pData = specData.data()};
     // Made once per device (every probe's layout is defined alike), as the trace pipelines are.
-    std::string key = "scene_probe";
-    for (const std::uint32_t value : specData) key += " " + std::to_string(value);
+    const std::string key = pipelineKey("scene_probe", {specData[0], specData[1], specData[2], specData[3]});
     const vk::raii::Pipeline& made = gpu.pipelines->get(key, [&] {
         const std::span<const std::uint32_t> spirv =
             storageBuild(buffers.objectChunks.bits, buffers.bvhNodeChunks.bits, scene_probe_comp_spv, scene_probe_comp_split_spv);

@@ -154,18 +154,16 @@ static_assert(sizeof(TraceVariant) == 10 * sizeof(std::uint32_t), "a field added
 
 const vk::raii::Pipeline& tracePipeline(const GpuContext& gpu, const TraceLayout& layout, vk::Format colorFormat,
                                         const TraceVariant& v) {
-    const std::string key = "trace " + std::to_string(static_cast<int>(colorFormat)) + " " + std::to_string(static_cast<int>(v.shading)) + " " +
-                            std::to_string(v.recordCost) + " " + std::to_string(static_cast<int>(v.traversal)) + " " +
-                            std::to_string(static_cast<int>(v.bvh)) + " " + std::to_string(static_cast<int>(v.path)) + " " +
-                            std::to_string(static_cast<int>(v.trivial)) + " " + std::to_string(v.primitiveTypes) + " " +
-                            std::to_string(v.smallObjectCount) + " " + std::to_string(v.objectChunkBits) + " " + std::to_string(v.bvhNodeChunkBits);
+    const std::string key = pipelineKey("trace", {static_cast<std::uint32_t>(colorFormat), static_cast<std::uint32_t>(v.shading), v.recordCost,
+                                                  static_cast<std::uint32_t>(v.traversal), static_cast<std::uint32_t>(v.bvh),
+                                                  static_cast<std::uint32_t>(v.path), static_cast<std::uint32_t>(v.trivial), v.primitiveTypes,
+                                                  v.smallObjectCount, v.objectChunkBits, v.bvhNodeChunkBits});
     return gpu.pipelines->get(key, [&] { return createTracePipeline(gpu, layout, colorFormat, v); });
 }
 
 const vk::raii::Pipeline& tileListPipeline(const GpuContext& gpu, const TraceLayout& layout, BvhKind bvh, std::uint32_t objectChunkBits,
                                            std::uint32_t bvhNodeChunkBits) {
-    const std::string key = "tile_lists " + std::to_string(static_cast<int>(bvh)) + " " + std::to_string(objectChunkBits) + " " +
-                            std::to_string(bvhNodeChunkBits);
+    const std::string key = pipelineKey("tile_lists", {static_cast<std::uint32_t>(bvh), objectChunkBits, bvhNodeChunkBits});
     return gpu.pipelines->get(key, [&] { return createTileListPipeline(gpu, layout, bvh, objectChunkBits, bvhNodeChunkBits); });
 }
 
