@@ -22,7 +22,7 @@ struct CsgProgram {
     uint evaluations;
     uint work;
     float emptyDistance; // indexed with no records: an empty cell, and this the group's distance bound at the point
-    vec3 blendSlots;     // the k of the operators' blend slots 1 to kCsgBlendSlots (GpuObject.params1)
+    vec3 blendSlots;     // the k of the operators' blend slots 1 to kCsgBlendSlots (the group's params1)
 };
 
 // A group's pruning grid as its header gives it (gpu_types.h): read once per evaluation, or, in
@@ -38,7 +38,7 @@ struct CsgGrid {
 const uint kCsgNoGrid = 0xFFFFFFFFu;
 CsgGrid csgNoGrid() { return CsgGrid(kCsgNoGrid, vec3(0.0), vec3(0.0), uvec3(0u)); }
 
-// The grid of the group whose GpuObject params0 is a.
+// The grid of the group whose params0 (objectParams0) is a.
 CsgGrid csgGridOf(vec4 a) {
     uint grid = floatBitsToUint(a.z); // its first word plus one, as bits (app/accel/scene_gpu.cpp)
     if (grid == 0u) return csgNoGrid();
@@ -48,9 +48,9 @@ CsgGrid csgGridOf(vec4 a) {
                    uvec3(csgCells[base + 6u], csgCells[base + 7u], csgCells[base + 8u]));
 }
 
-// The program of the group whose GpuObject params0 and params1 are a and b and whose grid is
+// The program of the group whose params0 and params1 are a and b and whose grid is
 // given, at q in its frame: its pruning grid's cell's, or outside the grid (and for a group
-// without one) the whole program, whose evaluations and work are whole (GpuObject.info.w, .z). In
+// without one) the whole program, whose evaluations and work are whole (objectEvaluations, objectCost). In
 // an empty cell no surface lies within the cell's bound of any of its points, so none lies within
 // that bound plus the way to the cell's wall.
 CsgProgram csgProgramIn(CsgGrid grid, vec4 a, vec4 b, vec3 q, uvec2 whole) {
@@ -227,8 +227,8 @@ float objectSdfIn(uint type, vec3 q, vec4 a, vec4 b, CsgGrid grid) {
 
 float objectSdf(uint type, vec3 q, vec4 a, vec4 b) { return objectSdfIn(type, q, a, b, objectSdfGrid(type, a)); }
 
-// The primitive evaluations one objectSdf at q makes and their summed cost: whole (GpuObject
-// info.w and .z) but for a group inside its pruning grid, its cell program's.
+// The primitive evaluations one objectSdf at q makes and their summed cost: whole (objectEvaluations
+// and objectCost) but for a group inside its pruning grid, its cell program's.
 uvec2 objectEvaluationsAt(uint type, vec3 q, vec4 a, uvec2 whole) {
     if (!scenePrimitiveType(kPrimCsg) || type != kPrimCsg) return whole;
     CsgProgram program = csgProgramAt(a, vec4(0.0), q, whole); // only its counts

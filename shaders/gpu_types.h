@@ -49,11 +49,11 @@ HART_CONST(uint, kCsgFramedLeaves, 16u);
 // The power-8 Mandelbulb set lies within this radius, 2^(1/7) (proof in app/primitive_extent.cpp).
 HART_CONST(float, kMandelbulbSetRadius, 1.1040895f);
 
-// Early-out bound kinds (GpuObject.info.y).
+// Early-out bound kinds (GpuObject.info.x, at kObjectBoundShift).
 HART_CONST(uint, kBoundNone, 0u);
 HART_CONST(uint, kBoundSphere, 1u);
 HART_CONST(uint, kBoundBox, 2u);
-// GpuObject.info.z and PixelCost.sdfWork count evaluation costs in steps / kEvaluationCostScale.
+// GpuObject.info.w and PixelCost.sdfWork count evaluation costs in steps / kEvaluationCostScale.
 HART_CONST(uint, kEvaluationCostScale, 16u);
 
 // Shading modes (specialization constant 0 of the trace fragment shader).
@@ -86,6 +86,7 @@ HART_CONST(uint, kBindingPixelCosts, 1u);
 HART_CONST(uint, kBindingBvhNodes, 2u);
 HART_CONST(uint, kBindingTraceImage, 5u); // the compute path's output (storage image)
 HART_CONST(uint, kBindingTileLists, 6u);  // the tiled path's per-patch object lists (GpuTileList)
+HART_CONST(uint, kBindingObjectData, 9u); // the objects' parameters, colours and bounds (kObjectData*), vec4s
 // Pixels per side of a compute-path workgroup.
 HART_CONST(uint, kTraceTileSize, 8u);
 // Pixels per side of the block one workgroup of the tiled path's trace pass serves
@@ -104,12 +105,12 @@ HART_CONST(uint, kTileListGroupHeight, 4u);
 HART_CONST(uint, kBindingCsgNodes, 7u);  // every CSG group's program (GpuCsgNode), one array
 HART_CONST(uint, kBindingCsgCells, 8u);  // every CSG group's pruning grid, one array of words
 // A group's pruning grid (app/accel/csg_pruning.h) in the kBindingCsgCells words, from its first
-// (GpuObject.params0.z holds it plus one, as the float's bits; 0: the group has none): the grid's origin
+// (the group's params0.z holds it plus one, as the float's bits; 0: the group has none): the grid's origin
 // and its cells per unit along x, y, z as float bits, its cells along x, y, z, the margin by which
 // it exceeds the group's box on every side (float bits; 0 in a split cell's grid), then
 // kCsgCellWords per cell, x fastest: the first word of the cell's program (in post-order, as a
 // group's program; words as below), its length, the primitive evaluations it makes and their
-// summed cost (what GpuObject.info.w and .z say of the whole program). A cell of length 0 is
+// summed cost (what the group's GpuObject.info says of the whole program). A cell of length 0 is
 // empty: its first word is a lower bound of the group's distance in it, as float bits. A cell of
 // length kCsgSplitCell is split: its first word is the first of kCsgSplit^3 finer cells over it,
 // kCsgCellWords each, x fastest, without a header (where the point lies in the split cell says
@@ -123,7 +124,7 @@ HART_CONST(uint, kCsgWordRecordMask, 0xFFFFFFu);
 HART_CONST(uint, kCsgWordOperatorMask, 3u);      // (word >> kCsgWordRecordBits) & this: kCsg*
 HART_CONST(uint, kCsgWordSwapped, 0x4000000u);   // bit 26
 // An operator's blend slot, (word >> kCsgWordBlendShift) & kCsgWordBlendMask (GpuCsgNode.info.y):
-// 1 to kCsgBlendSlots, its k is the group's GpuObject.params1 x, y or z, the group's most used
+// 1 to kCsgBlendSlots, its k is the group's params1 x, y or z, the group's most used
 // blend radii (app/accel/csg_pruning.h), with no load of its record; 0: its record's params0.x.
 HART_CONST(uint, kCsgWordBlendShift, 27u);
 HART_CONST(uint, kCsgWordBlendMask, 3u);
@@ -139,25 +140,41 @@ HART_CONST(uint, kBindingProbeDistances, 1u);
 HART_CONST(uint, kBindingScenePoints, 3u);
 HART_CONST(uint, kBindingSceneDistances, 4u);
 
-// One SDF instance. worldToObject maps a world point into the primitive's frame:
-// p_obj = mat3(rows) * p + translation column, with rotation and 1/scale folded in.
+// One SDF instance, what every evaluation of it reads first: 64 bytes. worldToObject maps a world
+// point into the primitive's frame: p_obj = mat3(rows) * p + translation column, with rotation
+// and 1/scale folded in. The rest of the object, whose size depends on its type and on whether
+// the scene has bounds, is in kBindingObjectData (below).
 struct GpuObject {
     vec4 worldToObject0; // row 0: xyz, w = translation
     vec4 worldToObject1; // row 1
     vec4 worldToObject2; // row 2
-    vec4 params0;        // primitive parameters, packed per type by app/scene_gpu.cpp
-    vec4 params1;
-    vec4 color;          // rgb, w = uniform scale (object-space distance * scale = world distance)
-    // Both object-space bounds, whichever the early out uses (info.y): ray culling intersects the
-    // ray with both. All zero when not computed (an object without an early out, no culling).
-    vec4 boundSphere;    // centre xyz, radius w
-    vec4 boundBoxCentre; // centre xyz
-    vec4 boundBoxHalf;   // half extents xyz
-    // x = primitive type (or kPrimCsg), y = bound kind (kBound*), z = the cost of one evaluation of
-    // its SDF in 1/kEvaluationCostScale march steps (the counting pass's sdfWork; see
-    // app/render/auto_bounds.h), w = primitive evaluations one evaluation makes (1; a CSG group's leaves)
+    // x = primitive type (or kPrimCsg) in kObjectTypeMask, bound kind (kBound*) at
+    // kObjectBoundShift, primitive evaluations one evaluation makes (1; a CSG group's leaves) from
+    // kObjectEvaluationsShift; y = uniform scale as the float's bits (object-space distance * scale =
+    // world distance); z = where its params0 is in its chunk's data (kObjectData*); w = the cost of
+    // one evaluation of its SDF in 1/kEvaluationCostScale march steps (the counting pass's sdfWork;
+    // see app/render/auto_bounds.h)
     uvec4 info;
 };
+HART_CONST(uint, kObjectTypeMask, 0x1Fu);
+HART_CONST(uint, kObjectBoundShift, 5u);
+HART_CONST(uint, kObjectBoundMask, 3u);
+HART_CONST(uint, kObjectEvaluationsShift, 8u); // 2^24 - 1 at most, as a group's program records (packObjects)
+
+// An object's data (kBindingObjectData, vec4s), about GpuObject.info.z, which holds params0:
+// params0 and params1 (for the types that take more than four parameters: the bevel box and a
+// group, app/accel/object_layout.cpp) at z and z + 1, its colour (rgb; w unused) at z - 1, and,
+// where the scene has bounds, both object-space bounds at z - 4 to z - 2, whichever the early out
+// uses: ray culling intersects the ray with both. In a scene with bounds every object has them,
+// all zero where not computed; a scene without any (no early out, no culling, no BVH) stores none,
+// but for a small scene's (kObjectDataSmallStride).
+// Where the objects are split over descriptors (app/render/storage_chunks.h), the data of chunk
+// c's objects is the data descriptor c's, and z counts from its start.
+HART_CONST(uint, kObjectDataParams1, 1u);       // z + this
+HART_CONST(uint, kObjectDataColorBefore, 1u);   // z - this
+HART_CONST(uint, kObjectDataSphereBefore, 4u);  // bound sphere: centre xyz, radius w
+HART_CONST(uint, kObjectDataBoxCentreBefore, 3u); // bound box centre xyz
+HART_CONST(uint, kObjectDataBoxHalfBefore, 2u); // bound box half extents xyz
 
 // CSG operators (GpuCsgNode.info.x; kCsgLeaf: a primitive). Each combines the two distances on top
 // of the program's stack, left a and right b, with blend radius k >= 0 (0: the hard operator):
@@ -177,11 +194,11 @@ struct GpuCsgNode {
     vec4 toLeaf0;  // leaf: group frame -> primitive frame, rows as GpuObject.worldToObject*
     vec4 toLeaf1;
     vec4 toLeaf2;
-    vec4 params0;  // leaf: as GpuObject.params0; operator: x = blend radius k in the group's frame
-    vec4 params1;  // leaf: as GpuObject.params1
+    vec4 params0;  // leaf: as an object's params0; operator: x = blend radius k in the group's frame
+    vec4 params1;  // leaf: as an object's params1
     vec4 color;    // leaf: rgb, w = scale (primitive distance * w = group-frame distance)
     uvec4 info;    // x = kCsg*, y = leaf primitive type, operator: its blend slot (kCsgWordBlendShift; 0 but
-                   // in a pruning grid's records), z = leaf evaluation cost (as GpuObject.info.z),
+                   // in a pruning grid's records), z = leaf evaluation cost (as GpuObject.info.w),
                    // w = operator: 1 when its operands are stacked right first (the stack need is smaller)
 };
 
@@ -206,6 +223,11 @@ HART_CONST(uint, kStorageChunksMax, 8u);
 // A scene of at most this many objects gets trace pipelines that know its object count
 // (kSmallObjectCount), so that loops over its objects unroll and index them by constants.
 HART_CONST(uint, kSmallSceneObjectsMax, 4u);
+// Such a scene lays every object's data at one stride, bounds and two parameter vectors whatever
+// its type (app/accel/object_layout.cpp), so that those pipelines find object i's params0 at the
+// constant i * kObjectDataSmallStride + kObjectDataSmallParams0 and load it by a constant index.
+HART_CONST(uint, kObjectDataSmallStride, 6u);
+HART_CONST(uint, kObjectDataSmallParams0, 4u);
 
 // kPrimitiveTypes where any type may come (the scene probe serves every scene): every bit set.
 HART_CONST(uint, kAllPrimitiveTypes, 0xFFFFFFFFu);
@@ -275,13 +297,13 @@ struct PixelCost {
     uint nodesVisited; // BVH nodes visited during the march
     uint flags;        // kCost* bits
     uint objectIndex;  // object hit, or 0xffffffff
-    uint sdfWork;      // sum of the evaluated objects' info.z: SDF cost in steps / kEvaluationCostScale
+    uint sdfWork;      // sum of the evaluated objects' info.w: SDF cost in steps / kEvaluationCostScale
     uint reserved;     // pads to 32 bytes
 };
 
 // Push constants of the distance probe: which primitive, with which packed parameters.
 struct ProbeParams {
-    vec4 params0;  // as GpuObject.params0
+    vec4 params0;  // as an object's params0 (kObjectData*)
     vec4 params1;
     uvec4 count;   // x = point count, y = primitive type
 };
@@ -295,11 +317,8 @@ struct SceneProbeParams {
 #ifdef __cplusplus
 static_assert(sizeof(ProbeParams) == 48);
 static_assert(sizeof(SceneProbeParams) == 32);
-static_assert(sizeof(GpuObject) == 160);
-static_assert(offsetof(GpuObject, params0) == 48);
-static_assert(offsetof(GpuObject, color) == 80);
-static_assert(offsetof(GpuObject, boundSphere) == 96);
-static_assert(offsetof(GpuObject, info) == 144);
+static_assert(sizeof(GpuObject) == 64);
+static_assert(offsetof(GpuObject, info) == 48);
 static_assert(sizeof(FrameParams) == 128); // Vulkan's guaranteed maxPushConstantsSize
 static_assert(sizeof(GpuTileList) == 16 + 20 * kTileListSize);
 static_assert(kTiledBlockSize % kTileListPatchSize == 0, "a tiled trace block holds whole patches");

@@ -36,17 +36,16 @@ vec4 tileListSphere(uint k);
 // What marching one listed object reads of it.
 struct ListedObject {
     ObjectBounds bounds; // for the ray's interval, and its transform and scale for the SDF
-    vec4 params0;        // GpuObject.params0
-    vec4 params1;        // GpuObject.params1
-    uint type;           // GpuObject.info.x
-    uint cost;           // GpuObject.info.z, for the sdfWork counter
-    uint evaluations;    // GpuObject.info.w, for the sdfEvals counter
+    vec4 params0;        // objectParams0
+    vec4 params1;        // objectParams1
+    uint type;           // objectType
+    uint cost;           // objectCost, for the sdfWork counter
+    uint evaluations;    // objectEvaluations, for the sdfEvals counter
     uint index;
 };
 
 ListedObject loadListedObject(uint i) {
-    return ListedObject(loadObjectBounds(i), sceneObject(i, params0), sceneObject(i, params1), sceneObject(i, info).x, sceneObject(i, info).z,
-                        sceneObject(i, info).w, i);
+    return ListedObject(loadObjectBounds(i), objectParams0(i), objectParams1(i), objectType(i), objectCost(i), objectEvaluations(i), i);
 }
 
 ListedObject broadcastListedObject(ListedObject o, uint lane) {

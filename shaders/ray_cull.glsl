@@ -42,8 +42,8 @@ struct ObjectBounds {
 vec3 boundsToObjectSpace(ObjectBounds b, vec3 p) { return affineRows(b.worldToObject0, b.worldToObject1, b.worldToObject2, p); }
 
 ObjectBounds loadObjectBounds(uint i) {
-    return ObjectBounds(sceneObject(i, worldToObject0), sceneObject(i, worldToObject1), sceneObject(i, worldToObject2), sceneObject(i, boundSphere),
-                        sceneObject(i, boundBoxCentre), sceneObject(i, boundBoxHalf), sceneObject(i, color).w);
+    return ObjectBounds(sceneObject(i, worldToObject0), sceneObject(i, worldToObject1), sceneObject(i, worldToObject2), objectBoundSphere(i),
+                        vec4(objectBoundBoxCentre(i), 0.0), vec4(objectBoundBoxHalf(i), 0.0), objectScale(i));
 }
 
 // The object's interval along the ray, both of its bounds intersected, each grown by pad (world

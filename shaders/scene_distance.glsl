@@ -7,13 +7,6 @@
 #include "csg_eval.glsl"
 #include "scene_storage.glsl"
 
-// The scene's object count when it has at most kSmallSceneObjectsMax objects, else 0 (then
-// frame.sizes.z says). Why it matters: lavapipe loads a storage buffer with one scalar load only
-// where the index is a constant or a push constant; an index that merely is the same in every lane
-// (a loop counter) costs a load per lane and per float, about 7 ms per object per 600x600 frame
-// for one object's bounds. With the count known, the loops over objects unroll to constant indices.
-layout(constant_id = kSpecSmallObjectCount) const uint kSmallObjectCount = 0u;
-
 // The loops' trip count: the constant where the scene is small.
 uint sceneObjectCount(uint objectCount) { return kSmallObjectCount > 0u ? kSmallObjectCount : objectCount; }
 
@@ -23,23 +16,26 @@ uint sceneObjectIndex(uint i) { return kSmallObjectCount == 1u ? 0u : i; }
 // Evaluations since the start of the invocation, for the cost counters (dead code, and
 // removed by the compiler, in pipeline variants that do not record costs).
 uint g_sdfEvals = 0u;
-uint g_sdfWork = 0u; // the same evaluations weighted by their cost (GpuObject.info.z)
+uint g_sdfWork = 0u; // the same evaluations weighted by their cost (objectCost)
 uint g_boundEvals = 0u;
 
 vec3 toObjectSpace(uint i, vec3 p) { return affineRows(sceneObject(i, worldToObject0), sceneObject(i, worldToObject1), sceneObject(i, worldToObject2), p); }
 
 // Distance to object i's early-out bound, in object space.
 float boundDistance(uint i, uint kind, vec3 p) {
-    if (kind == kBoundSphere) return length(p - sceneObject(i, boundSphere).xyz) - sceneObject(i, boundSphere).w;
-    return sdBox(p - sceneObject(i, boundBoxCentre).xyz, sceneObject(i, boundBoxHalf).xyz);
+    if (kind == kBoundSphere) {
+        vec4 sphere = objectBoundSphere(i);
+        return length(p - sphere.xyz) - sphere.w;
+    }
+    return sdBox(p - objectBoundBoxCentre(i), objectBoundBoxHalf(i));
 }
 
 // The pruning grid object i's distance reads (objectSdfGrid; CsgGrid says who reads it when).
-CsgGrid objectGrid(uint i) { return objectSdfGrid(sceneObject(i, info).x, sceneObject(i, params0)); }
+CsgGrid objectGrid(uint i) { return objectSdfGrid(objectType(i), objectParams0(i)); }
 
 // The object's own SDF, no early out, its grid given. The uniform scale takes it back to world units.
 float exactObjectDistanceIn(uint i, vec3 p, CsgGrid grid) {
-    return objectSdfIn(sceneObject(i, info).x, toObjectSpace(i, p), sceneObject(i, params0), sceneObject(i, params1), grid) * sceneObject(i, color).w;
+    return objectSdfIn(objectType(i), toObjectSpace(i, p), objectParams0(i), objectParams1(i), grid) * objectScale(i);
 }
 
 float exactObjectDistance(uint i, vec3 p) { return exactObjectDistanceIn(i, p, objectGrid(i)); }
@@ -47,18 +43,18 @@ float exactObjectDistance(uint i, vec3 p) { return exactObjectDistanceIn(i, p, o
 // Counts one evaluation of object i's SDF at q (object space): its primitive evaluations (a
 // group's leaves, its cell program's inside its pruning grid) and their cost.
 void countObjectEvaluation(uint i, vec3 q) {
-    uvec2 e = objectEvaluationsAt(sceneObject(i, info).x, q, sceneObject(i, params0), sceneObject(i, info).wz);
+    uvec2 e = objectEvaluationsAt(objectType(i), q, objectParams0(i), uvec2(objectEvaluations(i), objectCost(i)));
     g_sdfEvals += e.x;
     g_sdfWork += e.y;
 }
 
 // The object's colour at p: its own, or for a group the blend of its leaves' there.
 vec3 objectColor(uint i, vec3 p) {
-    if (scenePrimitiveType(kPrimCsg) && sceneObject(i, info).x == kPrimCsg) {
+    if (scenePrimitiveType(kPrimCsg) && objectType(i) == kPrimCsg) {
         vec3 q = toObjectSpace(i, p);
-        return csgColor(csgColorProgramAt(sceneObject(i, params0), sceneObject(i, params1), q), q);
+        return csgColor(csgColorProgramAt(objectParams0(i), objectParams1(i), q), q);
     }
-    return sceneObject(i, color).rgb;
+    return objectOwnColor(i);
 }
 
 // The paper's early out: while p is at least boundThreshold outside the object's bound, the
@@ -66,15 +62,15 @@ vec3 objectColor(uint i, vec3 p) {
 // stands in for the object's; otherwise the object's own SDF.
 float objectDistance(uint i, vec3 p, float boundThreshold) {
     vec3 q = toObjectSpace(i, p);
-    float scale = sceneObject(i, color).w;
-    uint kind = sceneObject(i, info).y;
+    float scale = objectScale(i);
+    uint kind = objectBoundKind(i);
     if (kind != kBoundNone) {
         g_boundEvals += 1u;
         float b = boundDistance(i, kind, q) * scale;
         if (b >= boundThreshold) return b;
     }
     countObjectEvaluation(i, q);
-    return objectSdf(sceneObject(i, info).x, q, sceneObject(i, params0), sceneObject(i, params1)) * scale;
+    return objectSdf(objectType(i), q, objectParams0(i), objectParams1(i)) * scale;
 }
 
 float sceneDistance(vec3 p, uint objectCount, float boundThreshold) {

@@ -170,7 +170,7 @@ layout(constant_id = kSpecPrimitiveTypes) const uint kPrimitiveTypes = kAllPrimi
 bool scenePrimitiveType(uint type) { return (kPrimitiveTypes & (1u << type)) != 0u; }
 
 // Distance to primitive `type` in its own frame. a, b: parameters packed by app/scene_gpu.cpp.
-// b (GpuObject.params1) is read by the bevel box alone.
+// b (objectParams1) is read by the bevel box alone.
 float primitiveDistance(uint type, vec3 p, vec4 a, vec4 b) {
     // Constant once specialised: a scene of one primitive type switches on a constant.
     uint leafTypes = kPrimitiveTypes & ((1u << kPrimCount) - 1u);

@@ -114,10 +114,11 @@ PlaneSpans nodeSpans(uint n, TileFrustum f, vec3 origin, float pad) {
 
 // Object i's bounding sphere in world space: p = s^2 M^T (q - o) inverts q = M p + o, M = R^T / s.
 vec4 worldBoundSphere(uint i) {
-    vec3 q = sceneObject(i, boundSphere).xyz - vec3(sceneObject(i, worldToObject0).w, sceneObject(i, worldToObject1).w, sceneObject(i, worldToObject2).w);
-    float scale = sceneObject(i, color).w;
+    vec4 sphere = objectBoundSphere(i);
+    vec3 q = sphere.xyz - vec3(sceneObject(i, worldToObject0).w, sceneObject(i, worldToObject1).w, sceneObject(i, worldToObject2).w);
+    float scale = objectScale(i);
     vec3 p = q.x * sceneObject(i, worldToObject0).xyz + q.y * sceneObject(i, worldToObject1).xyz + q.z * sceneObject(i, worldToObject2).xyz;
-    return vec4(scale * scale * p, sceneObject(i, boundSphere).w * scale);
+    return vec4(scale * scale * p, sphere.w * scale);
 }
 
 // The patches, among patches, whose frusta object i's bounding sphere (world), grown by pad,

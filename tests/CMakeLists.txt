@@ -23,6 +23,7 @@ add_executable(hart_tests
   unit/image_diff_test.cpp
   unit/json_document_test.cpp
   unit/object_bounds_test.cpp
+  unit/object_layout_test.cpp
   unit/option_table_test.cpp
   unit/ray_cull_test.cpp
   unit/render_shots_test.cpp

@@ -16,7 +16,7 @@ struct CsgProgramRange {
     std::uint32_t first = 0;      // the program's first record in the node array
     std::uint32_t count = 0;      // its records: leaves plus operators
     std::uint32_t leaves = 0;     // primitive evaluations per evaluation of the group
-    std::uint32_t cost = 0;       // the leaves' evaluation costs summed, as GpuObject.info.z
+    std::uint32_t cost = 0;       // the leaves' evaluation costs summed, as ObjectRecord.cost
 };
 
 // The group's tree as its program was written, for pruning (accel/csg_pruning.h): nodes[0] is

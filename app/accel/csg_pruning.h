@@ -62,8 +62,9 @@ struct CsgPruningStats {
 
 // Where appendCsgPruningGrid put a group's grid: its first word in the cell buffer, and the blend
 // radii of its operators' slots (gpu_types.h, kCsgWordBlendShift; 0 where unused), which the
-// group's GpuObject.params1 carries: the kCsgBlendSlots radii the tree's operators apply most, so
-// that most operators of most programs combine with no load of their record.
+// group's params1 carries (ObjectRecord, accel/object_layout.h): the kCsgBlendSlots radii the
+// tree's operators apply most, so that most operators of most programs combine with no load of
+// their record.
 struct CsgGridPlacement {
     std::uint32_t firstWord = 0;
     glm::vec4 blendSlots{0.0f};

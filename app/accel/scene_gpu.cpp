@@ -52,15 +52,12 @@ void addPruningStats(CsgPruningStats& total, const CsgPruningStats& grid) {
 
 } // namespace
 
-gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, const Scene& scene, PackedScene& out) {
+ObjectRecord packObject(const SceneObject& object, const ObjectBound& bound, CsgPruning pruning, const Scene& scene, PackedScene& out) {
     // world -> object: p_obj = R^T (p - t) / s
     const glm::mat3 toObject = glm::transpose(objectRotation(object.rotationDegrees)) / object.scale;
     const glm::vec3 offset = -(toObject * object.position);
-    gpu::GpuObject g{};
-    const std::array<glm::vec4, 3> rows = affineRowsOf(toObject, offset);
-    g.worldToObject0 = rows[0];
-    g.worldToObject1 = rows[1];
-    g.worldToObject2 = rows[2];
+    ObjectRecord g;
+    g.worldToObject = affineRowsOf(toObject, offset);
     std::uint32_t evaluationCost = 0, evaluations = 1;
     if (object.isGroup()) {
         CsgTree tree;
@@ -100,12 +97,16 @@ gpu::GpuObject packObject(const SceneObject& object, const ObjectBound& bound, C
         g.params1 = params.b;
         evaluationCost = primitiveEvaluationCost(object.type);
     }
-    g.color = glm::vec4(object.color, object.scale);
+    g.color = object.color;
+    g.scale = object.scale;
     // Both bounds go up whatever the early out: ray culling uses both (an empty bound is all zero).
     g.boundSphere = glm::vec4(bound.sphereCentre, bound.sphereRadius);
-    g.boundBoxCentre = glm::vec4(0.5f * (bound.boxMin + bound.boxMax), 0.0f);
-    g.boundBoxHalf = glm::vec4(0.5f * (bound.boxMax - bound.boxMin), 0.0f);
-    g.info = glm::uvec4(static_cast<std::uint32_t>(object.type), static_cast<std::uint32_t>(object.bound), evaluationCost, evaluations);
+    g.boundBoxCentre = 0.5f * (bound.boxMin + bound.boxMax);
+    g.boundBoxHalf = 0.5f * (bound.boxMax - bound.boxMin);
+    g.type = static_cast<std::uint32_t>(object.type);
+    g.boundKind = static_cast<std::uint32_t>(object.bound);
+    g.cost = evaluationCost;
+    g.evaluations = evaluations;
     return g;
 }
 
@@ -125,7 +126,7 @@ PackedScene packObjects(const Scene& scene, std::span<const ObjectBound> bounds,
     out.objects.reserve(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) out.objects.push_back(packObject(scene.objects[i], bounds[i], pruning, scene, out));
     // Read back from the records, so the set is what the shaders will switch on.
-    for (const gpu::GpuObject& object : out.objects) out.primitiveTypes |= 1u << object.info.x;
+    for (const ObjectRecord& object : out.objects) out.primitiveTypes |= 1u << object.type;
     for (const gpu::GpuCsgNode& node : out.csgNodes) {
         if (node.info.x != gpu::kCsgLeaf) continue;
         out.primitiveTypes |= 1u << node.info.y;

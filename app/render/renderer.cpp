@@ -27,7 +27,7 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
     emptyTileLists = createDeviceBuffer(gpu, sizeof(gpu::GpuTileList), vk::BufferUsageFlagBits::eStorageBuffer, "an empty tile list buffer");
 
     // Two sets of: objects and BVH nodes (kStorageChunksMax each), costs, CSG programs, CSG grids, tile lists.
-    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 2 * (2 * gpu::kStorageChunksMax + 4)},
+    const std::array poolSizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 2 * (3 * gpu::kStorageChunksMax + 4)},
                                vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageImage, .descriptorCount = 2}};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 2,
@@ -47,6 +47,7 @@ Renderer::Renderer(const GpuContext& gpuContext, const Scene& sceneToRender, std
 
 void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuffer& costBuffer) const {
     const auto objectInfos = chunkDescriptors(buffers.objects, buffers.objectChunks);
+    const auto dataInfos = objectDataDescriptors(buffers.objectData, buffers.objectPlan);
     const auto nodeInfos = chunkDescriptors(buffers.bvhNodes, buffers.bvhNodeChunks);
     const vk::DescriptorBufferInfo costInfo{.buffer = *costBuffer.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
     const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
@@ -56,6 +57,8 @@ void Renderer::writeDescriptors(const vk::raii::DescriptorSet& set, const GpuBuf
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = nodeInfos.data()},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingObjects, .descriptorCount = gpu::kStorageChunksMax,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = objectInfos.data()},
+        vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingObjectData, .descriptorCount = gpu::kStorageChunksMax,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = dataInfos.data()},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingPixelCosts, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &costInfo},
         vk::WriteDescriptorSet{.dstSet = *set, .dstBinding = gpu::kBindingCsgNodes, .descriptorCount = 1,

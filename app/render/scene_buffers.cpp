@@ -19,7 +19,7 @@ PackedScene packedInBufferOrder(const Scene& scene, std::span<const ObjectBound>
     PackedScene packed = packObjects(scene, bounds, csgPruning);
     if (!bvh) return packed;
     if (bvh->objectOrder.size() != packed.objects.size()) throw std::invalid_argument("scene buffers: the BVH does not cover the scene");
-    std::vector<gpu::GpuObject> ordered;
+    std::vector<ObjectRecord> ordered;
     ordered.reserve(packed.objects.size());
     for (std::uint32_t index : bvh->objectOrder) ordered.push_back(packed.objects[index]);
     packed.objects = std::move(ordered);
@@ -48,16 +48,21 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
             scenePacked = packedInBufferOrder(coarser, bounds, bvh, csgPruning);
         }
     }
-    const std::vector<gpu::GpuObject>& packed = scenePacked.objects;
+    const std::vector<ObjectRecord>& packed = scenePacked.objects;
     if (bvh) {
         b.hasBvh = true;
         b.bvh = bvh->nodeBound;
     }
     b.objectCount = static_cast<std::uint32_t>(packed.size());
-    b.objectChunks = planStorageChunks(packed.size(), sizeof(gpu::GpuObject), gpu.info.maxStorageBufferRange,
-                                       gpu.info.minStorageBufferOffsetAlignment, "the object buffer (" + std::to_string(packed.size()) + " objects)",
-                                       gpu.info.storageBufferArrayNonUniformIndexing);
-    b.objects = createHostBufferWith<gpu::GpuObject>(gpu, packed, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
+    b.objectPlan = planObjectChunks(packed, gpu.info.maxStorageBufferRange, gpu.info.minStorageBufferOffsetAlignment,
+                                    "the object buffers (" + std::to_string(packed.size()) + " objects)",
+                                    gpu.info.storageBufferArrayNonUniformIndexing);
+    b.objectChunks = objectRecordChunks(b.objectPlan, packed.size());
+    {
+        const ObjectLayout layout = layoutObjects(packed, b.objectPlan);
+        b.objects = createHostBufferWith<gpu::GpuObject>(gpu, layout.records, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
+        b.objectData = createHostBufferWith<glm::vec4>(gpu, layout.data, vk::BufferUsageFlagBits::eStorageBuffer, "the object data buffer");
+    }
     const std::vector<gpu::GpuBvhNode> noNodes(1);
     const std::span<const gpu::GpuBvhNode> nodes = b.hasBvh ? std::span<const gpu::GpuBvhNode>(bvh->nodes) : std::span<const gpu::GpuBvhNode>(noNodes);
     b.bvhNodeChunks = planStorageChunks(nodes.size(), sizeof(gpu::GpuBvhNode), gpu.info.maxStorageBufferRange,
@@ -93,22 +98,29 @@ void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<con
     // time for LipschitzPruning's molecule) and keep the program and grid fields of the records
     // uploaded, which are in the same order (same BVH).
     PackedScene scenePacked = packedInBufferOrder(scene, bounds, bvh, CsgPruning::None);
-    std::vector<gpu::GpuObject>& packed = scenePacked.objects;
+    std::vector<ObjectRecord>& packed = scenePacked.objects;
     if (packed.size() != buffers.objectCount) throw std::invalid_argument("updateObjectBuffer: the object count changed");
     // The pipelines built so far hold only the types they were specialised to.
     if (scenePacked.primitiveTypes != buffers.primitiveTypes) throw std::invalid_argument("updateObjectBuffer: the primitive types changed");
-    auto* uploaded = static_cast<gpu::GpuObject*>(buffers.objects.mapped);
+    // The data keeps its place: the same types, and bounds where there were.
+    if (objectsHaveBounds(packed) != buffers.objectPlan.bounds) throw std::invalid_argument("updateObjectBuffer: the objects' bounds came or went");
+    const std::span<const gpu::GpuObject> uploadedRecords(static_cast<const gpu::GpuObject*>(buffers.objects.mapped), packed.size());
+    const std::span<const glm::vec4> uploadedData(static_cast<const glm::vec4*>(buffers.objectData.mapped), buffers.objectPlan.dataVectors);
     for (std::size_t i = 0; i < packed.size(); ++i) {
-        if (packed[i].info.x != gpu::kPrimCsg) continue;
+        if ((uploadedRecords[i].info.x & gpu::kObjectTypeMask) != packed[i].type) throw std::invalid_argument("updateObjectBuffer: the types changed");
+        if (packed[i].type != gpu::kPrimCsg) continue;
         // The same group in the same place: its program's length and evaluations as uploaded.
-        if (uploaded[i].info.x != gpu::kPrimCsg || uploaded[i].params0.y != packed[i].params0.y ||
-            uploaded[i].info.z != packed[i].info.z || uploaded[i].info.w != packed[i].info.w) {
+        const ObjectRecord uploaded = objectRecordAt(uploadedRecords, uploadedData, buffers.objectPlan, i);
+        if (uploaded.type != gpu::kPrimCsg || uploaded.params0.y != packed[i].params0.y || uploaded.cost != packed[i].cost ||
+            uploaded.evaluations != packed[i].evaluations) {
             throw std::invalid_argument("updateObjectBuffer: the groups changed");
         }
-        packed[i].params0 = uploaded[i].params0;
-        packed[i].params1 = uploaded[i].params1;
+        packed[i].params0 = uploaded.params0;
+        packed[i].params1 = uploaded.params1;
     }
-    std::memcpy(buffers.objects.mapped, packed.data(), packed.size() * sizeof(gpu::GpuObject));
+    const ObjectLayout layout = layoutObjects(packed, buffers.objectPlan);
+    std::memcpy(buffers.objects.mapped, layout.records.data(), layout.records.size() * sizeof(gpu::GpuObject));
+    std::memcpy(buffers.objectData.mapped, layout.data.data(), layout.data.size() * sizeof(glm::vec4));
 }
 
 } // namespace hart

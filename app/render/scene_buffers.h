@@ -1,5 +1,6 @@
-// The scene on the device: objects (in BVH leaf order when there is a BVH), BVH nodes and the
-// CSG groups' programs, as the trace pass and the scene probe both bind them.
+// The scene on the device: objects (in BVH leaf order when there is a BVH; records and their data,
+// accel/object_layout.h), BVH nodes and the CSG groups' programs, as the trace pass and the scene
+// probe both bind them.
 #pragma once
 
 #include <span>
@@ -15,9 +16,11 @@
 namespace hart {
 
 struct SceneBuffers {
-    GpuBuffer objects;
+    GpuBuffer objects;       // GpuObject records
+    GpuBuffer objectData;    // their parameters, colours and bounds (kBindingObjectData)
     GpuBuffer bvhNodes;      // one unused node when there is no BVH: the binding must exist
-    StorageChunks objectChunks; // how kBindingObjects' descriptors split the objects
+    ObjectChunkPlan objectPlan; // how the objects' records and data split over descriptors
+    StorageChunks objectChunks; // the records' part of it: kBindingObjects' descriptors
     StorageChunks bvhNodeChunks;
     GpuBuffer csgNodes;      // every group's program; one unused record when there is no group
     GpuBuffer csgCells;      // every group's pruning grid (accel/csg_pruning.h); one unused word without any
@@ -33,7 +36,7 @@ struct SceneBuffers {
 };
 
 // Throws std::runtime_error naming the limit when a buffer exceeds what its bindings can see
-// (kStorageChunksMax of maxStorageBufferRange for objects and nodes, one for the rest) or the BVH
+// (kStorageChunksMax of maxStorageBufferRange for objects, their data and nodes, one for the rest) or the BVH
 // is deeper than the traversal stack. A scene left at the default grid (Scene::csgGridCells 0)
 // whose grids one binding cannot hold gets coarser ones, down to kCsgGridCellsFewest cells.
 SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::span<const ObjectBound> bounds, const FlatBvh* bvh,

@@ -27,7 +27,8 @@ vk::WriteDescriptorSet storageWrite(const vk::raii::DescriptorSet& set, std::uin
 SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepared)
     : gpu(gpuContext), boundThreshold(prepared.scene.march.boundThreshold),
       buffers(createSceneBuffers(gpuContext, prepared.scene, prepared.bounds, prepared.bvh ? &*prepared.bvh : nullptr, prepared.csgPruning)) {
-    const std::array bindings{storageBinding(gpu::kBindingObjects, gpu::kStorageChunksMax), storageBinding(gpu::kBindingBvhNodes, gpu::kStorageChunksMax),
+    const std::array bindings{storageBinding(gpu::kBindingObjects, gpu::kStorageChunksMax), storageBinding(gpu::kBindingObjectData, gpu::kStorageChunksMax),
+                              storageBinding(gpu::kBindingBvhNodes, gpu::kStorageChunksMax),
                               storageBinding(gpu::kBindingCsgNodes), storageBinding(gpu::kBindingCsgCells), storageBinding(gpu::kBindingScenePoints),
                               storageBinding(gpu::kBindingSceneDistances)};
     setLayout = vk::raii::DescriptorSetLayout(gpu.device, vk::DescriptorSetLayoutCreateInfo{
@@ -36,7 +37,7 @@ SceneProbe::SceneProbe(const GpuContext& gpuContext, const PreparedScene& prepar
     const vk::DescriptorSetLayout layouts[] = {*setLayout};
     pipelineLayout = vk::raii::PipelineLayout(gpu.device, vk::PipelineLayoutCreateInfo{
         .setLayoutCount = 1, .pSetLayouts = layouts, .pushConstantRangeCount = 1, .pPushConstantRanges = &push});
-    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 2 * gpu::kStorageChunksMax + 4};
+    const vk::DescriptorPoolSize poolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 3 * gpu::kStorageChunksMax + 4};
     descriptorPool = vk::raii::DescriptorPool(gpu.device, vk::DescriptorPoolCreateInfo{
         .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize});
     vk::raii::DescriptorSets sets(gpu.device, vk::DescriptorSetAllocateInfo{
@@ -80,12 +81,14 @@ std::vector<float> SceneProbe::distances(std::span<const glm::vec3> query, Trave
         points = createHostBuffer(gpu, capacity * sizeof(glm::vec4), vk::BufferUsageFlagBits::eStorageBuffer, "scene probe points");
         results = createHostBuffer(gpu, capacity * sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer, "scene probe distances");
         const auto objectInfos = chunkDescriptors(buffers.objects, buffers.objectChunks);
+        const auto dataInfos = objectDataDescriptors(buffers.objectData, buffers.objectPlan);
         const auto nodeInfos = chunkDescriptors(buffers.bvhNodes, buffers.bvhNodeChunks);
         const vk::DescriptorBufferInfo csgInfo{.buffer = *buffers.csgNodes.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo cellInfo{.buffer = *buffers.csgCells.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo pointInfo{.buffer = *points.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
         const vk::DescriptorBufferInfo resultInfo{.buffer = *results.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-        const std::array writes{storageWrite(set, gpu::kBindingObjects, objectInfos), storageWrite(set, gpu::kBindingBvhNodes, nodeInfos),
+        const std::array writes{storageWrite(set, gpu::kBindingObjects, objectInfos), storageWrite(set, gpu::kBindingObjectData, dataInfos),
+                                storageWrite(set, gpu::kBindingBvhNodes, nodeInfos),
                                 storageWrite(set, gpu::kBindingCsgNodes, {&csgInfo, 1}), storageWrite(set, gpu::kBindingCsgCells, {&cellInfo, 1}),
                                 storageWrite(set, gpu::kBindingScenePoints, {&pointInfo, 1}),
                                 storageWrite(set, gpu::kBindingSceneDistances, {&resultInfo, 1})};

@@ -41,6 +41,25 @@ std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> chunkDescriptors(co
     return infos;
 }
 
+StorageChunks objectRecordChunks(const ObjectChunkPlan& plan, std::uint64_t records) {
+    if (plan.chunkBits == 0) return StorageChunks{.bits = 0, .count = 1, .chunkBytes = records * sizeof(gpu::GpuObject)};
+    return StorageChunks{.bits = plan.chunkBits, .count = static_cast<std::uint32_t>(plan.dataFirst.size()),
+                         .chunkBytes = (std::uint64_t{1} << plan.chunkBits) * sizeof(gpu::GpuObject)};
+}
+
+std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> objectDataDescriptors(const GpuBuffer& buffer, const ObjectChunkPlan& plan) {
+    std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> infos;
+    const std::size_t count = plan.dataFirst.size();
+    for (std::uint32_t c = 0; c < gpu::kStorageChunksMax; ++c) {
+        const std::size_t chunk = c < count ? c : 0;
+        const std::uint64_t end = chunk + 1 < count ? plan.dataFirst[chunk + 1] : plan.dataVectors;
+        const vk::DeviceSize offset = plan.dataFirst[chunk] * sizeof(glm::vec4);
+        const vk::DeviceSize range = count == 1 ? VK_WHOLE_SIZE : (end - plan.dataFirst[chunk]) * sizeof(glm::vec4);
+        infos[c] = vk::DescriptorBufferInfo{.buffer = *buffer.buffer, .offset = offset, .range = range};
+    }
+    return infos;
+}
+
 std::span<const std::uint32_t> storageBuild(std::uint32_t objectChunkBits, std::uint32_t bvhNodeChunkBits, std::span<const std::uint32_t> whole,
                                             std::span<const std::uint32_t> split) {
     return objectChunkBits == 0 && bvhNodeChunkBits == 0 ? whole : split;

@@ -1,7 +1,8 @@
 // A buffer of fixed-size records seen through several storage-buffer descriptors, so that it may
-// exceed what one binding can see (maxStorageBufferRange): the scene's objects and BVH nodes
-// (shaders/scene_storage.glsl reads them). Chunks hold a power of two of records each, so a shader
-// finds record i's chunk with a shift.
+// exceed what one binding can see (maxStorageBufferRange): the scene's objects, their data and BVH
+// nodes (shaders/scene_storage.glsl reads them). Chunks hold a power of two of records each, so a
+// shader finds record i's chunk with a shift; the data of a chunk's objects is the data buffer's
+// chunk of the same number (accel/object_layout.h plans both).
 #pragma once
 
 #include <array>
@@ -9,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "accel/object_layout.h"
 #include "gpu/gpu_buffer.h"
 #include "shaders/gpu_types.h"
 
@@ -31,6 +33,13 @@ StorageChunks planStorageChunks(std::uint64_t records, std::uint64_t recordBytes
 // The kStorageChunksMax descriptors of the buffer split as `chunks` (the unused ones repeat the
 // first, since every descriptor of the binding must be valid).
 std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> chunkDescriptors(const GpuBuffer& buffer, const StorageChunks& chunks);
+
+// The records' chunks of `records` objects split as planned.
+StorageChunks objectRecordChunks(const ObjectChunkPlan& plan, std::uint64_t records);
+
+// The kStorageChunksMax descriptors of the object data buffer split as planned, chunk c from the
+// plan's dataFirst[c] to the next chunk's (the unused ones repeat the first).
+std::array<vk::DescriptorBufferInfo, gpu::kStorageChunksMax> objectDataDescriptors(const GpuBuffer& buffer, const ObjectChunkPlan& plan);
 
 // The build of a shader that reads the scene's storage as it is split: `whole` where neither
 // buffer is split, else `split` (the HART_SPLIT_STORAGE build, shaders/scene_storage.glsl).

@@ -27,6 +27,8 @@ TraceLayout::TraceLayout(const GpuContext& gpu) {
     const std::array bindings{
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingObjects, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = gpu::kStorageChunksMax, .stageFlags = kTraceStages},
+        vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingObjectData, .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = gpu::kStorageChunksMax, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingPixelCosts, .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1, .stageFlags = kTraceStages},
         vk::DescriptorSetLayoutBinding{.binding = gpu::kBindingBvhNodes, .descriptorType = vk::DescriptorType::eStorageBuffer,

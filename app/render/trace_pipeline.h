@@ -38,8 +38,9 @@ constexpr bool usesTileLists(const TraceVariant& variant) {
     return variant.path == TracePath::Tiled && variant.traversal == Traversal::Ray && variant.trivial == TrivialPass::None;
 }
 
-// Layouts shared by every variant and the tiled path's list pass: set 0 = {objects, pixel costs,
-// BVH nodes, the compute path's storage image, the tiled path's lists}, push constants = FrameParams.
+// Layouts shared by every variant and the tiled path's list pass: set 0 = {objects, their data,
+// pixel costs, BVH nodes, the CSG programs and grids, the compute path's storage image, the tiled
+// path's lists}, push constants = FrameParams.
 struct TraceLayout {
     explicit TraceLayout(const GpuContext& gpu);
 

@@ -127,9 +127,9 @@ hart_add_determinism_test(compute_ray_culling ${every_primitive} "--width|96|--h
 
 # A scene larger than one storage binding renders as it does in one: objects and BVH nodes split
 # over several descriptors (shaders/scene_storage.glsl) by a simulated maxStorageBufferRange give
-# the same image bytes and counters on every path that reads them. A 5000-object wall: its 800 KB
-# of objects and 418 KB of nodes both split at 256 KiB, the objects alone at 512 KiB (10^6
-# objects on lavapipe: objects in 2 bindings, nodes in 1).
+# the same image bytes and counters on every path that reads them. A 5000-object wall: its 320 KB
+# of object records, 406 KB of their data and 418 KB of BVH nodes all split at 256 KiB; the
+# objects alone where ray culling runs without a BVH (every object's bound tested).
 function(hart_add_storage_split_test name range split extra_args)
   add_test(NAME cli.storage_split.${name}
     COMMAND ${CMAKE_COMMAND} -DHART=$<TARGET_FILE:hart> -DSCENEGEN=$<TARGET_FILE:hart-scenegen>
@@ -139,9 +139,9 @@ function(hart_add_storage_split_test name range split extra_args)
   set_tests_properties(cli.storage_split.${name} PROPERTIES ENVIRONMENT "${HART_TEST_ENV}" TIMEOUT 120)
 endfunction()
 hart_add_storage_split_test(default 262144 "objects|bvh_nodes" "--accel|auto")
-hart_add_storage_split_test(default_objects_only 524288 "objects" "--accel|auto")
+hart_add_storage_split_test(tiled_ray_objects_only 262144 "objects" "--bvh|none|--bvh-traversal|ray|--path|tiled")
 hart_add_storage_split_test(fragment_pruned 262144 "objects|bvh_nodes" "--bvh|box|--bvh-traversal|pruned|--path|fragment")
-hart_add_storage_split_test(fragment_ray_objects_only 524288 "objects" "--bvh|box|--bvh-traversal|ray|--path|fragment")
+hart_add_storage_split_test(fragment_ray_objects_only 262144 "objects" "--bvh|none|--bvh-traversal|ray|--path|fragment")
 hart_add_storage_split_test(compute_nearest_sphere_bvh 262144 "objects|bvh_nodes" "--bvh|sphere|--bvh-traversal|nearest|--path|compute")
 
 # --version names the commit the tree is at (taken at build time, cmake/write_git_commit.cmake).

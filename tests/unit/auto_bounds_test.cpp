@@ -38,7 +38,7 @@ TEST(ModelledFrameCost, PricesStepsBoundsNodesAndWeightedSdfWork) {
 }
 
 TEST(ModelledFrameCost, SdfWorkIsWeightedByPrimitiveType) {
-    // The counting pass adds each evaluated object's cost (GpuObject.info.z) to sdfWork: the
+    // The counting pass adds each evaluated object's cost (GpuObject.info.w) to sdfWork: the
     // Mandelbulb's evaluations weigh more than the octahedron's, the unit.
     EXPECT_EQ(primitiveInfo(PrimitiveType::Octahedron).evaluationCost, 1.0f);
     EXPECT_GT(primitiveInfo(PrimitiveType::Mandelbulb).evaluationCost, 1.5f);

@@ -482,7 +482,7 @@ TEST(CsgPruningGrid, CellsEvaluateAFractionOfTheTree) {
 }
 
 // A grid's operators whose k is one of the kCsgBlendSlots radii the tree applies most find it in
-// the group's record (GpuObject.params1, csg_eval.glsl csgOperatorBlend), named by their words;
+// the group's record (its params1, csg_eval.glsl csgOperatorBlend), named by their words;
 // the others, and the whole program's operators, keep it in their own records (slot 0).
 TEST(CsgPruningGrid, OperatorsOfTheMostAppliedBlendRadiiFindThemInSlots) {
     const SceneObject object = manyBlendsTree();
