@@ -25,6 +25,11 @@ std::uint32_t dataVectorsOf(const ObjectRecord& object, bool bounds, bool smallS
 static_assert(gpu::kObjectDataSmallParams0 == kBoundVectors + 1 && gpu::kObjectDataSmallStride == gpu::kObjectDataSmallParams0 + 2,
               "a small scene's stride: bounds, colour and two parameter vectors");
 
+bool hasBounds(const ObjectRecord& o) {
+    return o.boundKind != gpu::kBoundNone || o.boundSphere != glm::vec4(0.0f) || o.boundBoxCentre != glm::vec3(0.0f) ||
+           o.boundBoxHalf != glm::vec3(0.0f);
+}
+
 std::uint64_t roundUp(std::uint64_t value, std::uint64_t multiple) { return (value + multiple - 1) / multiple * multiple; }
 
 // The first vector of every chunk's data for chunks of 2^bits objects (bits 0: one chunk), and
@@ -63,10 +68,7 @@ std::uint32_t objectParamVectors(std::uint32_t type) {
 }
 
 bool objectsHaveBounds(std::span<const ObjectRecord> objects) {
-    return std::any_of(objects.begin(), objects.end(), [](const ObjectRecord& o) {
-        return o.boundKind != gpu::kBoundNone || o.boundSphere != glm::vec4(0.0f) || o.boundBoxCentre != glm::vec3(0.0f) ||
-               o.boundBoxHalf != glm::vec3(0.0f);
-    });
+    return std::any_of(objects.begin(), objects.end(), hasBounds);
 }
 
 ObjectChunkPlan planObjectChunks(std::span<const ObjectRecord> objects, std::uint64_t maxRange, std::uint64_t offsetAlignment,
@@ -100,38 +102,58 @@ ObjectChunkPlan planObjectChunks(std::span<const ObjectRecord> objects, std::uin
     throw tooLarge("one binding of this device holds (maxStorageBufferRange " + std::to_string(maxRange) + " bytes)");
 }
 
-ObjectLayout layoutObjects(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan) {
-    ObjectLayout out;
-    out.records.reserve(objects.size());
-    out.data.assign(plan.dataVectors, glm::vec4(0.0f));
-    std::uint64_t chunk = 0, next = plan.dataFirst.at(0);
+void layoutObjectsInto(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan, std::span<gpu::GpuObject> records,
+                       std::span<glm::vec4> data) {
+    if (records.size() != objects.size() || data.size() != plan.dataVectors) {
+        throw std::invalid_argument("layoutObjectsInto: room for " + std::to_string(records.size()) + " records and " +
+                                    std::to_string(data.size()) + " data vectors, where the plan lays out " +
+                                    std::to_string(objects.size()) + " and " + std::to_string(plan.dataVectors));
+    }
+    // Vectors [0, written) are written; the gaps (each chunk's unused vector, the alignment's
+    // padding) are zeroed as the next chunk starts and at the end.
+    std::uint64_t written = 0;
+    const auto zeroUpTo = [&](std::uint64_t end) {
+        std::fill(data.begin() + static_cast<std::ptrdiff_t>(written), data.begin() + static_cast<std::ptrdiff_t>(end), glm::vec4(0.0f));
+        written = end;
+    };
+    const auto misplanned = [] { return std::invalid_argument("layoutObjectsInto: the plan was not made for these objects"); };
+    std::uint64_t chunk = ~std::uint64_t{0}, first = 0;
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const ObjectRecord& o = objects[i];
         const std::uint64_t c = plan.chunkBits == 0 ? 0 : i >> plan.chunkBits;
         if (c != chunk) {
             chunk = c;
-            next = plan.dataFirst.at(c);
+            first = plan.dataFirst.at(c);
+            if (first < written) throw misplanned();
+            zeroUpTo(first);
         }
-        if (plan.bounds) {
-            out.data.at(next++) = o.boundSphere;
-            out.data.at(next++) = glm::vec4(o.boundBoxCentre, 0.0f);
-            out.data.at(next++) = glm::vec4(o.boundBoxHalf, 0.0f);
-        }
-        out.data.at(next++) = glm::vec4(o.color, 0.0f);
-        const std::uint64_t params = next;
-        out.data.at(next++) = o.params0;
-        if (paramVectorsIn(o, plan.smallStride) > 1) out.data.at(next++) = o.params1;
+        if (written + dataVectorsOf(o, plan.bounds, plan.smallStride) > data.size()) throw misplanned();
         if (o.type > gpu::kObjectTypeMask || o.boundKind > gpu::kObjectBoundMask || o.evaluations >= (1u << (32 - gpu::kObjectEvaluationsShift))) {
-            throw std::invalid_argument("layoutObjects: object " + std::to_string(i) + "'s type, bound kind or evaluations exceed the record's bits");
+            throw std::invalid_argument("layoutObjectsInto: object " + std::to_string(i) + "'s type, bound kind or evaluations exceed the record's bits");
         }
-        gpu::GpuObject record{};
+        if (!plan.bounds && hasBounds(o)) throw misplanned(); // its bounds would be lost
+        if (plan.bounds) {
+            data[written++] = o.boundSphere;
+            data[written++] = glm::vec4(o.boundBoxCentre, 0.0f);
+            data[written++] = glm::vec4(o.boundBoxHalf, 0.0f);
+        }
+        data[written++] = glm::vec4(o.color, 0.0f);
+        const std::uint64_t params = written;
+        data[written++] = o.params0;
+        if (paramVectorsIn(o, plan.smallStride) > 1) data[written++] = o.params1;
+        gpu::GpuObject& record = records[i];
         record.worldToObject0 = o.worldToObject[0];
         record.worldToObject1 = o.worldToObject[1];
         record.worldToObject2 = o.worldToObject[2];
         record.info = glm::uvec4(o.type | o.boundKind << gpu::kObjectBoundShift | o.evaluations << gpu::kObjectEvaluationsShift,
-                                 std::bit_cast<std::uint32_t>(o.scale), static_cast<std::uint32_t>(params - plan.dataFirst[c]), o.cost);
-        out.records.push_back(record);
+                                 std::bit_cast<std::uint32_t>(o.scale), static_cast<std::uint32_t>(params - first), o.cost);
     }
+    zeroUpTo(data.size());
+}
+
+ObjectLayout layoutObjects(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan) {
+    ObjectLayout out{.records = std::vector<gpu::GpuObject>(objects.size()), .data = std::vector<glm::vec4>(plan.dataVectors)};
+    layoutObjectsInto(objects, plan, out.records, out.data);
     return out;
 }
 

@@ -68,7 +68,12 @@ struct ObjectLayout {
 };
 
 // The objects laid out as planned (plan from planObjectChunks of the same objects, or of objects
-// with the same types and bounds).
+// with the same types and bounds) into records (objects.size()) and data (plan.dataVectors), every
+// vector written, the unused ones zero: the device's mapped buffers, without a copy between.
+void layoutObjectsInto(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan, std::span<gpu::GpuObject> records,
+                       std::span<glm::vec4> data);
+
+// The same into vectors of their own.
 ObjectLayout layoutObjects(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan);
 
 // Object i as layoutObjects laid it out: exactly the record it was made from.

@@ -17,6 +17,9 @@ struct GpuBuffer {
 
     template <class T>
     std::span<const T> view() const { return {static_cast<const T*>(mapped), size / sizeof(T)}; }
+    // The mapped memory to write in place (an upload made without a copy of its own).
+    template <class T>
+    std::span<T> mappedSpan() { return {static_cast<T*>(mapped), size / sizeof(T)}; }
 };
 
 // Host-visible, coherent: for uploads the CPU writes and results the CPU reads. Prefers

@@ -1,7 +1,6 @@
 #include "render/scene_buffers.h"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -58,11 +57,12 @@ SceneBuffers createSceneBuffers(const GpuContext& gpu, const Scene& scene, std::
                                     "the object buffers (" + std::to_string(packed.size()) + " objects)",
                                     gpu.info.storageBufferArrayNonUniformIndexing);
     b.objectChunks = objectRecordChunks(b.objectPlan, packed.size());
-    {
-        const ObjectLayout layout = layoutObjects(packed, b.objectPlan);
-        b.objects = createHostBufferWith<gpu::GpuObject>(gpu, layout.records, vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
-        b.objectData = createHostBufferWith<glm::vec4>(gpu, layout.data, vk::BufferUsageFlagBits::eStorageBuffer, "the object data buffer");
-    }
+    // Laid out straight into the mapped buffers, without vectors of their own copied in after
+    // (144 MB for 10^6 spheres with bounds).
+    b.objects = createHostBuffer(gpu, packed.size() * sizeof(gpu::GpuObject), vk::BufferUsageFlagBits::eStorageBuffer, "the object buffer");
+    b.objectData = createHostBuffer(gpu, b.objectPlan.dataVectors * sizeof(glm::vec4), vk::BufferUsageFlagBits::eStorageBuffer,
+                                    "the object data buffer");
+    layoutObjectsInto(packed, b.objectPlan, b.objects.mappedSpan<gpu::GpuObject>(), b.objectData.mappedSpan<glm::vec4>());
     const std::vector<gpu::GpuBvhNode> noNodes(1);
     const std::span<const gpu::GpuBvhNode> nodes = b.hasBvh ? std::span<const gpu::GpuBvhNode>(bvh->nodes) : std::span<const gpu::GpuBvhNode>(noNodes);
     b.bvhNodeChunks = planStorageChunks(nodes.size(), sizeof(gpu::GpuBvhNode), gpu.info.maxStorageBufferRange,
@@ -118,9 +118,7 @@ void updateObjectBuffer(SceneBuffers& buffers, const Scene& scene, std::span<con
         packed[i].params0 = uploaded.params0;
         packed[i].params1 = uploaded.params1;
     }
-    const ObjectLayout layout = layoutObjects(packed, buffers.objectPlan);
-    std::memcpy(buffers.objects.mapped, layout.records.data(), layout.records.size() * sizeof(gpu::GpuObject));
-    std::memcpy(buffers.objectData.mapped, layout.data.data(), layout.data.size() * sizeof(glm::vec4));
+    layoutObjectsInto(packed, buffers.objectPlan, buffers.objects.mappedSpan<gpu::GpuObject>(), buffers.objectData.mappedSpan<glm::vec4>());
 }
 
 } // namespace hart

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,6 +95,30 @@ TEST(ObjectLayoutTest, EveryObjectReadsBackExactly) {
             }
         }
     }
+}
+
+TEST(ObjectLayoutTest, InPlaceItWritesEveryVectorAndRefusesTheWrongRoom) {
+    // The upload lays out straight into mapped memory, which holds whatever it held: every byte,
+    // the gaps between chunks among them, must be what a layout into zeroed vectors gives.
+    const std::vector<ObjectRecord> objects = objectsNumbered(200, true);
+    const ObjectChunkPlan plan = planObjectChunks(objects, 4096, 64, "objects");
+    ASSERT_GT(plan.dataFirst.size(), 1u);
+    const ObjectLayout expected = layoutObjects(objects, plan);
+    std::vector<gpu::GpuObject> records(objects.size());
+    std::vector<glm::vec4> data(plan.dataVectors, glm::vec4(std::bit_cast<float>(0x7fc0dead)));
+    std::memset(records.data(), 0xAB, records.size() * sizeof(gpu::GpuObject));
+    layoutObjectsInto(objects, plan, records, data);
+    EXPECT_EQ(std::memcmp(records.data(), expected.records.data(), records.size() * sizeof(gpu::GpuObject)), 0);
+    EXPECT_EQ(std::memcmp(data.data(), expected.data.data(), data.size() * sizeof(glm::vec4)), 0);
+    for (std::size_t c = 1; c < plan.dataFirst.size(); ++c) EXPECT_EQ(expected.data[plan.dataFirst[c] - 1], glm::vec4(0.0f)) << "chunk " << c;
+    std::vector<glm::vec4> shortData(plan.dataVectors - 1);
+    EXPECT_THROW(layoutObjectsInto(objects, plan, records, shortData), std::invalid_argument);
+    std::vector<gpu::GpuObject> fewerRecords(objects.size() - 1);
+    EXPECT_THROW(layoutObjectsInto(objects, plan, fewerRecords, data), std::invalid_argument);
+    // A plan made for objects without bounds has no room for these objects' bounds.
+    const ObjectChunkPlan unbounded = planObjectChunks(objectsNumbered(200, false), 4096, 64, "objects");
+    std::vector<glm::vec4> unboundedData(unbounded.dataVectors);
+    EXPECT_THROW(layoutObjectsInto(objects, unbounded, records, unboundedData), std::invalid_argument);
 }
 
 TEST(ObjectLayoutTest, ARecordIs64BytesAndTheDataWhatTheTypeNeeds) {
