@@ -151,12 +151,6 @@ void layoutObjectsInto(std::span<const ObjectRecord> objects, const ObjectChunkP
     zeroUpTo(data.size());
 }
 
-ObjectLayout layoutObjects(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan) {
-    ObjectLayout out{.records = std::vector<gpu::GpuObject>(objects.size()), .data = std::vector<glm::vec4>(plan.dataVectors)};
-    layoutObjectsInto(objects, plan, out.records, out.data);
-    return out;
-}
-
 ObjectRecord objectRecordAt(std::span<const gpu::GpuObject> records, std::span<const glm::vec4> data, const ObjectChunkPlan& plan,
                             std::size_t i) {
     const gpu::GpuObject& r = records[i];

@@ -2,7 +2,7 @@
 // a 64-byte record each, what every evaluation reads first, and apart from it a few vectors whose
 // number depends on its type and on whether the scene has bounds: its parameters, its colour and
 // its bounds. ObjectRecord is one object whole, as packObject makes it; planObjectChunks says how
-// the records and their data split over descriptors, layoutObjects lays them out, and
+// the records and their data split over descriptors, layoutObjectsInto lays them out, and
 // objectRecordAt reads one back as the shaders' object* accessors do.
 #pragma once
 
@@ -62,21 +62,13 @@ struct ObjectChunkPlan {
 ObjectChunkPlan planObjectChunks(std::span<const ObjectRecord> objects, std::uint64_t maxRange, std::uint64_t offsetAlignment,
                                  const std::string& what, bool canSplit = true);
 
-struct ObjectLayout {
-    std::vector<gpu::GpuObject> records;
-    std::vector<glm::vec4> data;
-};
-
 // The objects laid out as planned (plan from planObjectChunks of the same objects, or of objects
 // with the same types and bounds) into records (objects.size()) and data (plan.dataVectors), every
 // vector written, the unused ones zero: the device's mapped buffers, without a copy between.
 void layoutObjectsInto(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan, std::span<gpu::GpuObject> records,
                        std::span<glm::vec4> data);
 
-// The same into vectors of their own.
-ObjectLayout layoutObjects(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan);
-
-// Object i as layoutObjects laid it out: exactly the record it was made from.
+// Object i as layoutObjectsInto laid it out: exactly the record it was made from.
 ObjectRecord objectRecordAt(std::span<const gpu::GpuObject> records, std::span<const glm::vec4> data, const ObjectChunkPlan& plan,
                             std::size_t i);
 

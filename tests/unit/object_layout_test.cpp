@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,6 +53,18 @@ ObjectRecord objectNumber(std::size_t i, bool bounds) {
         o.boundBoxHalf = glm::vec3(valueOf(i, 34), valueOf(i, 35), valueOf(i, 36));
     }
     return o;
+}
+
+// The objects laid out into vectors of their own.
+struct ObjectLayout {
+    std::vector<gpu::GpuObject> records;
+    std::vector<glm::vec4> data;
+};
+
+ObjectLayout layoutObjects(std::span<const ObjectRecord> objects, const ObjectChunkPlan& plan) {
+    ObjectLayout out{.records = std::vector<gpu::GpuObject>(objects.size()), .data = std::vector<glm::vec4>(plan.dataVectors)};
+    layoutObjectsInto(objects, plan, out.records, out.data);
+    return out;
 }
 
 std::vector<ObjectRecord> objectsNumbered(std::size_t count, bool bounds) {
